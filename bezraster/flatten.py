@@ -1,0 +1,78 @@
+"""Flattening: Bezier curves and paths to polylines within a tolerance.
+
+``tolerance`` is a distance in device pixels: every point of the curve is
+within ``tolerance`` of the polyline and every polyline vertex lies on the
+curve.  The default, DEFAULT_TOLERANCE, was chosen by measurement against
+the exact-area oracle (see tests/test_oracle.py and the README): coverage
+error from flattening grows roughly as (2/3) * tolerance in each edge pixel,
+while the segment count grows as 1 / sqrt(tolerance).
+
+The subdivision itself (adaptive de Casteljau, never more pieces than
+Wang's formula) is in kernels/flatten.py; this module checks inputs.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .kernels import flatten as _k
+
+#: Default flatness tolerance in device pixels.
+DEFAULT_TOLERANCE = 0.05
+
+#: Smallest accepted tolerance: below this the segment count explodes
+#: (it grows as 1/sqrt(tolerance)) for no visible gain in 8-bit output.
+MIN_TOLERANCE = 1e-4
+
+_NO_CLIP = np.array([-np.inf, -np.inf, np.inf, np.inf])
+
+
+def check_tolerance(tolerance: float | None) -> float:
+    """Return the tolerance to use, DEFAULT_TOLERANCE for None."""
+    if tolerance is None:
+        return DEFAULT_TOLERANCE
+    try:
+        tol = float(tolerance)
+    except (TypeError, ValueError):
+        raise TypeError(f"tolerance must be a number, got {tolerance!r}") from None
+    if not math.isfinite(tol) or tol < MIN_TOLERANCE:
+        raise ValueError(f"tolerance must be a finite number >= {MIN_TOLERANCE}, got {tolerance!r}")
+    return tol
+
+
+def check_points(points, where: str) -> np.ndarray:
+    """Return ``points`` as a float64 (n, 2) array; raise naming a bad point."""
+    arr = np.ascontiguousarray(points, dtype=np.float64)
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise ValueError(f"{where}: points must have shape (n, 2), got {arr.shape}")
+    bad = ~np.isfinite(arr)
+    if bad.any():
+        i = int(np.nonzero(bad.any(axis=1))[0][0])
+        raise ValueError(f"{where}: point {i} ({arr[i, 0]!r}, {arr[i, 1]!r}) is not finite")
+    return arr
+
+
+def flatten_curve(control_points, tolerance: float | None = None) -> np.ndarray:
+    """Polyline (n, 2) of one Bezier curve, from its first to last point."""
+    ctrl = check_points(control_points, "flatten_curve")
+    if ctrl.shape[0] < 2:
+        raise ValueError("flatten_curve: a Bezier needs at least 2 control points")
+    tol = check_tolerance(tolerance)
+    out = np.empty((64, 2))
+    out[0] = ctrl[0]
+    out, n = _k.flatten_bezier(ctrl[:, 0].copy(), ctrl[:, 1].copy(), tol, _NO_CLIP, out, 1)
+    return out[:n].copy()
+
+
+def flatten_path(verbs: np.ndarray, points: np.ndarray, tolerance: float,
+                 clip: tuple[float, float, float, float] | None = None):
+    """Polylines of a path's contours: (vertices (n, 2), contour_starts).
+
+    ``clip`` (xmin, ymin, xmax, ymax): pieces wholly beyond it are not
+    subdivided (see kernels/flatten.py for why that is exact for filling).
+    Inputs must already be checked (finite points, valid verbs).
+    """
+    box = _NO_CLIP if clip is None else np.asarray(clip, dtype=np.float64)
+    return _k.flatten_path(verbs, points, tolerance, box)
