@@ -4,3 +4,8 @@ This module only re-exports; each pipeline stage lives in its own module.
 """
 
 __version__ = "0.1.0"
+
+from .canvas import Canvas
+from .color import parse_color
+from .flatten import DEFAULT_TOLERANCE
+from .raster import coverage_mask

@@ -1,0 +1,117 @@
+"""Canvas: an RGBA8 pixel buffer that paths are drawn into.
+
+The only stage that touches pixels.  Pixels are stored premultiplied in a
+(height, width) uint32 array (bytes R, G, B, A) as Skia's N32 surfaces are,
+so that blending matches Skia's; ``to_array`` converts to straight RGBA.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+
+import numpy as np
+
+from . import __version__
+from .color import parse_color
+from .flatten import check_tolerance
+from .kernels.composite import composite_spans, premultiplied_color
+from .raster import check_device_points, check_fill_rule, fill_spans
+
+#: Largest canvas side, in pixels.
+MAX_SIDE = 65536
+#: Largest canvas area: 2^28 pixels is 1 GiB of RGBA8.
+MAX_PIXELS = 1 << 28
+
+
+def _check_size(width, height) -> tuple[int, int]:
+    for name, value in (("width", width), ("height", height)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+            raise TypeError(f"Canvas {name} must be an integer, got {value!r}")
+        if not 1 <= value <= MAX_SIDE:
+            raise ValueError(f"Canvas {name} must be between 1 and {MAX_SIDE}, got {value}")
+    if width * height > MAX_PIXELS:
+        raise ValueError(f"Canvas of {width} x {height} = {width * height} pixels is over the "
+                         f"limit of {MAX_PIXELS} pixels (1 GiB of RGBA)")
+    return int(width), int(height)
+
+
+class Canvas:
+    """A width x height RGBA image; ``background=None`` is transparent."""
+
+    def __init__(self, width: int, height: int, background=None):
+        self.width, self.height = _check_size(width, height)
+        self._pixels = np.zeros((self.height, self.width), dtype=np.uint32)
+        if background is not None:
+            self._pixels[:] = premultiplied_color(*parse_color(background))
+
+    def __repr__(self) -> str:
+        return f"Canvas({self.width}, {self.height})"
+
+    def fill(self, path, color, fill_rule: str = "nonzero", antialias: bool = True,
+             tolerance: float | None = None) -> "Canvas":
+        """Fill ``path`` (device coordinates) with ``color``; returns self.
+
+        Every contour is closed implicitly.  ``tolerance`` is the flatness
+        tolerance in pixels (None: bezraster.flatten.DEFAULT_TOLERANCE).
+        """
+        r, g, b, a = parse_color(color)
+        evenodd = check_fill_rule(fill_rule)
+        tol = check_tolerance(tolerance)
+        verbs, points = _path_arrays(path, "Canvas.fill")
+        if verbs.size == 0 or a == 0.0:
+            return self
+        check_device_points(points, "Canvas.fill")
+        pos, cov = fill_spans(verbs, points, self.width, self.height, evenodd,
+                              bool(antialias), tol)
+        composite_spans(self._pixels, pos, cov, premultiplied_color(r, g, b, a))
+        return self
+
+    def to_premultiplied(self) -> np.ndarray:
+        """(H, W, 4) uint8 premultiplied RGBA view of the pixels (no copy)."""
+        return self._pixels.view(np.uint8).reshape(self.height, self.width, 4)
+
+    def to_array(self) -> np.ndarray:
+        """(H, W, 4) uint8 straight (not premultiplied) RGBA, a new array."""
+        premul = self.to_premultiplied()
+        alpha = premul[..., 3:4].astype(np.uint32)
+        out = premul.copy()
+        partial = (alpha[..., 0] > 0) & (alpha[..., 0] < 255)
+        if partial.any():
+            a = alpha[partial]
+            c = premul[partial][:, :3].astype(np.uint32)
+            out[partial, :3] = np.minimum((c * 255 + a // 2) // a, 255).astype(np.uint8)
+        out[alpha[..., 0] == 0] = 0
+        return out
+
+    def to_image(self):
+        """A Pillow image, mode "RGBA"."""
+        from PIL import Image
+        return Image.fromarray(self.to_array(), "RGBA")
+
+    def save(self, filename, tolerance: float | None = None) -> None:
+        """Write a PNG atomically: a temporary file renamed into place."""
+        from PIL.PngImagePlugin import PngInfo
+        info = PngInfo()
+        info.add_text("Software", f"bezraster {__version__}")
+        if tolerance is not None:
+            info.add_text("bezraster:tolerance", repr(check_tolerance(tolerance)))
+        filename = os.fspath(filename)
+        folder = os.path.dirname(os.path.abspath(filename))
+        fd, tmp = tempfile.mkstemp(prefix=".bezraster-", suffix=".png", dir=folder)
+        try:
+            with os.fdopen(fd, "wb") as fh:
+                self.to_image().save(fh, format="PNG", pnginfo=info, compress_level=6)
+            os.replace(tmp, filename)
+        except BaseException:
+            os.unlink(tmp)
+            raise
+
+
+def _path_arrays(path, where: str):
+    try:
+        verbs = path.verbs
+        points = path.points
+    except AttributeError:
+        raise TypeError(f"{where}: expected a bezraster.Path, got {type(path).__name__}") from None
+    return verbs, np.ascontiguousarray(points, dtype=np.float64)

@@ -1,0 +1,306 @@
+"""Scan conversion kernels: polylines to coverage spans, exact area.
+
+The model (the FreeType "gray" rasterizer and font-rs family)
+-------------------------------------------------------------
+Give every edge a direction (+1 going down in y, -1 going up).  In one pixel
+row, the winding number of a point is the sum of the signed crossings to its
+left.  Integrating over the row's height, a piece of edge with height dy
+inside the cell at column c contributes
+
+* ``area  = dy * (1 - (xmid - c))`` to pixel c itself: the part of the cell
+  right of the piece (a trapezoid of height dy and mean width c + 1 - xmid);
+* ``cover = dy`` to every pixel right of column c.
+
+So pixel x's accumulated value is sum(cover of cells left of x) + sum(area
+of the cells at x): the area-weighted winding number.  Its magnitude, after
+the fill rule, is the exact coverage where edges do not cross inside the
+pixel (and the usual sum-of-signed-areas approximation where they do).
+
+Cells are produced only where edges pass (work grows with edge length);
+between cells a row's value is constant, which the sweep emits as one span
+(work grows with covered area only in the compositor, which fills spans).
+
+Clipping
+--------
+Edges are clipped to the box [0, W] x [0, H] first.  Parts above or below
+contribute to no row, parts right of W to no pixel.  Parts left of 0 are
+moved onto x = 0 keeping their y extent: a pixel only sees their cover.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._jit import kernel
+
+
+@kernel
+def _emit_cell(cells, n, col, row, cover, area):
+    if n >= cells.shape[0]:
+        bigger = np.empty((cells.shape[0] * 2 + 64, 4))
+        bigger[:n] = cells[:n]
+        cells = bigger
+    cells[n, 0] = col
+    cells[n, 1] = row
+    cells[n, 2] = cover
+    cells[n, 3] = area
+    return cells, n + 1
+
+
+@kernel
+def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
+    """Cells of an edge piece inside one row; y in row-local units [0, 1]."""
+    dy = yb - ya
+    if dy <= 0.0:
+        return cells, n
+    xl = min(xa, xb)
+    xr = max(xa, xb)
+    first = math.floor(xl)
+    if xr <= first + 1.0:  # one column (a vertical piece on a boundary too)
+        col = math.floor((xl + xr) * 0.5)
+        if col < width:
+            area = dy * (1.0 - ((xl + xr) * 0.5 - col))
+            cells, n = _emit_cell(cells, n, col, row, sign * dy, sign * area)
+        return cells, n
+    # Several columns: walk left to right.  |dy| per unit x is constant and
+    # the sign is the edge's, whichever way x runs.
+    slope = dy / (xr - xl)
+    col = first
+    x = xl
+    done = 0.0
+    while x < xr and col < width:
+        xn = min(col + 1.0, xr)
+        pdy = dy - done if xn >= xr else (xn - x) * slope
+        done += pdy
+        area = pdy * (1.0 - ((x + xn) * 0.5 - col))
+        cells, n = _emit_cell(cells, n, col, row, sign * pdy, sign * area)
+        x = xn
+        col += 1.0
+    return cells, n
+
+
+@kernel
+def _walk_edge(x0, y0, x1, y1, width, cells, n):
+    """Cells of an edge lying inside the clip box, row by row."""
+    if y0 == y1:
+        return cells, n
+    sign = 1.0
+    if y0 > y1:
+        x0, y0, x1, y1 = x1, y1, x0, y0
+        sign = -1.0
+    dxdy = (x1 - x0) / (y1 - y0)
+    lo = min(x0, x1)
+    hi = max(x0, x1)
+    row = math.floor(y0)
+    ya = y0
+    xa = x0
+    while ya < y1:
+        yb = min(row + 1.0, y1)
+        xb = x1 if yb >= y1 else min(hi, max(lo, x0 + (yb - y0) * dxdy))
+        cells, n = _row_piece(xa, ya - row, xb, yb - row, row, sign, width, cells, n)
+        ya = yb
+        xa = xb
+        row += 1.0
+    return cells, n
+
+
+@kernel
+def _x_at(x0, y0, x1, y1, y):
+    return x0 + (x1 - x0) * ((y - y0) / (y1 - y0))
+
+
+@kernel
+def _y_at(x0, y0, x1, y1, x):
+    return y0 + (y1 - y0) * ((x - x0) / (x1 - x0))
+
+
+@kernel
+def add_edge(x0, y0, x1, y1, width, height, cells, n):
+    """Clip an edge to [0, W] x [0, H] and append its cells."""
+    if y0 == y1 or (y0 <= 0.0 and y1 <= 0.0) or (y0 >= height and y1 >= height):
+        return cells, n
+    if x0 >= width and x1 >= width:
+        return cells, n
+    # Clip in y (exact parameter along the edge, then clamp for rounding).
+    if y0 < 0.0 or y0 > height:
+        yc = 0.0 if y0 < 0.0 else height
+        x0 = _x_at(x0, y0, x1, y1, yc)
+        y0 = yc
+    if y1 < 0.0 or y1 > height:
+        yc = 0.0 if y1 < 0.0 else height
+        x1 = _x_at(x0, y0, x1, y1, yc)
+        y1 = yc
+    # Cut at x = 0 and x = W; the part left of 0 is moved onto x = 0.
+    if x0 > x1:
+        xl, yl, xr, yr = x1, y1, x0, y0
+    else:
+        xl, yl, xr, yr = x0, y0, x1, y1
+    if xr <= 0.0:
+        return _walk_edge(0.0, y0, 0.0, y1, width, cells, n)
+    if xl < 0.0:
+        ym = _y_at(xl, yl, xr, yr, 0.0)
+        cells, n = _walk_edge(0.0, yl, 0.0, ym, width, cells, n)
+        xl, yl = 0.0, ym
+    if xr > width:
+        xr, yr = width, _y_at(xl, yl, xr, yr, width)
+    if x0 > x1:
+        return _walk_edge(xr, yr, xl, yl, width, cells, n)
+    return _walk_edge(xl, yl, xr, yr, width, cells, n)
+
+
+@kernel
+def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n):
+    """Pixel-centre sampling: one full-strength cell per row centre crossed.
+
+    A row's centre y = r + 0.5 counts when y0 <= yc < y1 (half open, so a
+    vertex shared by two edges counts once); the crossing at xc turns on
+    the pixels whose centres c + 0.5 are >= xc, i.e. from ceil(xc - 0.5).
+    """
+    if y0 == y1:
+        return cells, n
+    sign = 1.0
+    if y0 > y1:
+        x0, y0, x1, y1 = x1, y1, x0, y0
+        sign = -1.0
+    r0 = max(0.0, math.ceil(y0 - 0.5))
+    r1 = min(height - 1.0, math.ceil(y1 - 0.5) - 1.0)
+    row = r0
+    while row <= r1:
+        xc = _x_at(x0, y0, x1, y1, row + 0.5)
+        col = max(0.0, math.ceil(xc - 0.5))
+        if col < width:
+            cells, n = _emit_cell(cells, n, col, row, sign, sign)
+        row += 1.0
+    return cells, n
+
+
+@kernel
+def polylines_to_cells(verts, starts, width, height, antialias):
+    """Cells (col, row, cover, area) of closed polylines, unsorted."""
+    cells = np.empty((verts.shape[0] * 4 + 64, 4))
+    n = 0
+    for c in range(starts.shape[0] - 1):
+        a = starts[c]
+        b = starts[c + 1]
+        if b - a < 2:
+            continue
+        for i in range(a, b):
+            j = i + 1 if i + 1 < b else a  # the closing edge last
+            x0 = verts[i, 0]
+            y0 = verts[i, 1]
+            x1 = verts[j, 0]
+            y1 = verts[j, 1]
+            if antialias:
+                cells, n = add_edge(x0, y0, x1, y1, width, height, cells, n)
+            else:
+                cells, n = add_edge_aliased(x0, y0, x1, y1, width, height, cells, n)
+    return cells[:n]
+
+
+@kernel
+def _sort_row(order, lo, hi, cols):
+    """Sort order[lo:hi] by column: insertion sort (cells arrive nearly sorted)."""
+    m = hi - lo
+    if m > 48:
+        seg = order[lo:hi].copy()
+        keys = np.empty(m)
+        for i in range(m):
+            keys[i] = cols[seg[i]]
+        perm = np.argsort(keys, kind="mergesort")
+        for i in range(m):
+            order[lo + i] = seg[perm[i]]
+        return
+    for i in range(lo + 1, hi):
+        item = order[i]
+        key = cols[item]
+        j = i - 1
+        while j >= lo and cols[order[j]] > key:
+            order[j + 1] = order[j]
+            j -= 1
+        order[j + 1] = item
+
+
+@kernel
+def cells_by_row(cells):
+    """Counting sort by row, then by column: (order, row_start, first_row)."""
+    n = cells.shape[0]
+    if n == 0:
+        return np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64), 0
+    r0 = int(cells[:, 1].min())
+    r1 = int(cells[:, 1].max())
+    rows = r1 - r0 + 1
+    row_start = np.zeros(rows + 1, dtype=np.int64)
+    for i in range(n):
+        row_start[int(cells[i, 1]) - r0 + 1] += 1
+    for r in range(rows):
+        row_start[r + 1] += row_start[r]
+    fill = row_start[:-1].copy()
+    order = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        r = int(cells[i, 1]) - r0
+        order[fill[r]] = i
+        fill[r] += 1
+    cols = cells[:, 0].copy()
+    for r in range(rows):
+        _sort_row(order, row_start[r], row_start[r + 1], cols)
+    return order, row_start, r0
+
+
+@kernel
+def apply_fill_rule(value, evenodd):
+    """Coverage in [0, 1] from an area-weighted winding value."""
+    v = abs(value)
+    if evenodd:
+        v = v - 2.0 * math.floor(v * 0.5)  # triangle wave: 1 full, 2 empty
+        if v > 1.0:
+            v = 2.0 - v
+        return v
+    return min(v, 1.0)
+
+
+@kernel
+def sweep(cells, order, row_start, first_row, width, evenodd):
+    """Spans of constant coverage: (rows_x0_x1 int64 (m, 3), coverage (m,)).
+
+    Zero-coverage runs are left out.  Each group of cells in one column
+    gives a one-pixel span; the run up to the next group gets the running
+    cover.
+    """
+    n = cells.shape[0]
+    rows = row_start.shape[0] - 1
+    span_pos = np.empty((2 * n + rows + 1, 3), dtype=np.int64)
+    span_cov = np.empty(2 * n + rows + 1)
+    m = 0
+    for r in range(rows):
+        lo = row_start[r]
+        hi = row_start[r + 1]
+        acc = 0.0
+        i = lo
+        while i < hi:
+            col = cells[order[i], 0]
+            area = 0.0
+            cover = 0.0
+            while i < hi and cells[order[i], 0] == col:
+                area += cells[order[i], 3]
+                cover += cells[order[i], 2]
+                i += 1
+            cov = apply_fill_rule(acc + area, evenodd)
+            if cov > 1e-9:
+                span_pos[m, 0] = first_row + r
+                span_pos[m, 1] = int(col)
+                span_pos[m, 2] = int(col) + 1
+                span_cov[m] = cov
+                m += 1
+            acc += cover
+            nxt = cells[order[i], 0] if i < hi else width
+            if nxt > col + 1.0:
+                cov = apply_fill_rule(acc, evenodd)
+                if cov > 1e-9:
+                    span_pos[m, 0] = first_row + r
+                    span_pos[m, 1] = int(col) + 1
+                    span_pos[m, 2] = int(nxt)
+                    span_cov[m] = cov
+                    m += 1
+    return span_pos[:m], span_cov[:m]
