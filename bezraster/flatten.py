@@ -60,10 +60,14 @@ def flatten_curve(control_points, tolerance: float | None = None) -> np.ndarray:
     if ctrl.shape[0] < 2:
         raise ValueError("flatten_curve: a Bezier needs at least 2 control points")
     tol = check_tolerance(tolerance)
-    out = np.empty((64, 2))
-    out[0] = ctrl[0]
-    out, n = _k.flatten_bezier(ctrl[:, 0].copy(), ctrl[:, 1].copy(), tol, _NO_CLIP, out, 1)
-    return out[:n].copy()
+    size = 64
+    while True:
+        out = np.empty((size, 2))
+        out[0] = ctrl[0]
+        n = _k.flatten_bezier(ctrl[:, 0].copy(), ctrl[:, 1].copy(), tol, _NO_CLIP, out, 1)
+        if n != _k.OVERFLOW:
+            return out[:n].copy()
+        size *= 4
 
 
 def flatten_path(verbs: np.ndarray, points: np.ndarray, tolerance: float,
@@ -75,4 +79,11 @@ def flatten_path(verbs: np.ndarray, points: np.ndarray, tolerance: float,
     Inputs must already be checked (finite points, valid verbs).
     """
     box = _NO_CLIP if clip is None else np.asarray(clip, dtype=np.float64)
-    return _k.flatten_path(verbs, points, tolerance, box)
+    starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
+    size = _k.estimate_vertices(verbs, points, tolerance)
+    while True:
+        out = np.empty((size, 2))
+        n, n_contours = _k.flatten_path(verbs, points, tolerance, box, out, starts)
+        if n != _k.OVERFLOW:
+            return out[:n], starts[:n_contours + 1]
+        size *= 4

@@ -26,8 +26,8 @@ import numpy as np
 
 from ._jit import kernel
 
-_LANES = np.uint32(0x00FF00FF)
-_EIGHT = np.uint32(8)
+_LANES = np.uint64(0x00FF00FF)
+_UPPER = np.uint64(0xFF00FF00)
 
 
 def premultiplied_color(r: float, g: float, b: float, a: float) -> int:
@@ -39,43 +39,58 @@ def premultiplied_color(r: float, g: float, b: float, a: float) -> int:
 
 @kernel
 def scale_pixel(p, scale):
-    """Each channel of ``p`` times scale / 256, truncated (scale <= 256)."""
-    rb = (((p & _LANES) * scale) >> _EIGHT) & _LANES
-    ag = (((p >> _EIGHT) & _LANES) * scale) & ~_LANES
+    """Each channel of pixel ``p`` times scale / 256, truncated (scale <= 256).
+
+    Works in uint64 so that numba keeps one integer type throughout (mixed
+    uint32 arithmetic is promoted to int64 and then not vectorised).
+    """
+    p = np.uint64(p)
+    s = np.uint64(scale)
+    rb = (((p & _LANES) * s) >> np.uint64(8)) & _LANES
+    ag = (((p >> np.uint64(8)) & _LANES) * s) & _UPPER
     return rb | ag
 
 
 @kernel
-def _blend_run(row, x0, x1, src, scale):
-    for x in range(x0, x1):
-        row[x] = src + scale_pixel(row[x], scale)
+def _blend_run(flat, i0, i1, src, scale):
+    """Source-over of one source pixel value over flat[i0:i1]."""
+    s = np.uint64(src)
+    if i1 - i0 < 16:  # edge pixels: a slice costs more than it saves
+        for i in range(i0, i1):
+            flat[i] = np.uint32(s + scale_pixel(flat[i], scale))
+        return
+    run = flat[i0:i1]  # a slice indexed from 0: the loop vectorises
+    for i in range(run.size):
+        run[i] = np.uint32(s + scale_pixel(run[i], scale))
 
 
 @kernel
 def composite_spans(pixels, span_pos, span_cov, color):
     """Source-over of premultiplied ``color`` x span coverage into ``pixels``.
 
-    ``pixels``: (H, W) uint32 premultiplied; spans as made by scan.sweep.
+    ``pixels``: (H, W) uint32 premultiplied, C-contiguous; spans as made by
+    scan.sweep.
     """
-    color = np.uint32(color)
+    flat = pixels.reshape(-1)
+    width = pixels.shape[1]
     last_cov = -1.0
-    src = np.uint32(0)
-    scale = np.uint32(0)
+    src = np.uint64(0)
+    scale = np.uint64(0)
     sa = 0
     for k in range(span_pos.shape[0]):
         cov = span_cov[k]
         if cov != last_cov:  # edge pixels vary; interior runs repeat
             last_cov = cov
             c8 = int(cov * 255.0 + 0.5)
-            src = color if c8 >= 255 else scale_pixel(color, np.uint32(c8 + 1))
-            sa = int(src >> np.uint32(24))
-            scale = np.uint32(256 - sa)
+            src = np.uint64(color) if c8 >= 255 else scale_pixel(color, c8 + 1)
+            sa = int(src >> np.uint64(24))
+            scale = np.uint64(256 - sa)
         if src == 0:
             continue
-        row = pixels[span_pos[k, 0]]
-        x0 = span_pos[k, 1]
-        x1 = span_pos[k, 2]
+        base = span_pos[k, 0] * width
+        i0 = base + span_pos[k, 1]
+        i1 = base + span_pos[k, 2]
         if sa == 255:
-            row[x0:x1] = src
+            flat[i0:i1] = np.uint32(src)
         else:
-            _blend_run(row, x0, x1, src, scale)
+            _blend_run(flat, i0, i1, src, scale)

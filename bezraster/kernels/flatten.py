@@ -44,31 +44,9 @@ from ._jit import kernel
 
 MAX_DEPTH = 48
 _STACK = MAX_DEPTH + 2
-
-
-@kernel
-def _grow(out, n):
-    """Return ``out`` with room for at least one more row (doubling)."""
-    if n < out.shape[0]:
-        return out
-    bigger = np.empty((out.shape[0] * 2 + 16, 2))
-    bigger[:n] = out[:n]
-    return bigger
-
-
-@kernel
-def _emit(out, n, x, y):
-    out = _grow(out, n)
-    out[n, 0] = x
-    out[n, 1] = y
-    return out, n + 1
-
-
-@kernel
-def _outside(xs, ys, clip):
-    """True when the points lie wholly on the far side of one clip edge."""
-    return (xs.max() < clip[0] or ys.max() < clip[1]
-            or xs.min() > clip[2] or ys.min() > clip[3])
+#: A path whose output would exceed the buffer makes the kernel return -1
+#: and the caller retries with a larger one (see bezraster/flatten.py).
+OVERFLOW = -1
 
 
 @kernel
@@ -87,22 +65,101 @@ def _wang_count(xs, ys, tol):
 
 
 @kernel
-def _chord_is_flat(xs, ys, tol):
-    """The tight chord-distance bound for quadratics and cubics."""
-    d = xs.shape[0] - 1
-    if d == 1:
-        return True
-    if d == 2:
-        ddx = xs[0] - 2.0 * xs[1] + xs[2]
-        ddy = ys[0] - 2.0 * ys[1] + ys[2]
-        return (ddx * ddx + ddy * ddy) <= 16.0 * tol * tol
-    if d == 3:
-        ux = 3.0 * xs[1] - 2.0 * xs[0] - xs[3]
-        uy = 3.0 * ys[1] - 2.0 * ys[0] - ys[3]
-        vx = 3.0 * xs[2] - xs[0] - 2.0 * xs[3]
-        vy = 3.0 * ys[2] - ys[0] - 2.0 * ys[3]
-        return (max(ux * ux, vx * vx) + max(uy * uy, vy * vy)) <= 16.0 * tol * tol
-    return False
+def _cubic_wang_count(x0, y0, x1, y1, x2, y2, x3, y3, tol):
+    ax = x0 - 2.0 * x1 + x2
+    ay = y0 - 2.0 * y1 + y2
+    bx = x1 - 2.0 * x2 + x3
+    by = y1 - 2.0 * y2 + y3
+    m = math.sqrt(max(ax * ax + ay * ay, bx * bx + by * by))
+    n = math.sqrt(0.75 * m / tol)
+    if n > 1e9:
+        return 1000000000
+    return max(1, int(math.ceil(n)))
+
+
+@kernel
+def _cubic_is_flat(x0, y0, x1, y1, x2, y2, x3, y3, tol):
+    """The tight chord-distance bound (quadratics arrive degree-elevated)."""
+    ux = 3.0 * x1 - 2.0 * x0 - x3
+    uy = 3.0 * y1 - 2.0 * y0 - y3
+    vx = 3.0 * x2 - x0 - 2.0 * x3
+    vy = 3.0 * y2 - y0 - 2.0 * y3
+    return (max(ux * ux, vx * vx) + max(uy * uy, vy * vy)) <= 16.0 * tol * tol
+
+
+@kernel
+def _box_outside(x0, y0, x1, y1, x2, y2, x3, y3, clip):
+    """True when the control points lie wholly beyond one clip edge."""
+    return (max(max(x0, x1), max(x2, x3)) < clip[0]
+            or max(max(y0, y1), max(y2, y3)) < clip[1]
+            or min(min(x0, x1), min(x2, x3)) > clip[2]
+            or min(min(y0, y1), min(y2, y3)) > clip[3])
+
+
+@kernel
+def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
+    """Append a cubic's polyline (start point excluded) to ``out`` from row n.
+
+    ``stack``: scratch (MAX_DEPTH + 2, 9).  Returns the new row count, or
+    OVERFLOW when ``out`` is full.
+    """
+    stack[0, 0] = x0
+    stack[0, 1] = y0
+    stack[0, 2] = x1
+    stack[0, 3] = y1
+    stack[0, 4] = x2
+    stack[0, 5] = y2
+    stack[0, 6] = x3
+    stack[0, 7] = y3
+    stack[0, 8] = 0.0
+    sp = 1
+    cap = out.shape[0]
+    while sp > 0:
+        sp -= 1
+        ax, ay = stack[sp, 0], stack[sp, 1]
+        bx, by = stack[sp, 2], stack[sp, 3]
+        cx, cy = stack[sp, 4], stack[sp, 5]
+        dx, dy = stack[sp, 6], stack[sp, 7]
+        depth = stack[sp, 8]
+        count = 1
+        if not (depth >= MAX_DEPTH or _box_outside(ax, ay, bx, by, cx, cy, dx, dy, clip)
+                or _cubic_is_flat(ax, ay, bx, by, cx, cy, dx, dy, tol)):
+            count = _cubic_wang_count(ax, ay, bx, by, cx, cy, dx, dy, tol)
+        if count <= 1:
+            if n >= cap:
+                return OVERFLOW
+            out[n, 0] = dx
+            out[n, 1] = dy
+            n += 1
+            continue
+        # de Casteljau at t = floor(count / 2) / count.
+        t = (count // 2) / count
+        abx, aby = ax + t * (bx - ax), ay + t * (by - ay)
+        bcx, bcy = bx + t * (cx - bx), by + t * (cy - by)
+        cdx, cdy = cx + t * (dx - cx), cy + t * (dy - cy)
+        ux, uy = abx + t * (bcx - abx), aby + t * (bcy - aby)
+        vx, vy = bcx + t * (cdx - bcx), bcy + t * (cdy - bcy)
+        mx, my = ux + t * (vx - ux), uy + t * (vy - uy)
+        # Right piece below the left so that the left comes out first.
+        stack[sp, 0], stack[sp, 1] = mx, my
+        stack[sp, 2], stack[sp, 3] = vx, vy
+        stack[sp, 4], stack[sp, 5] = cdx, cdy
+        stack[sp, 6], stack[sp, 7] = dx, dy
+        stack[sp, 8] = depth + 1.0
+        sp += 1
+        stack[sp, 0], stack[sp, 1] = ax, ay
+        stack[sp, 2], stack[sp, 3] = abx, aby
+        stack[sp, 4], stack[sp, 5] = ux, uy
+        stack[sp, 6], stack[sp, 7] = mx, my
+        stack[sp, 8] = depth + 1.0
+        sp += 1
+    return n
+
+
+@kernel
+def _outside(xs, ys, clip):
+    return (xs.max() < clip[0] or ys.max() < clip[1]
+            or xs.min() > clip[2] or ys.min() > clip[3])
 
 
 @kernel
@@ -122,40 +179,32 @@ def _split(xs, ys, t, left_x, left_y, right_x, right_y):
 
 
 @kernel
-def flatten_bezier(xs, ys, tol, clip, out, n):
-    """Append the polyline of one Bezier (start point excluded) to ``out``.
-
-    ``xs``, ``ys``: control points (degree + 1 each), ``clip``: (xmin, ymin,
-    xmax, ymax) beyond which pieces are culled to chords.  Returns the
-    (possibly reallocated) ``out`` and the new row count.
-    """
+def flatten_high_degree(xs, ys, tol, clip, out, n):
+    """The same subdivision for degree >= 4 (Wang's count only); rare."""
     k = xs.shape[0]
     stack_x = np.empty((_STACK, k))
     stack_y = np.empty((_STACK, k))
-    depth = np.empty(_STACK, dtype=np.int64)
+    depth = np.zeros(_STACK, dtype=np.int64)
     stack_x[0] = xs
     stack_y[0] = ys
-    depth[0] = 0
     sp = 1
-    lx = np.empty(k)
-    ly = np.empty(k)
-    rx = np.empty(k)
-    ry = np.empty(k)
+    lx, ly, rx, ry = np.empty(k), np.empty(k), np.empty(k), np.empty(k)
     while sp > 0:
         sp -= 1
-        px = stack_x[sp]
-        py = stack_y[sp]
+        px = stack_x[sp].copy()
+        py = stack_y[sp].copy()
         dep = depth[sp]
-        if dep >= MAX_DEPTH or _outside(px, py, clip) or _chord_is_flat(px, py, tol):
-            out, n = _emit(out, n, px[k - 1], py[k - 1])
-            continue
-        count = _wang_count(px, py, tol)
+        count = 1
+        if dep < MAX_DEPTH and not _outside(px, py, clip):
+            count = _wang_count(px, py, tol)
         if count <= 1:
-            out, n = _emit(out, n, px[k - 1], py[k - 1])
+            if n >= out.shape[0]:
+                return OVERFLOW
+            out[n, 0] = px[k - 1]
+            out[n, 1] = py[k - 1]
+            n += 1
             continue
-        t = (count // 2) / count
-        _split(px, py, t, lx, ly, rx, ry)
-        # Right half below the left so the left comes out first.
+        _split(px, py, (count // 2) / count, lx, ly, rx, ry)
         stack_x[sp] = rx
         stack_y[sp] = ry
         depth[sp] = dep + 1
@@ -163,35 +212,82 @@ def flatten_bezier(xs, ys, tol, clip, out, n):
         stack_y[sp + 1] = ly
         depth[sp + 1] = dep + 1
         sp += 2
-    return out, n
+    return n
 
 
 @kernel
-def flatten_path(verbs, points, tol, clip):
-    """Flatten a whole path (verb codes of bezraster.path) to polylines.
+def flatten_bezier(xs, ys, tol, clip, out, n):
+    """Append one Bezier's polyline (start point excluded); see flatten_path."""
+    d = xs.shape[0] - 1
+    if d == 1:
+        if n >= out.shape[0]:
+            return OVERFLOW
+        out[n, 0] = xs[1]
+        out[n, 1] = ys[1]
+        return n + 1
+    stack = np.empty((_STACK, 9))
+    if d == 2:  # degree-elevated: same curve, same Wang count
+        return flatten_cubic(xs[0], ys[0], (xs[0] + 2.0 * xs[1]) / 3.0, (ys[0] + 2.0 * ys[1]) / 3.0,
+                             (2.0 * xs[1] + xs[2]) / 3.0, (2.0 * ys[1] + ys[2]) / 3.0,
+                             xs[2], ys[2], tol, clip, stack, out, n)
+    if d == 3:
+        return flatten_cubic(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], xs[3], ys[3],
+                             tol, clip, stack, out, n)
+    return flatten_high_degree(xs, ys, tol, clip, out, n)
 
-    Returns (vertices (n, 2), contour_starts): contour i is
-    vertices[contour_starts[i]:contour_starts[i + 1]].  Contours are left
-    open; filling closes them implicitly.
+
+@kernel
+def flatten_path(verbs, points, tol, clip, out, starts):
+    """Flatten a whole path (verb codes of bezraster.path) into ``out``.
+
+    Writes vertices into ``out`` (cap, 2) and contour start rows into
+    ``starts`` (len(verbs) + 1): contour i is out[starts[i]:starts[i + 1]].
+    Returns (vertex count, contour count), or (OVERFLOW, 0) when ``out`` is
+    too small.  Contours are left open; filling closes them implicitly.
     """
-    out = np.empty((points.shape[0] * 4 + 16, 2))
-    starts = np.empty(verbs.shape[0] + 2, dtype=np.int64)
+    stack = np.empty((_STACK, 9))
     n_contours = 0
     n = 0
     p = 0
     cx = 0.0
     cy = 0.0
+    cap = out.shape[0]
     for verb in verbs:
         if verb == 0:  # MOVE
             cx = points[p, 0]
             cy = points[p, 1]
             p += 1
+            if n >= cap:
+                return OVERFLOW, 0
             starts[n_contours] = n
             n_contours += 1
-            out, n = _emit(out, n, cx, cy)
-        elif verb == 255:  # CLOSE: filling closes contours anyway
+            out[n, 0] = cx
+            out[n, 1] = cy
+            n += 1
             continue
-        else:  # a Bezier of degree `verb` (1 line, 2 quad, 3 cubic, ...)
+        if verb == 255:  # CLOSE: filling closes contours anyway
+            continue
+        if verb == 1:
+            x, y = points[p, 0], points[p, 1]
+            p += 1
+            if n >= cap:
+                return OVERFLOW, 0
+            out[n, 0] = x
+            out[n, 1] = y
+            n += 1
+        elif verb == 2:
+            qx, qy = points[p, 0], points[p, 1]
+            x, y = points[p + 1, 0], points[p + 1, 1]
+            p += 2
+            n = flatten_cubic(cx, cy, (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0,
+                              (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0, x, y,
+                              tol, clip, stack, out, n)
+        elif verb == 3:
+            x, y = points[p + 2, 0], points[p + 2, 1]
+            n = flatten_cubic(cx, cy, points[p, 0], points[p, 1], points[p + 1, 0],
+                              points[p + 1, 1], x, y, tol, clip, stack, out, n)
+            p += 3
+        else:  # a Bezier of degree `verb` >= 4
             k = int(verb) + 1
             xs = np.empty(k)
             ys = np.empty(k)
@@ -201,11 +297,41 @@ def flatten_path(verbs, points, tol, clip):
                 xs[i] = points[p, 0]
                 ys[i] = points[p, 1]
                 p += 1
-            if k == 2:
-                out, n = _emit(out, n, xs[1], ys[1])
-            else:
-                out, n = flatten_bezier(xs, ys, tol, clip, out, n)
-            cx = xs[k - 1]
-            cy = ys[k - 1]
+            x, y = xs[k - 1], ys[k - 1]
+            n = flatten_high_degree(xs, ys, tol, clip, out, n)
+        if n < 0:
+            return OVERFLOW, 0
+        cx = x
+        cy = y
     starts[n_contours] = n
-    return out[:n], starts[:n_contours + 1]
+    return n, n_contours
+
+
+@kernel
+def estimate_vertices(verbs, points, tol):
+    """A buffer size for flatten_path: Wang counts, each capped at 4096.
+
+    The cap matters only for huge curves, which culling cuts short; a
+    buffer found too small is doubled by the caller.
+    """
+    total = 16
+    p = 0
+    cx = 0.0
+    cy = 0.0
+    for verb in verbs:
+        if verb == 255:
+            continue
+        if verb == 0 or verb == 1:
+            total += 1
+        elif verb == 3:
+            total += min(4096, _cubic_wang_count(cx, cy, points[p, 0], points[p, 1],
+                                                 points[p + 1, 0], points[p + 1, 1],
+                                                 points[p + 2, 0], points[p + 2, 1], tol))
+        else:
+            k = 3 if verb == 2 else int(verb)
+            total += 64 * k
+        k = 1 if verb <= 1 else int(verb)
+        p += k
+        cx = points[p - 1, 0]
+        cy = points[p - 1, 1]
+    return total

@@ -37,33 +37,28 @@ from ._jit import kernel
 
 
 @kernel
-def _emit_cell(cells, n, col, row, cover, area):
-    if n >= cells.shape[0]:
-        bigger = np.empty((cells.shape[0] * 2 + 64, 4))
-        bigger[:n] = cells[:n]
-        cells = bigger
-    cells[n, 0] = col
-    cells[n, 1] = row
-    cells[n, 2] = cover
-    cells[n, 3] = area
-    return cells, n + 1
-
-
-@kernel
 def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
-    """Cells of an edge piece inside one row; y in row-local units [0, 1]."""
+    """Cells of an edge piece inside one row; y in row-local units [0, 1].
+
+    Writes from row n of ``cells`` and returns the new count; the caller
+    sized ``cells`` by edge_cell_bound.
+    """
     dy = yb - ya
     if dy <= 0.0:
-        return cells, n
+        return n
     xl = min(xa, xb)
     xr = max(xa, xb)
     first = math.floor(xl)
     if xr <= first + 1.0:  # one column (a vertical piece on a boundary too)
-        col = math.floor((xl + xr) * 0.5)
+        mid = (xl + xr) * 0.5
+        col = math.floor(mid)
         if col < width:
-            area = dy * (1.0 - ((xl + xr) * 0.5 - col))
-            cells, n = _emit_cell(cells, n, col, row, sign * dy, sign * area)
-        return cells, n
+            cells[n, 0] = col
+            cells[n, 1] = row
+            cells[n, 2] = sign * dy
+            cells[n, 3] = sign * dy * (1.0 - (mid - col))
+            n += 1
+        return n
     # Several columns: walk left to right.  |dy| per unit x is constant and
     # the sign is the edge's, whichever way x runs.
     slope = dy / (xr - xl)
@@ -74,18 +69,21 @@ def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
         xn = min(col + 1.0, xr)
         pdy = dy - done if xn >= xr else (xn - x) * slope
         done += pdy
-        area = pdy * (1.0 - ((x + xn) * 0.5 - col))
-        cells, n = _emit_cell(cells, n, col, row, sign * pdy, sign * area)
+        cells[n, 0] = col
+        cells[n, 1] = row
+        cells[n, 2] = sign * pdy
+        cells[n, 3] = sign * pdy * (1.0 - ((x + xn) * 0.5 - col))
+        n += 1
         x = xn
         col += 1.0
-    return cells, n
+    return n
 
 
 @kernel
 def _walk_edge(x0, y0, x1, y1, width, cells, n):
     """Cells of an edge lying inside the clip box, row by row."""
     if y0 == y1:
-        return cells, n
+        return n
     sign = 1.0
     if y0 > y1:
         x0, y0, x1, y1 = x1, y1, x0, y0
@@ -99,11 +97,11 @@ def _walk_edge(x0, y0, x1, y1, width, cells, n):
     while ya < y1:
         yb = min(row + 1.0, y1)
         xb = x1 if yb >= y1 else min(hi, max(lo, x0 + (yb - y0) * dxdy))
-        cells, n = _row_piece(xa, ya - row, xb, yb - row, row, sign, width, cells, n)
+        n = _row_piece(xa, ya - row, xb, yb - row, row, sign, width, cells, n)
         ya = yb
         xa = xb
         row += 1.0
-    return cells, n
+    return n
 
 
 @kernel
@@ -117,13 +115,27 @@ def _y_at(x0, y0, x1, y1, x):
 
 
 @kernel
+def edge_cell_bound(x0, y0, x1, y1, width, height):
+    """At most how many cells add_edge makes for this edge.
+
+    Each row piece touches (columns spanned + 1) cells; over the edge that
+    is at most |dx| + rows + 1, plus the part moved onto x = 0 (rows + 1).
+    """
+    if y0 == y1:
+        return 0
+    dx = min(abs(x1 - x0), width)
+    rows = min(abs(y1 - y0), height)
+    return int(dx + 2.0 * rows) + 6
+
+
+@kernel
 def add_edge(x0, y0, x1, y1, width, height, cells, n):
-    """Clip an edge to [0, W] x [0, H] and append its cells."""
+    """Clip an edge to [0, W] x [0, H] and append its cells from row n."""
     if y0 == y1 or (y0 <= 0.0 and y1 <= 0.0) or (y0 >= height and y1 >= height):
-        return cells, n
+        return n
     if x0 >= width and x1 >= width:
-        return cells, n
-    # Clip in y (exact parameter along the edge, then clamp for rounding).
+        return n
+    # Clip in y (exact parameter along the edge).
     if y0 < 0.0 or y0 > height:
         yc = 0.0 if y0 < 0.0 else height
         x0 = _x_at(x0, y0, x1, y1, yc)
@@ -133,7 +145,8 @@ def add_edge(x0, y0, x1, y1, width, height, cells, n):
         x1 = _x_at(x0, y0, x1, y1, yc)
         y1 = yc
     # Cut at x = 0 and x = W; the part left of 0 is moved onto x = 0.
-    if x0 > x1:
+    flip = x0 > x1
+    if flip:
         xl, yl, xr, yr = x1, y1, x0, y0
     else:
         xl, yl, xr, yr = x0, y0, x1, y1
@@ -141,11 +154,14 @@ def add_edge(x0, y0, x1, y1, width, height, cells, n):
         return _walk_edge(0.0, y0, 0.0, y1, width, cells, n)
     if xl < 0.0:
         ym = _y_at(xl, yl, xr, yr, 0.0)
-        cells, n = _walk_edge(0.0, yl, 0.0, ym, width, cells, n)
+        if flip:
+            n = _walk_edge(0.0, ym, 0.0, yl, width, cells, n)
+        else:
+            n = _walk_edge(0.0, yl, 0.0, ym, width, cells, n)
         xl, yl = 0.0, ym
     if xr > width:
         xr, yr = width, _y_at(xl, yl, xr, yr, width)
-    if x0 > x1:
+    if flip:
         return _walk_edge(xr, yr, xl, yl, width, cells, n)
     return _walk_edge(xl, yl, xr, yr, width, cells, n)
 
@@ -159,7 +175,7 @@ def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n):
     the pixels whose centres c + 0.5 are >= xc, i.e. from ceil(xc - 0.5).
     """
     if y0 == y1:
-        return cells, n
+        return n
     sign = 1.0
     if y0 > y1:
         x0, y0, x1, y1 = x1, y1, x0, y0
@@ -171,15 +187,27 @@ def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n):
         xc = _x_at(x0, y0, x1, y1, row + 0.5)
         col = max(0.0, math.ceil(xc - 0.5))
         if col < width:
-            cells, n = _emit_cell(cells, n, col, row, sign, sign)
+            cells[n, 0] = col
+            cells[n, 1] = row
+            cells[n, 2] = sign
+            cells[n, 3] = sign
+            n += 1
         row += 1.0
-    return cells, n
+    return n
 
 
 @kernel
 def polylines_to_cells(verts, starts, width, height, antialias):
     """Cells (col, row, cover, area) of closed polylines, unsorted."""
-    cells = np.empty((verts.shape[0] * 4 + 64, 4))
+    total = 0
+    for c in range(starts.shape[0] - 1):
+        a = starts[c]
+        b = starts[c + 1]
+        for i in range(a, b):
+            j = i + 1 if i + 1 < b else a
+            total += edge_cell_bound(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
+                                     width, height)
+    cells = np.empty((total, 4))
     n = 0
     for c in range(starts.shape[0] - 1):
         a = starts[c]
@@ -188,14 +216,12 @@ def polylines_to_cells(verts, starts, width, height, antialias):
             continue
         for i in range(a, b):
             j = i + 1 if i + 1 < b else a  # the closing edge last
-            x0 = verts[i, 0]
-            y0 = verts[i, 1]
-            x1 = verts[j, 0]
-            y1 = verts[j, 1]
             if antialias:
-                cells, n = add_edge(x0, y0, x1, y1, width, height, cells, n)
+                n = add_edge(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
+                             width, height, cells, n)
             else:
-                cells, n = add_edge_aliased(x0, y0, x1, y1, width, height, cells, n)
+                n = add_edge_aliased(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
+                                     width, height, cells, n)
     return cells[:n]
 
 
