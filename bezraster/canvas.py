@@ -9,14 +9,16 @@ from __future__ import annotations
 
 import os
 import tempfile
+from functools import lru_cache
 
 import numpy as np
 
 from . import __version__
 from .color import parse_color
 from .flatten import check_tolerance
-from .kernels.composite import composite_spans, premultiplied_color
-from .raster import check_device_points, check_fill_rule, fill_spans
+from .kernels.composite import premultiplied_color
+from .kernels.fill import fill_path
+from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule
 
 #: Largest canvas side, in pixels.
 MAX_SIDE = 65536
@@ -55,16 +57,16 @@ class Canvas:
         Every contour is closed implicitly.  ``tolerance`` is the flatness
         tolerance in pixels (None: bezraster.flatten.DEFAULT_TOLERANCE).
         """
-        r, g, b, a = parse_color(color)
+        premul = _premultiplied(color)
         evenodd = check_fill_rule(fill_rule)
         tol = check_tolerance(tolerance)
         verbs, points = _path_arrays(path, "Canvas.fill")
-        if verbs.size == 0 or a == 0.0:
+        if verbs.size == 0:
             return self
-        check_device_points(points, "Canvas.fill")
-        pos, cov = fill_spans(verbs, points, self.width, self.height, evenodd,
-                              bool(antialias), tol)
-        composite_spans(self._pixels, pos, cov, premultiplied_color(r, g, b, a))
+        bad = fill_path(self._pixels, verbs, points, MAX_COORDINATE, tol, evenodd,
+                        bool(antialias), premul)
+        if bad >= 0:
+            raise bad_point_error(points, bad, "Canvas.fill")
         return self
 
     def to_premultiplied(self) -> np.ndarray:
@@ -106,6 +108,19 @@ class Canvas:
         except BaseException:
             os.unlink(tmp)
             raise
+
+
+@lru_cache(maxsize=1024)
+def _premultiplied_cached(color) -> int:
+    return premultiplied_color(*parse_color(color))
+
+
+def _premultiplied(color) -> int:
+    """Skia-quantised premultiplied uint32 of a color, cached by value."""
+    try:
+        return _premultiplied_cached(color)
+    except TypeError:  # unhashable (a list or an array): parse each time
+        return premultiplied_color(*parse_color(color))
 
 
 def _path_arrays(path, where: str):

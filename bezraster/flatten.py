@@ -20,7 +20,7 @@ import numpy as np
 from .kernels import flatten as _k
 
 #: Default flatness tolerance in device pixels.
-DEFAULT_TOLERANCE = 0.05
+DEFAULT_TOLERANCE = 0.01
 
 #: Smallest accepted tolerance: below this the segment count explodes
 #: (it grows as 1/sqrt(tolerance)) for no visible gain in 8-bit output.
@@ -79,11 +79,4 @@ def flatten_path(verbs: np.ndarray, points: np.ndarray, tolerance: float,
     Inputs must already be checked (finite points, valid verbs).
     """
     box = _NO_CLIP if clip is None else np.asarray(clip, dtype=np.float64)
-    starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
-    size = _k.estimate_vertices(verbs, points, tolerance)
-    while True:
-        out = np.empty((size, 2))
-        n, n_contours = _k.flatten_path(verbs, points, tolerance, box, out, starts)
-        if n != _k.OVERFLOW:
-            return out[:n], starts[:n_contours + 1]
-        size *= 4
+    return _k.flatten_path_sized(verbs, points, tolerance, box)

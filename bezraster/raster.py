@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .flatten import check_tolerance, flatten_path
-from .kernels import scan as _scan
+from .flatten import check_tolerance
+from .kernels import fill as _fill
 
 FILL_RULES = ("nonzero", "evenodd")
 
@@ -19,12 +19,6 @@ FILL_RULES = ("nonzero", "evenodd")
 #: there; refusing such input keeps every kernel computation finite.
 MAX_COORDINATE = 1e15
 
-#: How far outside the canvas curves are still subdivided finely (pixels).
-#: Zero would do for exactness (see kernels/flatten.py); a margin keeps
-#: pieces that graze an edge from being reduced to chords by rounding.
-_CULL_MARGIN = 1.0
-
-
 def check_fill_rule(fill_rule: str) -> bool:
     """True for even-odd, False for nonzero; ValueError otherwise."""
     if fill_rule not in FILL_RULES:
@@ -32,17 +26,19 @@ def check_fill_rule(fill_rule: str) -> bool:
     return fill_rule == "evenodd"
 
 
+def bad_point_error(points: np.ndarray, i: int, where: str) -> ValueError:
+    """The error for point i, found non-finite or out of range."""
+    x, y = (float(v) for v in points[i])
+    why = "is not finite" if not np.isfinite(points[i]).all() else \
+        f"is beyond the supported range of ±{MAX_COORDINATE:g}"
+    return ValueError(f"{where}: path point {i} ({x!r}, {y!r}) {why}")
+
+
 def check_device_points(points: np.ndarray, where: str) -> None:
     """Raise ValueError naming the first non-finite or out-of-range point."""
-    if points.size == 0:
-        return
-    bad = ~(np.abs(points) <= MAX_COORDINATE)  # catches NaN too
-    if bad.any():
-        i = int(np.nonzero(bad.any(axis=1))[0][0])
-        x, y = points[i]
-        why = "is not finite" if not np.isfinite(points[i]).all() else \
-            f"is beyond the supported range of ±{MAX_COORDINATE:g}"
-        raise ValueError(f"{where}: path point {i} ({x!r}, {y!r}) {why}")
+    i = _fill.first_bad_point(points, MAX_COORDINATE)
+    if i >= 0:
+        raise bad_point_error(points, i, where)
 
 
 def fill_spans(verbs: np.ndarray, points: np.ndarray, width: int, height: int,
@@ -52,11 +48,8 @@ def fill_spans(verbs: np.ndarray, points: np.ndarray, width: int, height: int,
     ``verbs``/``points`` as in bezraster.path, already in device space and
     checked.  Each contour is closed implicitly.
     """
-    clip = (-_CULL_MARGIN, -_CULL_MARGIN, width + _CULL_MARGIN, height + _CULL_MARGIN)
-    verts, starts = flatten_path(verbs, points, tolerance, clip)
-    cells = _scan.polylines_to_cells(verts, starts, float(width), float(height), antialias)
-    order, row_start, first_row = _scan.cells_by_row(cells)
-    return _scan.sweep(cells, order, row_start, first_row, float(width), evenodd)
+    return _fill.path_spans(verbs, points, float(width), float(height), tolerance,
+                            evenodd, antialias)
 
 
 def coverage_mask(path, width: int, height: int, fill_rule: str = "nonzero",

@@ -335,3 +335,19 @@ def estimate_vertices(verbs, points, tol):
         cx = points[p - 1, 0]
         cy = points[p - 1, 1]
     return total
+
+
+@kernel
+def flatten_path_sized(verbs, points, tol, clip):
+    """flatten_path into a buffer sized by estimate_vertices, grown on demand.
+
+    Returns (vertices (n, 2), contour_starts (contours + 1,)).
+    """
+    starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
+    size = estimate_vertices(verbs, points, tol)
+    while True:
+        out = np.empty((size, 2))
+        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts)
+        if n != OVERFLOW:
+            return out[:n], starts[:n_contours + 1]
+        size *= 4
