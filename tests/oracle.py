@@ -1,0 +1,564 @@
+"""Exact-area oracle: the true coverage of a filled path in each pixel.
+
+Used by tests/test_oracle.py to measure how far bezraster and Skia each are
+from the truth, and (``python tests/oracle.py``) to print the error of
+bezraster as a function of the flattening tolerance, from which
+``bezraster.flatten.DEFAULT_TOLERANCE`` is chosen.
+
+Independence
+------------
+Nothing here uses bezraster's geometry code: the path is given as the raw
+verb/point arrays of the ``bezraster.path`` format, curves are sampled with
+the Bernstein sum written out in numpy, the fill rule is resolved by shapely
+and a ray-crossing count, and areas come from shapely (GEOS).  The only
+shared input is the outline itself (the same arrays are handed to bezraster,
+to Skia and to the oracle).
+
+Method
+------
+1. Rings.  Each segment of degree d is sampled at n + 1 uniform parameters.
+   The chord of a piece of parameter length h is within
+   h^2/8 * max|B''| of the curve, and |B''| <= d (d - 1) M with M the largest
+   second difference of the control points (Wang), so
+   n = ceil(sqrt(d (d - 1) M / (8 FLAT_TOL))) keeps every chord within
+   FLAT_TOL pixels.  Chords lie inside convex arcs, so the ring loses at most
+   about (2/3) FLAT_TOL of area per pixel of outline: with FLAT_TOL = 1e-4
+   that is below 0.02/255 of coverage, far under what is measured.
+2. Fill rule.  The rings are noded (shapely.union_all of their lines) and
+   polygonized into faces with disjoint interiors; the winding number of
+   each face is counted at a point inside it (ray crossings).  A face is
+   filled when it passes the rule (nonzero: != 0, evenodd: odd).  This is
+   exact for self-intersecting and overlapping contours alike.
+3. Coverage.  Each face is cut into one-pixel row strips and each strip into
+   its pixel squares (vectorised shapely.intersection over arrays of boxes);
+   coverage = the summed area of the filled faces in the pixel (a pixel has
+   area 1).
+4. The ideal accumulator.  From the same faces, sum(winding x area) per
+   pixel with the fill rule applied to that sum is what a perfect
+   area-accumulating rasterizer (bezraster's model) computes.  Where it
+   differs from the truth (``Truth.limited``) the error belongs to the model,
+   and the tests report those few pixels apart.
+
+Run ``python tests/oracle.py`` for the tolerance sweep (from the repository
+root, with the venv active).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+
+#: Chord tolerance of the oracle's own flattening, in pixels.
+FLAT_TOL = 1e-4
+
+#: Verb codes of the bezraster.path format (restated: this file does not
+#: import bezraster's geometry).
+MOVE, LINE, QUAD, CUBIC, CLOSE = 0, 1, 2, 3, 255
+
+#: A pixel is an edge pixel when its exact coverage is strictly inside (0, 1).
+EDGE_EPS = 1e-9
+
+FONT_PATH = os.path.join(os.path.dirname(__file__), os.pardir, "bezraster", "data",
+                         "DejaVuSans-subset.ttf")
+
+
+# ------------------------------------------------------------------ rings
+
+def bezier_points(ctrl: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Points of the Bezier with control points ``ctrl`` (k, 2) at ``t`` (Bernstein sum)."""
+    d = len(ctrl) - 1
+    t = t[:, None]
+    return sum(math.comb(d, i) * t**i * (1.0 - t) ** (d - i) * ctrl[i] for i in range(d + 1))
+
+
+def pieces_for(ctrl: np.ndarray, flat_tol: float = FLAT_TOL) -> int:
+    """Uniform pieces that keep every chord within ``flat_tol`` of the curve."""
+    d = len(ctrl) - 1
+    if d < 2:
+        return 1
+    second = np.hypot(*(ctrl[2:] - 2.0 * ctrl[1:-1] + ctrl[:-2]).T).max()
+    return max(1, math.ceil(math.sqrt(d * (d - 1) * second / (8.0 * flat_tol))))
+
+
+def path_rings(verbs, points, flat_tol: float = FLAT_TOL) -> list[np.ndarray]:
+    """Closed rings (n, 2) of a path, first vertex not repeated; every contour closed."""
+    verbs = np.asarray(verbs)
+    points = np.asarray(points, dtype=np.float64)
+    rings: list[np.ndarray] = []
+    current: list[np.ndarray] = []
+    p = 0
+
+    def finish():
+        if current:
+            ring = np.vstack(current)
+            if len(ring) > 1 and np.array_equal(ring[0], ring[-1]):
+                ring = ring[:-1]
+            if len(ring) >= 3:
+                rings.append(ring)
+        current.clear()
+
+    for verb in verbs:
+        verb = int(verb)
+        if verb == MOVE:
+            finish()
+            current.append(points[p:p + 1])
+            p += 1
+        elif verb == CLOSE:
+            finish()
+        else:
+            ctrl = np.vstack([current[-1][-1:], points[p:p + verb]])
+            p += verb
+            n = pieces_for(ctrl, flat_tol)
+            current.append(bezier_points(ctrl, np.arange(1, n + 1) / n))
+    finish()
+    return rings
+
+
+# ------------------------------------------------------------- fill rule
+
+def winding_numbers(rings: list[np.ndarray], probes: np.ndarray) -> np.ndarray:
+    """Winding number of the rings around each probe point (crossing count)."""
+    total = np.zeros(len(probes), dtype=np.int64)
+    px, py = probes[:, 0][:, None], probes[:, 1][:, None]
+    for ring in rings:
+        a, b = ring, np.roll(ring, -1, axis=0)
+        for lo in range(0, len(a), 2048):
+            ax, ay = a[lo:lo + 2048, 0], a[lo:lo + 2048, 1]
+            bx, by = b[lo:lo + 2048, 0], b[lo:lo + 2048, 1]
+            cross = (bx - ax) * (py - ay) - (by - ay) * (px - ax)
+            up = (ay <= py) & (by > py) & (cross > 0)
+            down = (ay > py) & (by <= py) & (cross < 0)
+            total += up.sum(axis=1) - down.sum(axis=1)
+    return total
+
+
+def _noded(rings: list[np.ndarray]):
+    """The rings' lines split at every intersection (GEOS noding)."""
+    lines = shapely.MultiLineString([np.vstack([r, r[:1]]) for r in rings])
+    return shapely.union_all(shapely.get_parts(lines))
+
+
+def faces_and_windings(rings: list[np.ndarray]) -> tuple[list[shapely.Polygon], np.ndarray]:
+    """The faces of the noded outline (disjoint interiors) and the winding number in each."""
+    if not rings:
+        return [], np.zeros(0, dtype=np.int64)
+    faces = [f for f in shapely.get_parts(shapely.polygonize(shapely.get_parts(_noded(rings))))
+             if f.area > 0]
+    if not faces:
+        return [], np.zeros(0, dtype=np.int64)
+    probes = np.array([f.point_on_surface().coords[0] for f in faces])
+    return faces, winding_numbers(rings, probes)
+
+
+def fill_rule_keeps(w: np.ndarray, evenodd: bool) -> np.ndarray:
+    return (w % 2 == 1) if evenodd else (w != 0)
+
+
+# --------------------------------------------------------------- coverage
+
+def polygon_areas(poly: shapely.Polygon, width: int, height: int):
+    """Area of ``poly`` inside each pixel square it meets: (rows, cols, areas)."""
+    out = ([], [], [])
+    x0, y0, x1, y1 = poly.bounds
+    rows = np.arange(max(0, math.floor(y0)), min(height, math.ceil(y1)))
+    c0, c1 = max(0, math.floor(x0)), min(width, math.ceil(x1))
+    if rows.size and c0 < c1:
+        strips = shapely.intersection(poly, shapely.box(c0, rows, c1, rows + 1))
+        for row, strip in zip(rows, strips):
+            if strip.is_empty:
+                continue
+            sx0, _, sx1, _ = strip.bounds
+            cols = np.arange(max(c0, math.floor(sx0)), min(c1, math.ceil(sx1)))
+            out[0].append(np.full(cols.size, row))
+            out[1].append(cols)
+            out[2].append(shapely.area(shapely.intersection(
+                strip, shapely.box(cols, row, cols + 1, row + 1))))
+    if not out[0]:
+        return np.zeros(0, int), np.zeros(0, int), np.zeros(0)
+    return tuple(np.concatenate(part) for part in out)
+
+
+@dataclass
+class Truth:
+    """What the oracle knows about a case.
+
+    exact: the true coverage (area of the filled region in each pixel).
+    accumulated: what an *ideal* area-accumulating rasterizer gives (the
+        model of bezraster, FreeType and font-rs): the fill rule applied to
+        the pixel's integral of the winding number, instead of point by point.
+        The two differ only in pixels that hold regions of different winding
+        whose rule does not commute with averaging, e.g. a +1 and a -1 region
+        (both filled under nonzero, summing to 0), or a 1 and a 2 region under
+        evenodd: near self-intersections and overlapping contours.
+    limited: pixels where they differ by more than MODEL_EPS; errors there are
+        a property of the model, not of an implementation, and are reported
+        apart from the rest.
+    """
+    exact: np.ndarray
+    accumulated: np.ndarray
+    limited: np.ndarray
+
+
+#: Pixels where the ideal accumulator is off by more than this are "limited".
+MODEL_EPS = 0.5 / 255
+
+
+def truth(case: "Case", flat_tol: float = FLAT_TOL) -> Truth:
+    if case.fill_rule not in ("nonzero", "evenodd"):
+        raise ValueError(f"fill_rule must be 'nonzero' or 'evenodd', got {case.fill_rule!r}")
+    evenodd = case.fill_rule == "evenodd"
+    faces, w = faces_and_windings(path_rings(case.verbs, case.points, flat_tol))
+    keep = fill_rule_keeps(w, evenodd)
+    exact = np.zeros((case.height, case.width))
+    integral = np.zeros_like(exact)
+    for face, wi, k in zip(faces, w, keep):
+        if wi == 0:
+            continue
+        rows, cols, areas = polygon_areas(face, case.width, case.height)
+        np.add.at(integral, (rows, cols), wi * areas)
+        if k:
+            np.add.at(exact, (rows, cols), areas)
+    exact = np.clip(exact, 0.0, 1.0)
+    if evenodd:
+        folded = np.abs(integral) % 2.0
+        accumulated = np.where(folded > 1.0, 2.0 - folded, folded)
+    else:
+        accumulated = np.minimum(np.abs(integral), 1.0)
+    return Truth(exact, accumulated, np.abs(accumulated - exact) > MODEL_EPS)
+
+
+def exact_coverage(verbs, points, width: int, height: int, fill_rule: str = "nonzero",
+                   flat_tol: float = FLAT_TOL) -> np.ndarray:
+    """(height, width) float coverage in [0, 1]: the exact area in each pixel."""
+    return truth(Case("", np.asarray(verbs), np.asarray(points), width, height, fill_rule),
+                 flat_tol).exact
+
+
+def error_stats(approx: np.ndarray, exact: np.ndarray, exclude: np.ndarray | None = None) -> dict:
+    """Errors of ``approx`` against ``exact``, in units of 1/255.
+
+    mean: mean |error| over edge pixels (0 < exact < 1); max: over all
+    pixels; bias: mean signed error over edge pixels (negative: area lost);
+    edge_pixels: their count.  Pixels where ``exclude`` is True (the model-
+    limited pixels of Truth) are left out of all of them.
+    """
+    keep = np.ones(exact.shape, dtype=bool) if exclude is None else ~exclude
+    edge = (exact > EDGE_EPS) & (exact < 1.0 - EDGE_EPS) & keep
+    err = (approx - exact) * 255.0
+    return {"mean": float(np.abs(err[edge]).mean()) if edge.any() else 0.0,
+            "max": float(np.abs(err[keep]).max()) if keep.any() else 0.0,
+            "bias": float(err[edge].mean()) if edge.any() else 0.0,
+            "edge_pixels": int(edge.sum())}
+
+
+# ----------------------------------------------------------------- inputs
+
+@dataclass
+class Case:
+    """One oracle input: a path (raw arrays) on a canvas, with a fill rule."""
+    name: str
+    verbs: np.ndarray
+    points: np.ndarray
+    width: int
+    height: int
+    fill_rule: str = "nonzero"
+
+
+class _ArrayPen:
+    """fontTools pen recording a glyph into bezraster.path arrays.
+
+    Built on fontTools' BasePen, which splits TrueType's implied on-curve
+    points into plain quadratic segments.  Points are mapped by
+    (x, y) -> (ox + s x, oy - s y): font units (y up) to pixels (y down).
+    """
+
+    def __new__(cls, *args, **kwargs):
+        from fontTools.pens.basePen import BasePen
+
+        class Pen(BasePen):
+            def __init__(self, glyphset, scale, ox, oy, verbs, coords):
+                super().__init__(glyphset)
+                self.s, self.ox, self.oy = scale, ox, oy
+                self.verbs, self.coords = verbs, coords
+
+            def _put(self, verb, *pts):
+                self.verbs.append(verb)
+                for x, y in pts:
+                    self.coords.append((self.ox + self.s * x, self.oy - self.s * y))
+
+            def _moveTo(self, p):
+                self._put(MOVE, p)
+
+            def _lineTo(self, p):
+                self._put(LINE, p)
+
+            def _qCurveToOne(self, p1, p2):
+                self._put(QUAD, p1, p2)
+
+            def _curveToOne(self, p1, p2, p3):
+                self._put(CUBIC, p1, p2, p3)
+
+            def _closePath(self):
+                self.verbs.append(CLOSE)
+
+            _endPath = _closePath
+
+        return Pen(*args, **kwargs)
+
+
+def glyph_case(text: str, size: float, columns: int = 12, name: str | None = None) -> Case:
+    """The glyphs of ``text`` at ``size`` px in a grid, at varied sub-pixel offsets."""
+    from fontTools.ttLib import TTFont
+    font = TTFont(FONT_PATH)
+    glyphset, cmap = font.getGlyphSet(), font.getBestCmap()
+    scale = size / font["head"].unitsPerEm
+    cell = math.ceil(size * 1.25) + 2
+    rows = math.ceil(len(text) / columns)
+    verbs: list[int] = []
+    coords: list[tuple[float, float]] = []
+    for i, ch in enumerate(text):
+        r, c = divmod(i, columns)
+        # Origins at different fractions of a pixel (golden-ratio sequence).
+        fx, fy = (i * 0.618034) % 1.0, (i * 0.381966 + 0.25) % 1.0
+        ox, oy = 1 + c * cell + fx, 1 + r * cell + size * 0.95 + fy
+        glyphset[cmap[ord(ch)]].draw(_ArrayPen(glyphset, scale, ox, oy, verbs, coords))
+    return Case(name or f"glyphs {size:g}px", np.array(verbs, dtype=np.uint8),
+                np.array(coords, dtype=np.float64).reshape(-1, 2),
+                columns * cell + 2, rows * cell + 2)
+
+
+def closed_spline(knots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Closed Catmull-Rom spline through ``knots`` (k, 2), as cubic path arrays."""
+    k = len(knots)
+    prev, nxt, nxt2 = np.roll(knots, 1, 0), np.roll(knots, -1, 0), np.roll(knots, -2, 0)
+    c1 = knots + (nxt - prev) / 6.0
+    c2 = nxt - (nxt2 - knots) / 6.0
+    pts = [knots[:1]]
+    for i in range(k):
+        pts.append(np.vstack([c1[i], c2[i], nxt[i]]))
+    verbs = np.array([MOVE] + [CUBIC] * k + [CLOSE], dtype=np.uint8)
+    return verbs, np.vstack(pts)
+
+
+def random_blob(rng: np.random.Generator, center, radius: float, knots: int = 8):
+    """A smooth closed spline around ``center`` that does not cross itself.
+
+    Knots at sorted random angles and radii; a Catmull-Rom spline through
+    close knots can still make a tiny loop, so such draws are rejected.
+    """
+    while True:
+        ang = np.sort(rng.uniform(0, 2 * np.pi, knots))
+        rad = radius * rng.uniform(0.45, 1.0, knots)
+        verbs, points = closed_spline(np.column_stack([center[0] + rad * np.cos(ang),
+                                                       center[1] + rad * np.sin(ang)]))
+        if shapely.LinearRing(path_rings(verbs, points)[0]).is_simple:
+            return verbs, points
+
+
+def concat(parts) -> tuple[np.ndarray, np.ndarray]:
+    """One path from several (verbs, points) pairs."""
+    return (np.concatenate([v for v, _ in parts]).astype(np.uint8),
+            np.vstack([p for _, p in parts]))
+
+
+def shape_cases(seed: int = 20261213) -> list[Case]:
+    """Random curved shapes: simple blobs, then self-intersecting ones under both rules."""
+    rng = np.random.default_rng(seed)
+    cases = []
+    for i in range(3):
+        blobs = [random_blob(rng, rng.uniform(40, 216, 2), rng.uniform(8, 60)) for _ in range(4)]
+        for j, (v, p) in enumerate(blobs):  # one path per blob: blobs may overlap
+            cases.append(Case(f"blob {i}.{j}", v, p, 256, 256))
+    # A curved pentagram: knots every 144 degrees, so the spline crosses itself
+    # five times and winds twice around the centre.
+    ang = np.arange(5) * 4 * np.pi / 5 + 0.3
+    star = closed_spline(np.column_stack([128.3 + 100 * np.cos(ang), 127.6 + 100 * np.sin(ang)]))
+    # A random loop: knots at unsorted random angles, crossing itself many times.
+    loop_knots = np.column_stack([rng.uniform(30, 226, 9), rng.uniform(30, 226, 9)])
+    loop = closed_spline(loop_knots)
+    # Two overlapping blobs in one path: the same way round the overlap winds
+    # twice (filled under nonzero, a hole under evenodd); the second reversed,
+    # it winds 0 (a hole under both rules).
+    b1, b2 = random_blob(rng, (110, 120), 70), random_blob(rng, (150, 130), 70)
+    same = concat([b1, b2])
+    opposite = concat([b1, closed_spline(b2[1][0:-1:3][::-1].copy())])
+    for rule in ("nonzero", "evenodd"):
+        cases.append(Case(f"star {rule}", *star, 256, 256, rule))
+        cases.append(Case(f"loop {rule}", *loop, 256, 256, rule))
+        cases.append(Case(f"pair {rule}", *same, 256, 256, rule))
+    cases.append(Case("pair reversed", *opposite, 256, 256, "nonzero"))
+    return cases
+
+
+#: Glyphs of the accuracy set: letters, digits and the shapes with the
+#: tightest curves and most contours.
+GLYPHS = "abegkmnosxyACGMOQRSW02345689@&g%?$"
+GLYPH_SIZES = (9, 12, 16, 24, 32, 48, 64)
+
+
+def glyph_cases() -> list[Case]:
+    return [glyph_case(GLYPHS, s) for s in GLYPH_SIZES]
+
+
+# -------------------------------------------------------------- renderers
+
+def bezraster_coverage(case: Case, tolerance: float | None = None, eight_bit: bool = False):
+    """bezraster's coverage: the float mask, or the alpha of black drawn on transparent."""
+    import bezraster as br
+    path = as_br_path(case.verbs, case.points)
+    if not eight_bit:
+        return br.coverage_mask(path, case.width, case.height, case.fill_rule, True, tolerance)
+    canvas = br.Canvas(case.width, case.height)
+    canvas.fill(path, (0.0, 0.0, 0.0, 1.0), fill_rule=case.fill_rule, tolerance=tolerance)
+    return canvas.to_premultiplied()[..., 3] / 255.0
+
+
+def skia_coverage(case: Case) -> np.ndarray:
+    """Skia's coverage: alpha of opaque black drawn anti-aliased on transparent."""
+    import skia
+    surface = skia.Surface(case.width, case.height)
+    canvas = surface.getCanvas()
+    canvas.clear(skia.ColorTRANSPARENT)
+    paint = skia.Paint(Color4f=skia.Color4f(0, 0, 0, 1), AntiAlias=True)
+    canvas.drawPath(as_skia_path(case.verbs, case.points, case.fill_rule), paint)
+    return surface.makeImageSnapshot().toarray()[..., 3] / 255.0
+
+
+def as_br_path(verbs, points):
+    """A bezraster.Path holding exactly these arrays."""
+    from bezraster.path import Path
+    return Path.from_arrays(verbs, points)
+
+
+def as_skia_path(verbs, points, fill_rule: str = "nonzero"):
+    """A skia.Path with the same segments (lines, quadratics and cubics only)."""
+    import skia
+    path = skia.Path()
+    p = 0
+    for verb in np.asarray(verbs):
+        verb = int(verb)
+        count = 1 if verb == MOVE else 0 if verb == CLOSE else verb
+        c = [float(v) for v in np.asarray(points[p:p + count]).ravel()]
+        if verb == MOVE:
+            path.moveTo(*c)
+            p += 1
+        elif verb == LINE:
+            path.lineTo(*c)
+            p += 1
+        elif verb == QUAD:
+            path.quadTo(*c)
+            p += 2
+        elif verb == CUBIC:
+            path.cubicTo(*c)
+            p += 3
+        elif verb == CLOSE:
+            path.close()
+        else:
+            raise ValueError(f"as_skia_path: Skia has no Bezier of degree {verb}")
+    path.setFillType(skia.PathFillType.kEvenOdd if fill_rule == "evenodd"
+                     else skia.PathFillType.kWinding)
+    return path
+
+
+def circle_case(radii=(1.5, 2.5, 4, 6, 9, 13, 20, 30, 45, 64), name: str = "circles") -> Case:
+    """Circles (four cubics each, as Path.circle) at sub-pixel centres: a convex set,
+    where flattening loses area on every edge (no concave parts to cancel it)."""
+    k = 4.0 / 3.0 * (math.sqrt(2.0) - 1.0)
+    verbs, pts, x = [], [], 2.0
+    for i, r in enumerate(radii):
+        cx, cy = x + r + (i * 0.618034) % 1.0, 70 + (i * 0.381966) % 1.0
+        x += 2 * r + 3
+        verbs += [MOVE, CUBIC, CUBIC, CUBIC, CUBIC, CLOSE]
+        pts += [(cx + r, cy), (cx + r, cy + k * r), (cx + k * r, cy + r), (cx, cy + r),
+                (cx - k * r, cy + r), (cx - r, cy + k * r), (cx - r, cy),
+                (cx - r, cy - k * r), (cx - k * r, cy - r), (cx, cy - r),
+                (cx + k * r, cy - r), (cx + r, cy - k * r), (cx + r, cy)]
+    return Case(name, np.array(verbs, dtype=np.uint8), np.array(pts, dtype=np.float64),
+                math.ceil(x) + 2, 140)
+
+
+def circle_perimeter(case: Case) -> float:
+    """Total outline length of circle_case's circles (2 pi r each)."""
+    pts = case.points.reshape(-1, 13, 2)
+    return float(sum(2 * math.pi * (p[0, 0] - p[6, 0]) / 2 for p in pts))
+
+
+# ------------------------------------------------------ tolerance sweep
+
+SWEEP_TOLERANCES = (0.005, 0.01, 0.02, 0.05, 0.1, 0.25)
+
+
+def flattened_vertices(case: Case, tolerance: float) -> int:
+    """How many polyline vertices bezraster's flattener makes (a cost proxy)."""
+    from bezraster.flatten import flatten_path
+    verts, _ = flatten_path(case.verbs, np.ascontiguousarray(case.points), tolerance)
+    return len(verts)
+
+
+def tolerance_sweep(cases: list[Case], truths: list[Truth],
+                    tolerances=SWEEP_TOLERANCES) -> list[dict]:
+    """bezraster's error (pooled over the cases) at each tolerance.
+
+    Also the area lost in total (sum of exact minus sum of bezraster's
+    coverage, px^2), which for convex outlines is the systematic chord loss.
+    """
+    rows = []
+    for tol in tolerances:
+        row = {"tolerance": tol, "vertices": 0, "area_lost": 0.0}
+        for eight_bit, suffix in ((False, ""), (True, "_8bit")):
+            errs, worst = [], 0.0
+            for case, t in zip(cases, truths):
+                approx = bezraster_coverage(case, tol, eight_bit)
+                edge = (t.exact > EDGE_EPS) & (t.exact < 1.0 - EDGE_EPS) & ~t.limited
+                errs.append(((approx - t.exact) * 255.0)[edge])
+                worst = max(worst, float(np.abs(approx - t.exact)[~t.limited].max() * 255.0))
+                if not eight_bit:
+                    row["area_lost"] += float(t.exact.sum() - approx.sum())
+            err = np.concatenate(errs)
+            row["mean" + suffix] = float(np.abs(err).mean())
+            row["max" + suffix] = worst
+            row["bias" + suffix] = float(err.mean())
+        row["vertices"] = sum(flattened_vertices(c, tol) for c in cases)
+        rows.append(row)
+    return rows
+
+
+def print_sweep(title: str, rows: list[dict], perimeter: float | None = None) -> None:
+    print(title)
+    head = f"{'tolerance':>9} {'mean':>7} {'max':>7} {'bias':>7} {'mean8':>7} {'max8':>7} {'vertices':>9}"
+    print(head + ("  loss/len  loss/(len*tol)" if perimeter else ""))
+    for r in rows:
+        line = (f"{r['tolerance']:9.3f} {r['mean']:7.3f} {r['max']:7.3f} {r['bias']:7.3f}"
+                f" {r['mean_8bit']:7.3f} {r['max_8bit']:7.3f} {r['vertices']:9d}")
+        if perimeter:
+            loss = r["area_lost"] / perimeter
+            line += f"  {loss:8.5f}  {loss / r['tolerance']:8.3f}"
+        print(line)
+
+
+def main() -> None:
+    import time
+    t0 = time.perf_counter()
+    cases = glyph_cases()
+    truths = [truth(c) for c in cases]
+    circles = circle_case()
+    circle_truth = truth(circles)
+    print(f"oracle: {len(cases)} glyph canvases ({len(GLYPHS)} glyphs at {GLYPH_SIZES} px)"
+          f" and {len(circles.points) // 13} circles, {time.perf_counter() - t0:.1f} s")
+    print("errors in 1/255: mean |err| and bias (mean signed err) over the outline's pixels,"
+          " max over all pixels;\n'mean/max/bias' from coverage_mask (float),"
+          " 'mean8/max8' from the alpha of black on transparent (8-bit)")
+    print_sweep("\nglyph set, pooled over sizes:", tolerance_sweep(cases, truths))
+    print_sweep(f"\ncircles r = 1.5..64 (convex; perimeter {circle_perimeter(circles):.1f} px);"
+                " loss/len = area lost per px of outline:",
+                tolerance_sweep([circles], [circle_truth]), circle_perimeter(circles))
+
+
+if __name__ == "__main__":
+    import sys
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir))
+    main()
