@@ -248,6 +248,7 @@ class _Parser:
         self.sx = self.sy = 0.0    # start of the current subpath
         self.cx = self.cy = 0.0    # last control point, for S/T reflection
         self.last = ""             # previous command letter, upper case
+        self.group = 0             # first token of the current argument group
 
     def error(self, message: str, index: int | None = None, comma: bool = False) -> SVGPathError:
         i = self.i if index is None else index
@@ -312,6 +313,7 @@ class _Parser:
             return
         first = True
         while True:
+            self.group = self.i  # first token of this argument group
             a = self.args(cmd, _ARITY[upper], first)
             if a is None:
                 return
@@ -363,7 +365,7 @@ class _Parser:
         # and a Path's points must stay finite: check before appending anything.
         if not all(math.isfinite(v) for v in end + ctrl) or \
                 not all(math.isfinite(v) for _, c in segs for v in c):
-            raise self.error("coordinates overflow to infinity", self.i - 1)
+            raise self.error("coordinates overflow to infinity", self.group)
         if upper == "M":
             self.path._move(*end)
             self.sx, self.sy = end
