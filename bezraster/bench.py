@@ -1,0 +1,520 @@
+"""Speed benchmark: bezraster against skia-python on standard scenes.
+
+Both renderers draw the same geometry in the same process, warm: every
+scene's ``bezraster.Path`` and ``skia.Path`` objects (and Skia's paints) are
+built beforehand, each renderer draws the scene once untimed (numba compiles
+or loads its kernels, caches fill), then ``repeats`` timed runs give the
+median.  A timed run is the same work on both sides: create the canvas,
+clear it to the background, fill every path.  Nothing is encoded or copied
+out afterwards.  The garbage collector is paused during a timed run.
+
+The cold start is measured apart, in fresh ``python -c`` processes that
+import the library and render a small scene: with numba's cache warm (a
+cache directory filled by one earlier run) and cold (an empty one, so every
+kernel compiles), and the same for skia-python (import + render).
+
+Scenes are registered by name in ``SCENES`` (name -> builder).  A builder
+returns a ``BenchScene``: size, background and a list of ``DrawOp``s, each
+holding one draw function per renderer.  To add a scene, write a builder
+that makes its paths with ``fill_op`` (or a new ``*_op`` helper that builds
+both renderers' objects up front and returns a ``DrawOp``) and decorate it
+with ``@scene("e")``.
+
+Entry points: ``run_bench(scenes=None, repeats=7, out=sys.stdout)``,
+``run_cold(repeats=3, out=sys.stdout)``, ``main(argv)`` for
+``python -m bezraster.bench [--repeats N] [--scenes a,b] [--no-cold] [--json]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gc
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from .path import CLOSE, CUBIC, LINE, MOVE, QUAD, Path
+
+FONT_PATH = os.path.join(os.path.dirname(__file__), "data", "DejaVuSans-subset.ttf")
+
+WHITE = (1.0, 1.0, 1.0, 1.0)
+
+
+# ------------------------------------------------------------------ scenes
+
+@dataclass
+class DrawOp:
+    """One drawing call, ready for both renderers (objects built beforehand)."""
+    draw_bezraster: Callable  # (bezraster.Canvas) -> None
+    draw_skia: Callable | None  # (skia.Canvas) -> None; None without skia-python
+    segments: int = 0  # curve and line segments drawn (for the table)
+
+
+@dataclass
+class BenchScene:
+    name: str
+    description: str
+    width: int
+    height: int
+    background: tuple[float, float, float, float]
+    ops: list[DrawOp]
+    notes: str = ""
+    segments: int = field(init=False)
+
+    def __post_init__(self):
+        self.segments = sum(op.segments for op in self.ops)
+
+
+#: name -> builder; builders take no argument and are deterministic.
+SCENES: dict[str, Callable[[], BenchScene]] = {}
+
+
+def scene(name: str):
+    """Register a scene builder under ``name``."""
+    def register(builder):
+        SCENES[name] = builder
+        return builder
+    return register
+
+
+def _skia():
+    try:
+        import skia
+    except ImportError:
+        return None
+    return skia
+
+
+def skia_path(verbs: np.ndarray, points: np.ndarray, fill_rule: str = "nonzero"):
+    """A skia.Path with the segments of a bezraster path (lines, quads, cubics)."""
+    skia = _skia()
+    path = skia.Path()
+    pts = np.asarray(points, dtype=np.float64).tolist()
+    p = 0
+    for verb in np.asarray(verbs).tolist():
+        if verb == MOVE:
+            path.moveTo(*pts[p])
+            p += 1
+        elif verb == LINE:
+            path.lineTo(*pts[p])
+            p += 1
+        elif verb == QUAD:
+            path.quadTo(*pts[p], *pts[p + 1])
+            p += 2
+        elif verb == CUBIC:
+            path.cubicTo(*pts[p], *pts[p + 1], *pts[p + 2])
+            p += 3
+        elif verb == CLOSE:
+            path.close()
+        else:
+            raise ValueError(f"skia_path: Skia has no Bezier of degree {verb}")
+    path.setFillType(skia.PathFillType.kEvenOdd if fill_rule == "evenodd"
+                     else skia.PathFillType.kWinding)
+    return path
+
+
+def fill_op(verbs: np.ndarray, points: np.ndarray, color, fill_rule: str = "nonzero") -> DrawOp:
+    """A fill of one path in ``color`` (r, g, b, a floats), anti-aliased."""
+    path = Path.from_arrays(verbs, points)
+
+    def draw_bezraster(canvas):
+        canvas.fill(path, color, fill_rule=fill_rule)
+
+    draw_skia = None
+    skia = _skia()
+    if skia is not None:
+        sk_path = skia_path(verbs, points, fill_rule)
+        paint = skia.Paint(Color4f=skia.Color4f(*color), AntiAlias=True)
+
+        def draw_skia(canvas):
+            canvas.drawPath(sk_path, paint)
+
+    segments = int(np.count_nonzero((np.asarray(verbs) != MOVE) & (np.asarray(verbs) != CLOSE)))
+    return DrawOp(draw_bezraster, draw_skia, segments)
+
+
+def closed_spline(knots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Closed Catmull-Rom spline through ``knots`` (k, 2) as cubic path arrays.
+
+    Segment i runs from knot i to knot i+1 with inner control points
+    k_i + (k_{i+1} - k_{i-1}) / 6 and k_{i+1} - (k_{i+2} - k_i) / 6
+    (the Catmull-Rom tangents, (k_{i+1} - k_{i-1}) / 2, over 3).
+    """
+    prev, nxt, nxt2 = (np.roll(knots, s, axis=0) for s in (1, -1, -2))
+    c1 = knots + (nxt - prev) / 6.0
+    c2 = nxt - (nxt2 - knots) / 6.0
+    segs = np.stack([c1, c2, nxt], axis=1).reshape(-1, 2)
+    verbs = np.array([MOVE] + [CUBIC] * len(knots) + [CLOSE], dtype=np.uint8)
+    return verbs, np.vstack([knots[:1], segs])
+
+
+def _random_blobs(fill_rule: str, count: int = 200, seed: int = 1) -> list[DrawOp]:
+    """``count`` closed 8-segment splines, radius 20-200 px, random colors at alpha 0.6."""
+    rng = np.random.default_rng(seed)
+    ops = []
+    for _ in range(count):
+        center = rng.uniform(0, 1024, 2)
+        radius = rng.uniform(20, 200)
+        angles = np.sort(rng.uniform(0, 2 * np.pi, 8))
+        radii = radius * rng.uniform(0.3, 1.0, 8)
+        knots = center + np.column_stack([radii * np.cos(angles), radii * np.sin(angles)])
+        color = (*rng.uniform(0, 1, 3).tolist(), 0.6)
+        ops.append(fill_op(*closed_spline(knots), color, fill_rule))
+    return ops
+
+
+@scene("a")
+def scene_blobs_nonzero() -> BenchScene:
+    return BenchScene("a", "200 closed cubic splines (8 segments), alpha 0.6, nonzero",
+                      1024, 1024, WHITE, _random_blobs("nonzero"))
+
+
+@scene("d")
+def scene_blobs_evenodd() -> BenchScene:
+    return BenchScene("d", "the splines of (a), evenodd", 1024, 1024, WHITE,
+                      _random_blobs("evenodd"))
+
+
+LOREM = ("Lorem ipsum dolor sit amet, consectetur adipiscing elit, sed do eiusmod tempor "
+         "incididunt ut labore et dolore magna aliqua. Ut enim ad minim veniam, quis nostrud "
+         "exercitation ullamco laboris nisi ut aliquip ex ea commodo consequat. Duis aute irure "
+         "dolor in reprehenderit in voluptate velit esse cillum dolore eu fugiat nulla pariatur. "
+         "Excepteur sint occaecat cupidatat non proident, sunt in culpa qui officia deserunt "
+         "mollit anim id est laborum. 0123456789 @&%$? ")
+
+
+def text_page_arrays(glyphs: int = 2000, size: float = 14.0, width: int = 1024,
+                     margin: float = 32.0) -> tuple[np.ndarray, np.ndarray]:
+    """Lines of lorem ipsum at ``size`` px, until ``glyphs`` outlines: one path's arrays.
+
+    Laid out with the bundled DejaVu Sans subset through fontTools: advance
+    widths only (no kerning), words wrapped at the margin, unhinted
+    fractional positions (as bezraster and Skia draw outlines).
+    """
+    from fontTools.pens.basePen import BasePen
+    from fontTools.ttLib import TTFont
+
+    font = TTFont(FONT_PATH)
+    glyphset, cmap, hmtx = font.getGlyphSet(), font.getBestCmap(), font["hmtx"]
+    scale = size / font["head"].unitsPerEm
+    verbs: list[int] = []
+    coords: list[tuple[float, float]] = []
+
+    class Pen(BasePen):  # font units (y up) -> page pixels (y down) at the pen origin
+        ox = oy = 0.0
+
+        def _put(self, verb, *pts):
+            verbs.append(verb)
+            coords.extend((self.ox + scale * x, self.oy - scale * y) for x, y in pts)
+
+        def _moveTo(self, p):
+            self._put(MOVE, p)
+
+        def _lineTo(self, p):
+            self._put(LINE, p)
+
+        def _qCurveToOne(self, p1, p2):
+            self._put(QUAD, p1, p2)
+
+        def _curveToOne(self, p1, p2, p3):
+            self._put(CUBIC, p1, p2, p3)
+
+        def _closePath(self):
+            verbs.append(CLOSE)
+
+        _endPath = _closePath
+
+    pen = Pen(glyphset)
+    x, y, drawn = margin, margin + size, 0
+    words = LOREM.split()
+    i = 0
+    while drawn < glyphs:
+        word = words[i % len(words)] + " "
+        i += 1
+        names = [cmap[ord(ch)] for ch in word]
+        advance = sum(hmtx[n][0] for n in names[:-1]) * scale
+        if x + advance > width - margin and x > margin:
+            x, y = margin, y + size * 1.25
+        for name in names:
+            if drawn >= glyphs:
+                break
+            if glyphset[name].width and name != cmap[ord(" ")]:
+                pen.ox, pen.oy = x, y
+                glyphset[name].draw(pen)
+                drawn += 1
+            x += hmtx[name][0] * scale
+    return np.array(verbs, dtype=np.uint8), np.array(coords, dtype=np.float64)
+
+
+@scene("b")
+def scene_text_page() -> BenchScene:
+    verbs, points = text_page_arrays()
+    return BenchScene("b", "a page of text: 2000 glyphs at 14 px (DejaVu Sans), black",
+                      1024, 1024, WHITE, [fill_op(verbs, points, (0.0, 0.0, 0.0, 1.0))],
+                      notes="one path holding all 2000 glyphs, filled once, on both sides")
+
+
+@scene("c")
+def scene_long_spline() -> BenchScene:
+    """A closed spline of 10000 cubics whose knots random-walk over the canvas."""
+    rng = np.random.default_rng(3)
+    steps = rng.normal(0.0, 14.0, (10000, 2))
+    walk = np.cumsum(steps, axis=0) + 512.0
+    # Fold the walk back into [8, 1016] (reflection keeps it continuous).
+    lo, span = 8.0, 1008.0
+    folded = np.abs((walk - lo) % (2 * span) - span)
+    knots = lo + span - folded
+    return BenchScene("c", "one closed spline of 10000 cubics wandering over the canvas, "
+                      "alpha 0.6, nonzero", 1024, 1024, WHITE,
+                      [fill_op(*closed_spline(knots), (0.12, 0.47, 0.71, 0.6))])
+
+
+# ----------------------------------------------------------------- timing
+
+def _timed(fn, repeats: int) -> list[float]:
+    """``fn`` once untimed, then ``repeats`` timed runs (seconds), gc paused."""
+    fn()
+    times = []
+    for _ in range(repeats):
+        was_enabled = gc.isenabled()
+        gc.disable()
+        try:
+            t0 = time.perf_counter()
+            fn()
+            times.append(time.perf_counter() - t0)
+        finally:
+            if was_enabled:
+                gc.enable()
+    return times
+
+
+def _bezraster_runner(sc: BenchScene):
+    from .canvas import Canvas
+
+    def run():
+        canvas = Canvas(sc.width, sc.height, sc.background)
+        for op in sc.ops:
+            op.draw_bezraster(canvas)
+        return canvas
+    return run
+
+
+def _skia_runner(sc: BenchScene):
+    skia = _skia()
+    background = skia.Color4f(*sc.background)
+
+    def run():
+        surface = skia.Surface(sc.width, sc.height)  # N32 premultiplied, as bezraster's
+        canvas = surface.getCanvas()
+        canvas.clear(background)
+        for op in sc.ops:
+            op.draw_skia(canvas)
+        return surface
+    return run
+
+
+def machine_info() -> dict:
+    """Where the figures come from: load, cores, versions."""
+    import numba
+    info = {"python": platform.python_version(), "numba": numba.__version__,
+            "numpy": np.__version__, "cpus": os.cpu_count(), "platform": platform.platform()}
+    skia = _skia()
+    info["skia"] = getattr(skia, "__version__", None) if skia else None
+    try:
+        info["load_average"] = [round(v, 2) for v in os.getloadavg()]
+    except OSError:
+        info["load_average"] = None
+    return info
+
+
+def run_bench(scenes=None, repeats: int = 7, out=sys.stdout) -> list[dict]:
+    """Time the named scenes (default: all, in name order); print a table to ``out``.
+
+    ``scenes``: iterable of names from SCENES, or a comma-separated string.
+    ``out=None`` prints nothing.  Returns one dict per scene: name,
+    description, notes, width, height, paths, segments, bezraster_ms and
+    skia_ms (medians; skia_ms None without skia-python), ratio
+    (bezraster / skia), and the individual runs (bezraster_runs_ms,
+    skia_runs_ms).
+    """
+    names = select_scenes(scenes)
+    if repeats < 1:
+        raise ValueError(f"run_bench: repeats must be >= 1, got {repeats}")
+    have_skia = _skia() is not None
+    if out is not None:
+        info = machine_info()
+        print(f"bezraster bench: median of {repeats} warm runs after one untimed run; load "
+              f"average {info['load_average']} on {info['cpus']} CPUs; skia-python "
+              f"{info['skia']}, numba {info['numba']}", file=out)
+        print(f"{'scene':6}{'bezraster ms':>13}{'skia ms':>10}{'ratio':>8}  description",
+              file=out)
+    results = []
+    for name in names:
+        sc = SCENES[name]()
+        br_runs = _timed(_bezraster_runner(sc), repeats)
+        sk_runs = _timed(_skia_runner(sc), repeats) if have_skia else None
+        br_ms = statistics.median(br_runs) * 1e3
+        sk_ms = statistics.median(sk_runs) * 1e3 if sk_runs else None
+        row = {"scene": name, "description": sc.description, "notes": sc.notes,
+               "width": sc.width, "height": sc.height, "paths": len(sc.ops),
+               "segments": sc.segments, "bezraster_ms": br_ms, "skia_ms": sk_ms,
+               "ratio": br_ms / sk_ms if sk_ms else None,
+               "bezraster_runs_ms": [t * 1e3 for t in br_runs],
+               "skia_runs_ms": [t * 1e3 for t in sk_runs] if sk_runs else None}
+        results.append(row)
+        if out is not None:
+            sk = f"{sk_ms:10.2f}{row['ratio']:8.2f}" if sk_ms else f"{'-':>10}{'-':>8}"
+            print(f"{name:6}{br_ms:13.2f}{sk}  {sc.description}", file=out)
+            if sc.notes:
+                print(f"{'':37}  note: {sc.notes}", file=out)
+            out.flush()
+    return results
+
+
+def select_scenes(scenes=None) -> list[str]:
+    """Scene names to run, checked against SCENES (ValueError names the unknown one)."""
+    if scenes is None:
+        return sorted(SCENES)
+    if isinstance(scenes, str):
+        scenes = [s.strip() for s in scenes.split(",") if s.strip()]
+    names = list(scenes)
+    for name in names:
+        if name not in SCENES:
+            raise ValueError(f"unknown bench scene {name!r}; known: {', '.join(sorted(SCENES))}")
+    if not names:
+        raise ValueError("no bench scene selected")
+    return names
+
+
+# ------------------------------------------------------------- cold start
+
+#: What a cold process does: import, then draw a small scene (nothing saved).
+COLD_BEZRASTER = """
+import json, time
+t0 = time.perf_counter()
+import bezraster as br
+from bezraster.path import Path
+t1 = time.perf_counter()
+c = br.Canvas(256, 256, (1.0, 1.0, 1.0, 1.0))
+c.fill(Path.circle(128, 128, 90), (0.2, 0.4, 0.8, 0.7))
+c.fill(Path().move_to(20, 200).cubic_to(80, 10, 180, 10, 236, 200).close(),
+       (0.8, 0.2, 0.2, 0.6), fill_rule="evenodd")
+c.fill(Path().move_to(30, 30).quad_to(128, 250, 226, 30).line_to(128, 90).close(),
+       (0.1, 0.6, 0.3, 0.5))
+t2 = time.perf_counter()
+print(json.dumps({"import_s": t1 - t0, "render_s": t2 - t1}))
+"""
+
+COLD_SKIA = """
+import json, time
+t0 = time.perf_counter()
+import skia
+t1 = time.perf_counter()
+s = skia.Surface(256, 256)
+c = s.getCanvas()
+c.clear(skia.Color4f(1, 1, 1, 1))
+def paint(r, g, b, a):
+    return skia.Paint(Color4f=skia.Color4f(r, g, b, a), AntiAlias=True)
+p = skia.Path(); p.addCircle(128, 128, 90)
+c.drawPath(p, paint(0.2, 0.4, 0.8, 0.7))
+p = skia.Path(); p.moveTo(20, 200); p.cubicTo(80, 10, 180, 10, 236, 200); p.close()
+p.setFillType(skia.PathFillType.kEvenOdd)
+c.drawPath(p, paint(0.8, 0.2, 0.2, 0.6))
+p = skia.Path(); p.moveTo(30, 30); p.quadTo(128, 250, 226, 30); p.lineTo(128, 90); p.close()
+c.drawPath(p, paint(0.1, 0.6, 0.3, 0.5))
+t2 = time.perf_counter()
+print(json.dumps({"import_s": t1 - t0, "render_s": t2 - t1}))
+"""
+
+
+def _child(code: str, cache_dir: str | None) -> dict:
+    """Run ``code`` in a fresh interpreter; wall time and the child's own timings."""
+    env = dict(os.environ)
+    package_root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH")) if p)
+    if cache_dir is not None:
+        env["NUMBA_CACHE_DIR"] = cache_dir
+    t0 = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise RuntimeError(f"cold-start child failed ({proc.returncode}): {proc.stderr[-2000:]}")
+    inner = json.loads(proc.stdout.strip().splitlines()[-1])
+    return {"wall_s": wall, **inner}
+
+
+def _median_runs(runs: list[dict]) -> dict:
+    return {k: statistics.median(r[k] for r in runs) for k in runs[0]}
+
+
+def run_cold(repeats: int = 3, out=sys.stdout) -> list[dict]:
+    """Cold-start times in fresh processes (seconds, medians of ``repeats``).
+
+    Rows: bezraster with the numba cache warm (a temporary cache directory
+    filled by one run first), bezraster with it cold (a new empty directory
+    each run: every kernel compiles), skia-python.  wall_s is the whole
+    process (interpreter start included); import_s and render_s are timed
+    inside it.
+    """
+    if repeats < 1:
+        raise ValueError(f"run_cold: repeats must be >= 1, got {repeats}")
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="bezraster-bench-") as tmp:
+        warm_dir = os.path.join(tmp, "warm")
+        _child(COLD_BEZRASTER, warm_dir)  # fills the cache
+        runs = [_child(COLD_BEZRASTER, warm_dir) for _ in range(repeats)]
+        rows.append({"case": "bezraster, numba cache warm", **_median_runs(runs)})
+        runs = [_child(COLD_BEZRASTER, os.path.join(tmp, f"cold{i}")) for i in range(repeats)]
+        rows.append({"case": "bezraster, numba cache cold", **_median_runs(runs)})
+    if _skia() is not None:
+        runs = [_child(COLD_SKIA, None) for _ in range(repeats)]
+        rows.append({"case": "skia-python", **_median_runs(runs)})
+    if out is not None:
+        print(f"\ncold start: fresh `python -c` process, import + 256x256 scene of 3 fills,"
+              f" median of {repeats}", file=out)
+        print(f"{'':30}{'process s':>10}{'import s':>10}{'render s':>10}", file=out)
+        for r in rows:
+            print(f"{r['case']:30}{r['wall_s']:10.3f}{r['import_s']:10.3f}{r['render_s']:10.3f}",
+                  file=out)
+    return rows
+
+
+# -------------------------------------------------------------------- CLI
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m bezraster.bench",
+                                     description="bezraster against skia-python, warm and cold")
+    parser.add_argument("--repeats", type=int, default=7, help="timed runs per scene (median)")
+    parser.add_argument("--scenes", default=None,
+                        help=f"comma-separated scene names (default all: {','.join(sorted(SCENES))})")
+    parser.add_argument("--no-cold", action="store_true", help="skip the cold-start processes")
+    parser.add_argument("--cold-repeats", type=int, default=3, help="runs per cold-start case")
+    parser.add_argument("--json", action="store_true", help="print JSON instead of tables")
+    args = parser.parse_args(argv)
+    try:
+        names = select_scenes(args.scenes)
+        if args.repeats < 1 or args.cold_repeats < 1:
+            raise ValueError("--repeats and --cold-repeats must be >= 1")
+    except ValueError as exc:
+        parser.error(str(exc))  # exit status 2
+    out = None if args.json else sys.stdout
+    scenes = run_bench(names, args.repeats, out)
+    cold = None if args.no_cold else run_cold(args.cold_repeats, out)
+    if args.json:
+        json.dump({"machine": machine_info(), "repeats": args.repeats, "scenes": scenes,
+                   "cold": cold}, sys.stdout, indent=2)
+        print()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,102 @@
+"""Smoke tests of bezraster.bench on tiny scenes (no timing figures asserted)."""
+
+from __future__ import annotations
+
+import io
+import json
+
+import numpy as np
+import pytest
+
+from bezraster import bench
+
+skia = pytest.importorskip("skia")
+
+
+def _tiny(fill_rule: str = "nonzero") -> bench.BenchScene:
+    """A 64 x 48 scene: a curved pentagram (its middle winds twice, so the fill
+    rules differ there) and a few glyphs."""
+    angles = np.arange(5) * 4 * np.pi / 5
+    knots = np.column_stack([32 + 22 * np.cos(angles), 24 + 22 * np.sin(angles)])
+    verbs, points = bench.text_page_arrays(glyphs=6, size=12, width=64, margin=2)
+    return bench.BenchScene("tiny", "tiny test scene", 64, 48, bench.WHITE,
+                            [bench.fill_op(*bench.closed_spline(knots), (0.2, 0.3, 0.9, 0.6),
+                                           fill_rule),
+                             bench.fill_op(verbs, points, (0.0, 0.0, 0.0, 1.0))])
+
+
+@pytest.fixture
+def tiny_scenes(monkeypatch):
+    monkeypatch.setitem(bench.SCENES, "tiny", _tiny)
+    monkeypatch.setitem(bench.SCENES, "tiny-eo", lambda: _tiny("evenodd"))
+
+
+def _images(sc):
+    ours = bench._bezraster_runner(sc)().to_array().astype(int)
+    theirs = bench._skia_runner(sc)().makeImageSnapshot().toarray(
+        colorType=skia.kRGBA_8888_ColorType, alphaType=skia.kUnpremul_AlphaType).astype(int)
+    return ours, theirs
+
+
+def test_both_renderers_draw_the_same_scene():
+    ours, theirs = _images(_tiny())
+    assert ours.shape == theirs.shape == (48, 64, 4)
+    diff = np.abs(ours - theirs)
+    assert diff.mean() < 1.0  # edges differ a little (AA methods), nothing else
+    assert (ours[..., :3] < 128).any()  # something dark was drawn
+
+
+def test_fill_rule_reaches_both_renderers():
+    for nz, eo in zip(_images(_tiny()), _images(_tiny("evenodd"))):
+        assert np.abs(nz - eo).max() > 100  # the spline's doubly wound middle
+
+
+def test_run_bench_returns_rows_and_prints_a_table(tiny_scenes):
+    out = io.StringIO()
+    rows = bench.run_bench(["tiny", "tiny-eo"], repeats=2, out=out)
+    assert [r["scene"] for r in rows] == ["tiny", "tiny-eo"]
+    for r in rows:
+        assert r["bezraster_ms"] > 0 and r["skia_ms"] > 0
+        assert r["ratio"] == pytest.approx(r["bezraster_ms"] / r["skia_ms"])
+        assert len(r["bezraster_runs_ms"]) == len(r["skia_runs_ms"]) == 2
+        assert r["paths"] == 2 and r["segments"] > 5
+    table = out.getvalue()
+    assert "bezraster ms" in table and "tiny-eo" in table
+    assert bench.run_bench("tiny", repeats=1, out=None)[0]["scene"] == "tiny"
+
+
+def test_unknown_scenes_are_refused(tiny_scenes):
+    with pytest.raises(ValueError, match="unknown bench scene 'nope'"):
+        bench.run_bench("tiny,nope", repeats=1, out=None)
+    with pytest.raises(ValueError, match="repeats"):
+        bench.run_bench("tiny", repeats=0, out=None)
+    with pytest.raises(SystemExit) as exc:
+        bench.main(["--scenes", "nope", "--no-cold"])
+    assert exc.value.code == 2
+
+
+def test_main_json(tiny_scenes, capsys):
+    assert bench.main(["--scenes", "tiny", "--repeats", "1", "--no-cold", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["scenes"][0]["scene"] == "tiny" and doc["cold"] is None
+    assert doc["machine"]["cpus"] >= 1
+
+
+def test_standard_scenes_are_as_described():
+    assert set("abcd") <= set(bench.SCENES)
+    a, c = bench.SCENES["a"](), bench.SCENES["c"]()
+    assert len(a.ops) == 200 and a.segments == 200 * 8 and (a.width, a.height) == (1024, 1024)
+    assert len(c.ops) == 1 and c.segments == 10000
+    verbs, points = bench.text_page_arrays()
+    assert len(bench.SCENES["b"]().ops) == 1
+    assert points.min() >= 0 and points.max() <= 1024
+    # 2000 glyphs: laying out 1999 gives a strict prefix of the same path.
+    v2, p2 = bench.text_page_arrays(glyphs=1999)
+    assert len(v2) < len(verbs) and np.array_equal(verbs[:len(v2)], v2)
+
+
+@pytest.mark.slow
+def test_cold_start_snippets_run():
+    for code in (bench.COLD_BEZRASTER, bench.COLD_SKIA):
+        row = bench._child(code, None)
+        assert row["wall_s"] > row["import_s"] > 0 and row["render_s"] > 0
