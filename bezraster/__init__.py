@@ -9,3 +9,6 @@ from .canvas import Canvas
 from .color import parse_color
 from .flatten import DEFAULT_TOLERANCE
 from .raster import coverage_mask
+from .path import Path
+from .pen import PathPen
+from .text import measure_text, text_path, text_width
