@@ -137,7 +137,7 @@ class Path:
     def from_arrays(cls, verbs, points) -> "Path":
         """A path from verb and point arrays, validated like the builder's input."""
         v = np.asarray(verbs)
-        p = np.asarray(points, dtype=np.float64)
+        p = np.array(points, dtype=np.float64)  # a copy: ours becomes read-only
         if v.ndim != 1 or not (v.size == 0 or np.issubdtype(v.dtype, np.integer)):
             raise ValueError("Path.from_arrays: verbs must be a 1-D integer array")
         if p.size == 0:
@@ -292,11 +292,12 @@ class Path:
             raise TypeError(f"Path.extend: expected a Path, got {type(other).__name__}")
         if not other._verbs:
             return self
+        verbs, coords = list(other._verbs), list(other._coords)  # other may be self
         if self._verbs and self._verbs[-1] == MOVE:  # drop our dangling MOVE
             self._verbs.pop()
             del self._coords[-2:]
-        self._verbs.extend(other._verbs)
-        self._coords.extend(other._coords)
+        self._verbs.extend(verbs)
+        self._coords.extend(coords)
         self._start, self._current = other._start, other._current
         self._needs_move = other._needs_move
         self._verb_array = self._point_array = None

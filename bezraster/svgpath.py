@@ -8,7 +8,7 @@ without separators ("a1 1 0 00 1 1"), and optional commas/whitespace.
 
 Two parsers share these semantics.  The fast one splits the data at command
 letters and converts each command's numbers with ``str.split`` and
-``float`` (100k commands in about a quarter of a second); on anything
+``float`` (100k commands in 0.3 to 0.5 s); on anything
 irregular it gives up, and the token parser, one regular expression without
 backtracking and a flat loop, parses again to report the first error with
 its character offset (or, with ``strict=False``, to return the path drawn up

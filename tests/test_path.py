@@ -101,6 +101,9 @@ def test_from_arrays_round_trip_and_validation():
     q.line_to(5, 5)  # state resynced: continues the last contour
     assert q.verbs.tolist()[-2:] == [LINE, LINE]
     assert Path.from_arrays([], np.zeros((0, 2))).is_empty()
+    mine = np.array(p.points)
+    Path.from_arrays(p.verbs, mine)
+    mine[0, 0] = 9.0  # the caller's array is copied, not frozen
     cases = [([MOVE, LINE], [[0, 0]], "consume 2 points"),
              ([LINE], [[0, 0]], "no MOVE before it"),
              ([MOVE, CLOSE, LINE], [[0, 0], [1, 1]], r"verbs\[2\]=1 has no MOVE"),
@@ -293,6 +296,9 @@ def test_extend_copy_len_eq():
     assert Path().move_to(1, 1).extend(b).verbs.tolist() == [MOVE, LINE]  # dangling MOVE dropped
     with pytest.raises(TypeError):
         a.extend("M 0 0")
+    e = Path().move_to(0, 0).line_to(1, 1).move_to(2, 2)
+    e.extend(e)
+    assert e.to_svg() == "M 0 0 L 1 1 M 0 0 L 1 1 M 2 2"
 
 
 ops = st.one_of(
