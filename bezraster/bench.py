@@ -21,8 +21,9 @@ both renderers' objects up front and returns a ``DrawOp``) and decorate it
 with ``@scene("e")``.
 
 Entry points: ``run_bench(scenes=None, repeats=7, out=sys.stdout)``,
-``run_cold(repeats=3, out=sys.stdout)``, ``main(argv)`` for
-``python -m bezraster.bench [--repeats N] [--scenes a,b] [--no-cold] [--json]``.
+``run_cold(repeats=3, out=sys.stdout, compile_repeats=1)``, ``main(argv)``
+for ``python -m bezraster.bench [--repeats N] [--scenes a,b] [--no-cold]
+[--cold-repeats N] [--compile-repeats N] [--json]``.
 """
 
 from __future__ import annotations
@@ -354,7 +355,7 @@ def run_bench(scenes=None, repeats: int = 7, out=sys.stdout) -> list[dict]:
         info = machine_info()
         print(f"bezraster bench: median of {repeats} warm runs after one untimed run; load "
               f"average {info['load_average']} on {info['cpus']} CPUs; skia-python "
-              f"{info['skia']}, numba {info['numba']}", file=out)
+              f"{info['skia']}, numba {info['numba']}; ratio = bezraster ms / skia ms", file=out)
         print(f"{'scene':6}{'bezraster ms':>13}{'skia ms':>10}{'ratio':>8}  description",
               file=out)
     results = []
@@ -456,35 +457,40 @@ def _median_runs(runs: list[dict]) -> dict:
     return {k: statistics.median(r[k] for r in runs) for k in runs[0]}
 
 
-def run_cold(repeats: int = 3, out=sys.stdout) -> list[dict]:
-    """Cold-start times in fresh processes (seconds, medians of ``repeats``).
+def run_cold(repeats: int = 3, out=sys.stdout, compile_repeats: int = 1) -> list[dict]:
+    """Cold-start times in fresh processes (seconds, medians).
 
     Rows: bezraster with the numba cache warm (a temporary cache directory
-    filled by one run first), bezraster with it cold (a new empty directory
-    each run: every kernel compiles), skia-python.  wall_s is the whole
-    process (interpreter start included); import_s and render_s are timed
-    inside it.
+    filled by one run first; ``repeats`` runs), bezraster with it cold (a new
+    empty directory each run, so every kernel compiles; ``compile_repeats``
+    runs, by default one: it takes tens of seconds on a loaded machine),
+    skia-python (``repeats`` runs).  wall_s is the whole process (interpreter
+    start included); import_s and render_s are timed inside it.
     """
-    if repeats < 1:
-        raise ValueError(f"run_cold: repeats must be >= 1, got {repeats}")
+    if repeats < 1 or compile_repeats < 1:
+        raise ValueError(f"run_cold: repeats and compile_repeats must be >= 1, "
+                         f"got {repeats} and {compile_repeats}")
     rows = []
     with tempfile.TemporaryDirectory(prefix="bezraster-bench-") as tmp:
         warm_dir = os.path.join(tmp, "warm")
         _child(COLD_BEZRASTER, warm_dir)  # fills the cache
         runs = [_child(COLD_BEZRASTER, warm_dir) for _ in range(repeats)]
-        rows.append({"case": "bezraster, numba cache warm", **_median_runs(runs)})
-        runs = [_child(COLD_BEZRASTER, os.path.join(tmp, f"cold{i}")) for i in range(repeats)]
-        rows.append({"case": "bezraster, numba cache cold", **_median_runs(runs)})
+        rows.append({"case": "bezraster, numba cache warm", "runs": repeats,
+                     **_median_runs(runs)})
+        runs = [_child(COLD_BEZRASTER, os.path.join(tmp, f"cold{i}"))
+                for i in range(compile_repeats)]
+        rows.append({"case": "bezraster, numba cache cold", "runs": compile_repeats,
+                     **_median_runs(runs)})
     if _skia() is not None:
         runs = [_child(COLD_SKIA, None) for _ in range(repeats)]
-        rows.append({"case": "skia-python", **_median_runs(runs)})
+        rows.append({"case": "skia-python", "runs": repeats, **_median_runs(runs)})
     if out is not None:
-        print(f"\ncold start: fresh `python -c` process, import + 256x256 scene of 3 fills,"
-              f" median of {repeats}", file=out)
-        print(f"{'':30}{'process s':>10}{'import s':>10}{'render s':>10}", file=out)
+        print("\ncold start: fresh `python -c` process, import + 256x256 scene of 3 fills"
+              " (medians)", file=out)
+        print(f"{'':30}{'runs':>5}{'process s':>10}{'import s':>10}{'render s':>10}", file=out)
         for r in rows:
-            print(f"{r['case']:30}{r['wall_s']:10.3f}{r['import_s']:10.3f}{r['render_s']:10.3f}",
-                  file=out)
+            print(f"{r['case']:30}{r['runs']:5d}{r['wall_s']:10.3f}{r['import_s']:10.3f}"
+                  f"{r['render_s']:10.3f}", file=out)
     return rows
 
 
@@ -497,18 +503,21 @@ def main(argv=None) -> int:
     parser.add_argument("--scenes", default=None,
                         help=f"comma-separated scene names (default all: {','.join(sorted(SCENES))})")
     parser.add_argument("--no-cold", action="store_true", help="skip the cold-start processes")
-    parser.add_argument("--cold-repeats", type=int, default=3, help="runs per cold-start case")
+    parser.add_argument("--cold-repeats", type=int, default=3,
+                        help="runs of the warm-cache and skia cold-start cases")
+    parser.add_argument("--compile-repeats", type=int, default=1,
+                        help="runs of the empty-cache (compiling) cold-start case")
     parser.add_argument("--json", action="store_true", help="print JSON instead of tables")
     args = parser.parse_args(argv)
     try:
         names = select_scenes(args.scenes)
-        if args.repeats < 1 or args.cold_repeats < 1:
-            raise ValueError("--repeats and --cold-repeats must be >= 1")
+        if min(args.repeats, args.cold_repeats, args.compile_repeats) < 1:
+            raise ValueError("--repeats, --cold-repeats and --compile-repeats must be >= 1")
     except ValueError as exc:
         parser.error(str(exc))  # exit status 2
     out = None if args.json else sys.stdout
     scenes = run_bench(names, args.repeats, out)
-    cold = None if args.no_cold else run_cold(args.cold_repeats, out)
+    cold = None if args.no_cold else run_cold(args.cold_repeats, out, args.compile_repeats)
     if args.json:
         json.dump({"machine": machine_info(), "repeats": args.repeats, "scenes": scenes,
                    "cold": cold}, sys.stdout, indent=2)
