@@ -45,7 +45,6 @@ import numpy as np
 
 from .path import CLOSE, CUBIC, LINE, MOVE, QUAD, Path
 
-FONT_PATH = os.path.join(os.path.dirname(__file__), "data", "DejaVuSans-subset.ttf")
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
 
@@ -190,76 +189,44 @@ LOREM = ("Lorem ipsum dolor sit amet, consectetur adipiscing elit, sed do eiusmo
          "exercitation ullamco laboris nisi ut aliquip ex ea commodo consequat. Duis aute irure "
          "dolor in reprehenderit in voluptate velit esse cillum dolore eu fugiat nulla pariatur. "
          "Excepteur sint occaecat cupidatat non proident, sunt in culpa qui officia deserunt "
-         "mollit anim id est laborum. 0123456789 @&%$? ")
+         "mollit anim id est laborum. 0123456789 @&%$?")
+
+
+def text_page_text(glyphs: int = 2000, size: float = 14.0, width: int = 1024,
+                   margin: float = 32.0) -> str:
+    """Lines of lorem ipsum holding exactly ``glyphs`` non-space characters,
+    wrapped at words to fit ``width - 2 margin`` px at ``size`` px."""
+    from .text import text_width
+
+    words, lines, line, left, i = LOREM.split(), [], "", glyphs, 0
+    while left > 0:
+        word = words[i % len(words)][:left]
+        i += 1
+        left -= len(word)
+        candidate = f"{line} {word}" if line else word
+        if line and text_width(candidate, size) > width - 2 * margin:
+            lines.append(line)
+            candidate = word
+        line = candidate
+    lines.append(line)
+    return "\n".join(lines)
 
 
 def text_page_arrays(glyphs: int = 2000, size: float = 14.0, width: int = 1024,
                      margin: float = 32.0) -> tuple[np.ndarray, np.ndarray]:
-    """Lines of lorem ipsum at ``size`` px, until ``glyphs`` outlines: one path's arrays.
+    """A page of text as one path's (verbs, points), laid out by bezraster.text
+    (bundled DejaVu Sans subset, kerning, unhinted fractional positions)."""
+    from .text import text_path
 
-    Laid out with the bundled DejaVu Sans subset through fontTools: advance
-    widths only (no kerning), words wrapped at the margin, unhinted
-    fractional positions (as bezraster and Skia draw outlines).
-    """
-    from fontTools.pens.basePen import BasePen
-    from fontTools.ttLib import TTFont
-
-    font = TTFont(FONT_PATH)
-    glyphset, cmap, hmtx = font.getGlyphSet(), font.getBestCmap(), font["hmtx"]
-    scale = size / font["head"].unitsPerEm
-    verbs: list[int] = []
-    coords: list[tuple[float, float]] = []
-
-    class Pen(BasePen):  # font units (y up) -> page pixels (y down) at the pen origin
-        ox = oy = 0.0
-
-        def _put(self, verb, *pts):
-            verbs.append(verb)
-            coords.extend((self.ox + scale * x, self.oy - scale * y) for x, y in pts)
-
-        def _moveTo(self, p):
-            self._put(MOVE, p)
-
-        def _lineTo(self, p):
-            self._put(LINE, p)
-
-        def _qCurveToOne(self, p1, p2):
-            self._put(QUAD, p1, p2)
-
-        def _curveToOne(self, p1, p2, p3):
-            self._put(CUBIC, p1, p2, p3)
-
-        def _closePath(self):
-            verbs.append(CLOSE)
-
-        _endPath = _closePath
-
-    pen = Pen(glyphset)
-    x, y, drawn = margin, margin + size, 0
-    words = LOREM.split()
-    i = 0
-    while drawn < glyphs:
-        word = words[i % len(words)] + " "
-        i += 1
-        names = [cmap[ord(ch)] for ch in word]
-        advance = sum(hmtx[n][0] for n in names[:-1]) * scale
-        if x + advance > width - margin and x > margin:
-            x, y = margin, y + size * 1.25
-        for name in names:
-            if drawn >= glyphs:
-                break
-            if glyphset[name].width and name != cmap[ord(" ")]:
-                pen.ox, pen.oy = x, y
-                glyphset[name].draw(pen)
-                drawn += 1
-            x += hmtx[name][0] * scale
-    return np.array(verbs, dtype=np.uint8), np.array(coords, dtype=np.float64)
+    text = text_page_text(glyphs, size, width, margin)
+    path = text_path(text, size, margin, margin + size, line_height=1.25)
+    return np.array(path.verbs), np.array(path.points)
 
 
 @scene("b")
 def scene_text_page() -> BenchScene:
     verbs, points = text_page_arrays()
-    return BenchScene("b", "a page of text: 2000 glyphs at 14 px (DejaVu Sans), black",
+    return BenchScene("b", "a page of text: 2000 glyphs at 14 px (bezraster.text_path), black",
                       1024, 1024, WHITE, [fill_op(verbs, points, (0.0, 0.0, 0.0, 1.0))],
                       notes="one path holding all 2000 glyphs, filled once, on both sides")
 

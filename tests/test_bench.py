@@ -8,6 +8,7 @@ import json
 import numpy as np
 import pytest
 
+import bezraster as br
 from bezraster import bench
 
 skia = pytest.importorskip("skia")
@@ -90,9 +91,10 @@ def test_standard_scenes_are_as_described():
     verbs, points = bench.text_page_arrays()
     assert len(bench.SCENES["b"]().ops) == 1
     assert points.min() >= 0 and points.max() <= 1024
-    # 2000 glyphs: laying out 1999 gives a strict prefix of the same path.
-    v2, p2 = bench.text_page_arrays(glyphs=1999)
-    assert len(v2) < len(verbs) and np.array_equal(verbs[:len(v2)], v2)
+    text = bench.text_page_text()
+    assert sum(not ch.isspace() for ch in text) == 2000
+    lines = text.split("\n")
+    assert len(lines) > 10 and all(br.text_width(line, 14) <= 1024 - 64 for line in lines)
 
 
 @pytest.mark.slow
