@@ -1,0 +1,324 @@
+"""Golden comparison: bezraster's render of a scene against Skia's reference PNG.
+
+Used by tests/test_goldens.py and goldens/measure.py (which measured the
+figures the bounds below come from; tables in goldens/README.md).
+
+Three references per case, all in goldens/cases/ beside the scene:
+
+- <name>.png: Skia's render (goldens/generate.py), the golden.
+- <name>.exact.png: exact area coverage (goldens/oracle.py, shapely).
+- <name>.accumulated.png (only where it differs from exact): the ideal area
+  accumulator, i.e. bezraster's model of coverage computed exactly.
+
+Why not just a tolerance on |bezraster - Skia|
+----------------------------------------------
+Skia is not exact. Measured against the exact image, Skia is off by up to
+79/255 on a plain circle (arc_circle_svg: its curve flattening and its
+analytic AA, which snaps edge ends to 1/4 px in y), misses sub-quarter-pixel
+near-horizontal slivers entirely (sliver_near_horizontal, 45/255) and is off
+by up to 198/255 where many edges cross in a pixel row (the spirograph,
+random polygon and spline cases). bezraster is within 4/255 of exact on every
+pixel that is not a crossing. A fixed tolerance on |bezraster - Skia| loose
+enough to pass Skia's own errors (edge max ~80, edge mean up to 9) overlaps
+the figures of real bugs (a half-pixel shift of a translucent shape: edge max
+83, edge mean 6), so it cannot tell them apart; measured in goldens/README.md.
+
+The metric
+----------
+All values are premultiplied RGBA in 1/255 units (straight color is
+ill-conditioned where alpha is small: at alpha 1/255 one coverage step flips a
+channel between 0 and 255; premultiplied values are what blending uses).
+Per pixel and channel::
+
+    skia_error = |skia - exact|                      # Skia's own error, measured
+    excess     = max(0, |bezraster - skia| - skia_error)
+    excess     = min(excess, |bezraster - accumulated|)
+
+`excess` is how much further bezraster is from Skia than Skia is from the
+truth: bezraster may differ from Skia by Skia's own error, no more. Where
+Skia is right it is |bezraster - skia| itself; by the triangle inequality it
+never exceeds |bezraster - exact|. The second line accepts the ideal
+accumulator's value in the few pixels where the accumulation model itself
+departs from the truth (edges crossing or coinciding inside a pixel, a design
+property that goldens/README.md measures and reports per case), so those
+pixels are still held to the model instead of being skipped. A pixel's excess
+is the largest over its channels.
+
+Checks (bounds in `Tolerance`, derived in goldens/README.md):
+- excess_max: no pixel beyond it. Measured over every case, bezraster's
+  excess is at most 5 where edges are wound once, and 9 on the circle wound
+  twice (rule_circle_wound_twice_*: doubled winding doubles bezraster's own
+  sub-pixel flattening error); the wrong renders that change the picture
+  reach 13 or more (the smallest: alpha x 0.9). Bound 10: the largest legit
+  figure plus one 8-bit step for the rounding of the stored exact image.
+- excess_mean over all pixels: catches a widespread small error that stays
+  under excess_max everywhere. Measured legit means are at most 0.16
+  (many_disc_grid_one_path); bound 0.5.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import os
+import re
+import subprocess
+import sys
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+REPO = Path(__file__).resolve().parent.parent
+CASES_DIR = REPO / "goldens" / "cases"
+FAILURES_DIR = REPO / "golden-failures"
+GENERATOR = REPO / "goldens" / "generate.py"
+
+
+# --- cases and references ------------------------------------------------------------
+
+def case_names() -> list[str]:
+    return sorted(p.stem for p in CASES_DIR.glob("*.json"))
+
+
+def case_kind(name: str) -> str:
+    """The kind is the case name's first word (lines, quad, glyph, many, ...)."""
+    return name.split("_", 1)[0]
+
+
+def load_scene(name: str) -> dict:
+    return json.loads((CASES_DIR / f"{name}.json").read_text())
+
+
+def scene_sha1(scene: dict) -> str:
+    """Same digest as goldens/generate.py writes into each reference PNG."""
+    return hashlib.sha1(json.dumps(scene, sort_keys=True).encode()).hexdigest()
+
+
+class StaleReference(Exception):
+    pass
+
+
+def load_reference(name: str, which: str = "", required: bool = True) -> np.ndarray | None:
+    """A reference PNG (which: "" Skia, "exact", "accumulated") as straight RGBA8.
+
+    Refuses a PNG whose recorded scene digest is not the scene's: a reference
+    older than its scene must be regenerated, not trusted.
+    """
+    f = CASES_DIR / (f"{name}.{which}.png" if which else f"{name}.png")
+    if not f.exists():
+        if required:
+            raise StaleReference(f"{f.name} is missing: run python goldens/generate.py "
+                                 f"{'--exact ' if which else ''}{name}")
+        return None
+    with Image.open(f) as im:
+        recorded = im.text.get("scene-sha1")
+        rgba = np.asarray(im.convert("RGBA")).copy()
+    if recorded != scene_sha1(load_scene(name)):
+        raise StaleReference(f"{f.name} was drawn from another version of {name}.json: run "
+                             f"python goldens/generate.py {'--exact ' if which else ''}{name}")
+    return rgba
+
+
+def load_expected(name: str) -> np.ndarray:
+    return load_reference(name)
+
+
+@dataclass(frozen=True)
+class References:
+    skia: np.ndarray
+    exact: np.ndarray
+    accumulated: np.ndarray
+
+
+def load_references(name: str) -> References:
+    exact = load_reference(name, "exact")
+    accumulated = load_reference(name, "accumulated", required=False)
+    return References(load_reference(name), exact, exact if accumulated is None else accumulated)
+
+
+def render_actual(scene) -> np.ndarray:
+    """bezraster's straight RGBA8 render of a scene (dict or .json path)."""
+    import bezraster as br
+    return br.render(scene).to_array()
+
+
+def regenerate(names: list[str] | None = None) -> None:
+    """Redraw the Skia references, and the exact ones where missing or stale
+    (goldens/generate.py --exact-stale, in a fresh process)."""
+    subprocess.run([sys.executable, str(GENERATOR), "--exact-stale", *(names or [])],
+                   check=True, cwd=REPO)
+
+
+def add_options(parser) -> None:
+    """The --regen-goldens option; a conftest.py enables it with
+    ``from golden_support import add_options as pytest_addoption``
+    (or by calling it from its own pytest_addoption)."""
+    parser.addoption("--regen-goldens", action="store_true", default=False,
+                     help="redraw goldens/cases/*.png with skia-python before comparing")
+
+
+def regen_requested(config) -> bool:
+    """--regen-goldens (when a conftest registers it) or BEZRASTER_REGEN_GOLDENS=1."""
+    return bool(config.getoption("--regen-goldens", default=False)) or \
+        os.environ.get("BEZRASTER_REGEN_GOLDENS", "") not in ("", "0")
+
+
+# --- metric ------------------------------------------------------------------------------
+
+def premultiply(rgba: np.ndarray) -> np.ndarray:
+    """Straight RGBA8 to premultiplied int64 0..255: round(c * a / 255), which undoes
+    Skia's (and Canvas.to_array's) unpremultiply exactly."""
+    rgba = rgba.astype(np.int64)
+    alpha = rgba[..., 3:]
+    return np.concatenate([(rgba[..., :3] * alpha + 127) // 255, alpha], axis=-1)
+
+
+def pixel_diff(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Per pixel: largest premultiplied channel difference, (H, W) int."""
+    return np.abs(premultiply(a) - premultiply(b)).max(axis=-1)
+
+
+def excess(refs: References, actual: np.ndarray) -> np.ndarray:
+    """Per pixel: how much further bezraster is from Skia than Skia is from the truth
+    (or, where the accumulation model departs from the truth, from the model)."""
+    skia, exact, acc, br = (premultiply(x) for x in (refs.skia, refs.exact, refs.accumulated, actual))
+    beyond_skia = np.maximum(np.abs(br - skia) - np.abs(skia - exact), 0)
+    return np.minimum(beyond_skia, np.abs(br - acc)).max(axis=-1)
+
+
+@dataclass(frozen=True)
+class Metrics:
+    excess_max: int
+    excess_mean: float
+    diff_max: int          # |bezraster - Skia|, for the record
+    diff_mean: float
+
+
+def measure(refs: References, actual: np.ndarray) -> Metrics:
+    if refs.skia.shape != actual.shape:
+        raise ValueError(f"image shapes differ: expected {refs.skia.shape}, actual {actual.shape}")
+    ex = excess(refs, actual)
+    diff = pixel_diff(refs.skia, actual)
+    return Metrics(int(ex.max()), float(ex.mean()), int(diff.max()), float(diff.mean()))
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    excess_max: int
+    excess_mean: float
+
+
+#: From goldens/measure.py over every case; derivation in goldens/README.md.
+TOLERANCE = Tolerance(excess_max=10, excess_mean=0.5)
+
+
+def violations(m: Metrics, tol: Tolerance = TOLERANCE) -> list[str]:
+    """The checks `m` fails, as readable strings (empty: it passes)."""
+    return [f"{key} = {getattr(m, key):.4g} > {bound}"
+            for key, bound in asdict(tol).items() if getattr(m, key) > bound]
+
+
+# --- deliberately wrong scenes (each must be rejected) ---------------------------------
+
+def shifted(scene: dict, dx: float, dy: float) -> dict:
+    """Every shape translated by (dx, dy) device pixels."""
+    out = copy.deepcopy(scene)
+    for shape in out["shapes"]:
+        a, b, c, d, e, f = shape.get("transform", [1, 0, 0, 1, 0, 0])
+        shape["transform"] = [a, b, c, d, e + dx, f + dy]
+    return out
+
+
+def other_fill_rule(scene: dict) -> dict:
+    out = copy.deepcopy(scene)
+    for shape in out["shapes"]:
+        shape["fill_rule"] = "nonzero" if shape.get("fill_rule") == "evenodd" else "evenodd"
+    return out
+
+
+def without_last_contour(scene: dict) -> dict | None:
+    """The scene with the last subpath (from its last absolute M) of its first
+    multi-contour `path` shape removed; None if there is no such shape."""
+    out = copy.deepcopy(scene)
+    for shape in out["shapes"]:
+        if "path" in shape:
+            parts = [p for p in re.split(r"(?=M)", shape["path"]) if p.strip()]
+            if len(parts) > 1:
+                shape["path"] = "".join(parts[:-1])
+                return out
+    return None
+
+
+def alpha_scaled(scene: dict, factor: float) -> dict:
+    """Every fill's alpha multiplied by `factor` (colors rewritten as float tuples)."""
+    from bezraster.color import parse_color
+    out = copy.deepcopy(scene)
+    for shape in out["shapes"]:
+        if shape.get("fill") is not None:
+            r, g, b, a = parse_color(shape["fill"])
+            shape["fill"] = [r, g, b, a * factor]
+    return out
+
+
+WRONG = {
+    "shift x 0.5": lambda s: shifted(s, 0.5, 0.0),
+    "shift y 0.5": lambda s: shifted(s, 0.0, 0.5),
+    "shift 0.5,0.5": lambda s: shifted(s, 0.5, 0.5),
+    "fill rule": other_fill_rule,
+    "drop contour": without_last_contour,
+    "alpha x0.9": lambda s: alpha_scaled(s, 0.9),
+}
+
+
+# --- failure images ---------------------------------------------------------------------
+
+def heat_map(diff: np.ndarray) -> np.ndarray:
+    """Diff (0..255) to RGB: black 0, then blue, red, yellow, white at 255;
+    sqrt scale so that small differences show next to large ones."""
+    t = np.sqrt(np.clip(diff / 255.0, 0.0, 1.0))
+    stops = np.array([0.0, 0.25, 0.5, 0.75, 1.0])
+    colors = np.array([[0, 0, 0], [30, 60, 255], [230, 30, 30], [255, 220, 0], [255, 255, 255]])
+    rgb = np.stack([np.interp(t, stops, colors[:, c]) for c in range(3)], axis=-1)
+    rgb[diff == 0] = 0
+    return rgb.astype(np.uint8)
+
+
+def _on_checkerboard(rgba: np.ndarray) -> np.ndarray:
+    """Straight RGBA over a grey checkerboard (transparency stays visible), as RGB."""
+    h, w, _ = rgba.shape
+    yy, xx = np.mgrid[0:h, 0:w]
+    board = np.where(((yy // 4 + xx // 4) % 2)[..., None] == 0, 204.0, 153.0)
+    a = rgba[..., 3:] / 255.0
+    return (rgba[..., :3] * a + board * (1 - a)).round().astype(np.uint8)
+
+
+def failure_sheet(refs: References, actual: np.ndarray, title: str = "") -> Image.Image:
+    """Skia | heat map of |bezraster - Skia| | heat map of the excess | bezraster,
+    enlarged with nearest neighbour so that small cases are readable."""
+    from PIL import ImageDraw
+    h, w, _ = actual.shape
+    panels = [("Skia (expected)", _on_checkerboard(refs.skia)),
+              ("|bezraster - Skia|", heat_map(pixel_diff(refs.skia, actual))),
+              ("excess over Skia's own error", heat_map(excess(refs, actual))),
+              ("bezraster (actual)", _on_checkerboard(actual))]
+    scale = max(1, min(8, 256 // h, 1600 // (4 * w)))
+    gap, head = 6, 30
+    sheet = Image.new("RGB", (4 * w * scale + 3 * gap, h * scale + head), (255, 255, 255))
+    draw = ImageDraw.Draw(sheet)
+    draw.text((2, 1), title, fill=(0, 0, 0))
+    for i, (label, panel) in enumerate(panels):
+        x = i * (w * scale + gap)
+        sheet.paste(Image.fromarray(panel, "RGB").resize((w * scale, h * scale), Image.NEAREST),
+                    (x, head))
+        draw.text((x + 2, 15), label, fill=(0, 0, 0))
+    return sheet
+
+
+def write_failure_sheet(name: str, refs: References, actual: np.ndarray, title: str = "") -> Path:
+    FAILURES_DIR.mkdir(exist_ok=True)
+    out = FAILURES_DIR / f"{name}.png"
+    failure_sheet(refs, actual, title or name).save(out)
+    return out
