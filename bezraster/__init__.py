@@ -12,3 +12,4 @@ from .raster import coverage_mask
 from .path import Path
 from .pen import PathPen
 from .text import measure_text, text_path, text_width
+from .scene import render
