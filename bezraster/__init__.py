@@ -13,3 +13,4 @@ from .path import Path
 from .pen import PathPen
 from .text import measure_text, text_path, text_width
 from .scene import render
+from .bezier import Bezier
