@@ -76,9 +76,9 @@ def main(argv=None) -> int:
               flush=True)
         for label, make in gs.WRONG.items():
             wrong = make(scene)
-            if wrong is None or (label in ("fill rule", "drop contour")
-                                 and np.array_equal(render_scene(wrong), refs.skia)):
-                continue  # no such contour, or the change does not change the picture
+            if wrong is None or gs.pixel_diff(render_scene(wrong), refs.skia).max() \
+                    <= gs.TOLERANCE.excess_max:
+                continue  # nothing to change, or a change even Skia's own render hardly shows
             wa = gs.render_actual(wrong)
             wm = gs.measure(refs, wa)
             wedge = dist(gs.premultiply(wa), skia)[edge]
@@ -90,6 +90,16 @@ def main(argv=None) -> int:
     for name, label, wm, edge_fig, caught in wrong_rows:
         print(f"| {name} | {label} | {edge_fig} | {wm.excess_max} / {wm.excess_mean:.3f} | "
               f"{', '.join(c.split(' ')[0] for c in caught) or '**not rejected**'} |")
+
+    print("\n### Wrong renders by kind\n")
+    print("| wrong render | renders | rejected | smallest excess max | median excess max |")
+    print("|---|---:|---:|---:|---:|")
+    for label in gs.WRONG:
+        rows = [r for r in wrong_rows if r[1] == label]
+        if rows:
+            ex = sorted(r[2].excess_max for r in rows)
+            print(f"| {label} | {len(rows)} | {sum(bool(r[4]) for r in rows)} | {ex[0]} | "
+                  f"{ex[len(ex) // 2]} |")
 
     print("\n### Summary\n")
     lm = max(m.excess_max for _, m in legit)

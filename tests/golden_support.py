@@ -13,12 +13,13 @@ Three references per case, all in goldens/cases/ beside the scene:
 Why not just a tolerance on |bezraster - Skia|
 ----------------------------------------------
 Skia is not exact. Measured against the exact image, Skia is off by up to
-79/255 on a plain circle (arc_circle_svg: its curve flattening and its
-analytic AA, which snaps edge ends to 1/4 px in y), misses sub-quarter-pixel
-near-horizontal slivers entirely (sliver_near_horizontal, 45/255) and is off
-by up to 198/255 where many edges cross in a pixel row (the spirograph,
-random polygon and spline cases). bezraster is within 4/255 of exact on every
-pixel that is not a crossing. A fixed tolerance on |bezraster - Skia| loose
+79/255 on a plain circle (arc_circle_svg; drawn as a 4000-gon instead of
+conics its error is 21, so most of it is Skia's curve edge stepping), by up
+to 28 on plain polygons (its analytic AA), misses sub-quarter-pixel
+near-horizontal slivers entirely (sliver_near_horizontal, 45/255: its AA
+snaps edge ends to 1/4 px in y) and is off by up to 198/255 where many edges
+cross in a pixel row (the spirograph, random polygon and spline cases).
+bezraster is within 5/255 of exact on every pixel where no edges cross. A fixed tolerance on |bezraster - Skia| loose
 enough to pass Skia's own errors (edge max ~80, edge mean up to 9) overlaps
 the figures of real bugs (a half-pixel shift of a translucent shape: edge max
 83, edge mean 6), so it cannot tell them apart; measured in goldens/README.md.
@@ -41,19 +42,22 @@ never exceeds |bezraster - exact|. The second line accepts the ideal
 accumulator's value in the few pixels where the accumulation model itself
 departs from the truth (edges crossing or coinciding inside a pixel, a design
 property that goldens/README.md measures and reports per case), so those
-pixels are still held to the model instead of being skipped. A pixel's excess
-is the largest over its channels.
+pixels are still held to the model instead of being skipped
+(test_golden_without_model_allowance runs the strict form and lists the cases
+where the model shows as strict xfails). A pixel's excess is the largest over
+its channels.
 
 Checks (bounds in `Tolerance`, derived in goldens/README.md):
 - excess_max: no pixel beyond it. Measured over every case, bezraster's
-  excess is at most 5 where edges are wound once, and 9 on the circle wound
-  twice (rule_circle_wound_twice_*: doubled winding doubles bezraster's own
-  sub-pixel flattening error); the wrong renders that change the picture
-  reach 13 or more (the smallest: alpha x 0.9). Bound 10: the largest legit
+  excess is at most 4 where no edges cross or coincide, 6 on the 300-cubic
+  evenodd spline, 8 and 9 on the circle wound twice (rule_circle_wound_twice_*:
+  doubled winding doubles bezraster's own sub-pixel flattening error). The
+  312 wrong renders that change the picture score 13 or more (the smallest:
+  alpha x 0.9 on opaque shapes; shifts >= 22). Bound 10: the largest legit
   figure plus one 8-bit step for the rounding of the stored exact image.
 - excess_mean over all pixels: catches a widespread small error that stays
-  under excess_max everywhere. Measured legit means are at most 0.16
-  (many_disc_grid_one_path); bound 0.5.
+  under excess_max everywhere. Measured legit means are at most 0.25
+  (many_random_spline_300_evenodd); bound 0.5.
 """
 
 from __future__ import annotations
@@ -181,12 +185,15 @@ def pixel_diff(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.abs(premultiply(a) - premultiply(b)).max(axis=-1)
 
 
-def excess(refs: References, actual: np.ndarray) -> np.ndarray:
+def excess(refs: References, actual: np.ndarray, model_allowance: bool = True) -> np.ndarray:
     """Per pixel: how much further bezraster is from Skia than Skia is from the truth
-    (or, where the accumulation model departs from the truth, from the model)."""
+    (or, with model_allowance, where the accumulation model departs from the truth,
+    how far bezraster is from the model)."""
     skia, exact, acc, br = (premultiply(x) for x in (refs.skia, refs.exact, refs.accumulated, actual))
     beyond_skia = np.maximum(np.abs(br - skia) - np.abs(skia - exact), 0)
-    return np.minimum(beyond_skia, np.abs(br - acc)).max(axis=-1)
+    if model_allowance:
+        beyond_skia = np.minimum(beyond_skia, np.abs(br - acc))
+    return beyond_skia.max(axis=-1)
 
 
 @dataclass(frozen=True)
@@ -197,10 +204,10 @@ class Metrics:
     diff_mean: float
 
 
-def measure(refs: References, actual: np.ndarray) -> Metrics:
+def measure(refs: References, actual: np.ndarray, model_allowance: bool = True) -> Metrics:
     if refs.skia.shape != actual.shape:
         raise ValueError(f"image shapes differ: expected {refs.skia.shape}, actual {actual.shape}")
-    ex = excess(refs, actual)
+    ex = excess(refs, actual, model_allowance)
     diff = pixel_diff(refs.skia, actual)
     return Metrics(int(ex.max()), float(ex.mean()), int(diff.max()), float(diff.mean()))
 

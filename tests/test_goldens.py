@@ -29,11 +29,11 @@ def regenerated(request):
         gs.regenerate()
 
 
-def compare_or_explain(name: str, scene: dict):
+def compare_or_explain(name: str, scene: dict, model_allowance: bool = True):
     """(metrics, failed checks, references, bezraster's image) for a scene against name's references."""
     refs = gs.load_references(name)
     actual = gs.render_actual(scene)
-    m = gs.measure(refs, actual)
+    m = gs.measure(refs, actual, model_allowance)
     return m, gs.violations(m), refs, actual
 
 
@@ -50,6 +50,40 @@ def test_golden(name):
             f"{name}: {'; '.join(bad)} (|bezraster - Skia| max {m.diff_max}, mean {m.diff_mean:.2f})")
         pytest.fail(f"{name} differs from Skia beyond Skia's own error: {'; '.join(bad)}; "
                     f"see {sheet}", pytrace=False)
+
+
+# Cases where bezraster is further from Skia than Skia is from the truth *because
+# of its coverage model*: the accumulated winding x area per pixel, with the fill
+# rule applied to the sum, is not the area of the filled region when edges cross
+# or coincide inside the pixel. Figures without the model allowance (goldens/README.md):
+# excess max / mean / pixels over the bound. They pass test_golden, which holds those
+# pixels to the ideal accumulator instead; here they are expected to fail, strictly, so
+# that a change of model (or of these scenes) is noticed.
+MODEL_LIMITED = {
+    "cubic_cusp_and_inflection": "37 / 0.008 / 2 px: the cusp's self-crossing",
+    "degree_quartic_quintic": "35 / 0.015 / 1 px: a self-crossing of the quintic",
+    "many_random_polygon_200_evenodd": "244 / 7.25 / 1937 px: hundreds of crossings",
+    "many_random_spline_300_evenodd": "187 / 6.99 / 8696 px: thousands of crossings",
+    "many_random_spline_300_nonzero": "165 / 1.56 / 2304 px: thousands of crossings",
+    "many_spirograph_evenodd": "177 / 0.54 / 402 px: crossings",
+    "many_spirograph_nonzero": "52 / 0.025 / 30 px: crossings",
+    "rule_circle_wound_twice_evenodd": "239 / 2.74 / 244 px: coincident edges leave a "
+                                       "visible ring where evenodd leaves nothing",
+    "rule_circle_wound_twice_nonzero": "119 / 1.32 / 196 px: coincident edges, the outline "
+                                       "pixels doubled (too dark)",
+    "rule_triple_winding_evenodd": "14 / 0.014 / 1 px: a crossing",
+    "transform_skew_and_mirror": "19 / 0.021 / 2 px: the star's self-crossings",
+}
+
+
+@pytest.mark.parametrize("name", [
+    pytest.param(n, marks=pytest.mark.xfail(strict=True, reason=f"accumulation model: {MODEL_LIMITED[n]}"))
+    if n in MODEL_LIMITED else n for n in CASES])
+def test_golden_without_model_allowance(name):
+    """The strict form of test_golden: bezraster may differ from Skia by Skia's own
+    error and no more, anywhere."""
+    m, bad, _, _ = compare_or_explain(name, gs.load_scene(name), model_allowance=False)
+    assert not bad, f"{name}: {'; '.join(bad)}"
 
 
 @pytest.mark.parametrize("name", CASES)
