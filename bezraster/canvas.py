@@ -18,7 +18,7 @@ from .color import parse_color
 from .flatten import check_tolerance
 from .kernels.composite import premultiplied_color
 from .kernels.fill import fill_path
-from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule
+from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule, path_arrays
 
 #: Largest canvas side, in pixels.
 MAX_SIDE = 65536
@@ -60,7 +60,7 @@ class Canvas:
         premul = _premultiplied(color)
         evenodd = check_fill_rule(fill_rule)
         tol = check_tolerance(tolerance)
-        verbs, points = _path_arrays(path, "Canvas.fill")
+        verbs, points = path_arrays(path, "Canvas.fill")
         if verbs.size == 0:
             return self
         bad = fill_path(self._pixels, verbs, points, MAX_COORDINATE, tol, evenodd,
@@ -121,12 +121,3 @@ def _premultiplied(color) -> int:
         return _premultiplied_cached(color)
     except TypeError:  # unhashable (a list or an array): parse each time
         return premultiplied_color(*parse_color(color))
-
-
-def _path_arrays(path, where: str):
-    try:
-        verbs = path.verbs
-        points = path.points
-    except AttributeError:
-        raise TypeError(f"{where}: expected a bezraster.Path, got {type(path).__name__}") from None
-    return verbs, np.ascontiguousarray(points, dtype=np.float64)

@@ -26,6 +26,27 @@ def check_fill_rule(fill_rule: str) -> bool:
     return fill_rule == "evenodd"
 
 
+def _read_only(array: np.ndarray, dtype) -> np.ndarray:
+    view = np.ascontiguousarray(array, dtype=dtype).view()
+    view.flags.writeable = False
+    return view
+
+
+def path_arrays(path, where: str) -> tuple[np.ndarray, np.ndarray]:
+    """A path's (verbs, points) as the kernels take them.
+
+    Always read-only contiguous views: numba compiles one specialisation per
+    argument type, and writable and read-only arrays are different types, so
+    handing the kernels a mix would compile the whole pipeline twice (tens
+    of seconds each on a cold cache).
+    """
+    try:
+        verbs, points = path.verbs, path.points
+    except AttributeError:
+        raise TypeError(f"{where}: expected a bezraster.Path, got {type(path).__name__}") from None
+    return _read_only(verbs, np.uint8), _read_only(points, np.float64)
+
+
 def bad_point_error(points: np.ndarray, i: int, where: str) -> ValueError:
     """The error for point i, found non-finite or out of range."""
     x, y = (float(v) for v in points[i])
@@ -61,9 +82,9 @@ def coverage_mask(path, width: int, height: int, fill_rule: str = "nonzero",
     """
     evenodd = check_fill_rule(fill_rule)
     tol = check_tolerance(tolerance)
-    points = np.ascontiguousarray(path.points, dtype=np.float64)
+    verbs, points = path_arrays(path, "coverage_mask")
     check_device_points(points, "coverage_mask")
-    pos, cov = fill_spans(path.verbs, points, int(width), int(height), evenodd,
+    pos, cov = fill_spans(verbs, points, int(width), int(height), evenodd,
                           bool(antialias), tol)
     mask = np.zeros((int(height), int(width)))
     for (row, x0, x1), c in zip(pos, cov):

@@ -46,8 +46,10 @@ def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
     dy = yb - ya
     if dy <= 0.0:
         return n
-    xl = min(xa, xb)
-    xr = max(xa, xb)
+    # Clipping keeps x in [0, W]; clamping again costs nothing and keeps the
+    # column loop bounded whatever rounding did.
+    xl = min(max(min(xa, xb), 0.0), width)
+    xr = min(max(max(xa, xb), 0.0), width)
     first = math.floor(xl)
     if xr <= first + 1.0:  # one column (a vertical piece on a boundary too)
         mid = (xl + xr) * 0.5
@@ -88,7 +90,9 @@ def _walk_edge(x0, y0, x1, y1, width, cells, n):
     if y0 > y1:
         x0, y0, x1, y1 = x1, y1, x0, y0
         sign = -1.0
-    dxdy = (x1 - x0) / (y1 - y0)
+    # x at a row boundary by the fraction of the edge's height (in [0, 1]):
+    # a slope dx/dy could overflow for a near-horizontal edge (tiny dy),
+    # and 0 * inf is NaN, which would send the column walk astray.
     lo = min(x0, x1)
     hi = max(x0, x1)
     row = math.floor(y0)
@@ -96,7 +100,7 @@ def _walk_edge(x0, y0, x1, y1, width, cells, n):
     xa = x0
     while ya < y1:
         yb = min(row + 1.0, y1)
-        xb = x1 if yb >= y1 else min(hi, max(lo, x0 + (yb - y0) * dxdy))
+        xb = x1 if yb >= y1 else _clamp(_x_at(x0, y0, x1, y1, yb), lo, hi)
         n = _row_piece(xa, ya - row, xb, yb - row, row, sign, width, cells, n)
         ya = yb
         xa = xb
@@ -129,41 +133,49 @@ def edge_cell_bound(x0, y0, x1, y1, width, height):
 
 
 @kernel
+def _clamp(v, a, b):
+    """v clamped to the interval between a and b (in either order)."""
+    return min(max(v, min(a, b)), max(a, b))
+
+
+@kernel
 def add_edge(x0, y0, x1, y1, width, height, cells, n):
-    """Clip an edge to [0, W] x [0, H] and append its cells from row n."""
+    """Clip an edge to [0, W] x [0, H] and append its cells from row n.
+
+    Every cut point is clamped to the edge's own extent, so rounding can
+    never move a piece outside the box (a piece outside would make the row
+    walk run over rows that do not exist).
+    """
     if y0 == y1 or (y0 <= 0.0 and y1 <= 0.0) or (y0 >= height and y1 >= height):
         return n
-    if x0 >= width and x1 >= width:
-        return n
-    # Clip in y (exact parameter along the edge).
+    # Clip in y.
     if y0 < 0.0 or y0 > height:
         yc = 0.0 if y0 < 0.0 else height
-        x0 = _x_at(x0, y0, x1, y1, yc)
-        y0 = yc
+        x0, y0 = _clamp(_x_at(x0, y0, x1, y1, yc), x0, x1), yc
     if y1 < 0.0 or y1 > height:
         yc = 0.0 if y1 < 0.0 else height
-        x1 = _x_at(x0, y0, x1, y1, yc)
-        y1 = yc
-    # Cut at x = 0 and x = W; the part left of 0 is moved onto x = 0.
-    flip = x0 > x1
-    if flip:
-        xl, yl, xr, yr = x1, y1, x0, y0
-    else:
-        xl, yl, xr, yr = x0, y0, x1, y1
-    if xr <= 0.0:
+        x1, y1 = _clamp(_x_at(x0, y0, x1, y1, yc), x0, x1), yc
+    if y0 == y1 or (x0 >= width and x1 >= width):
+        return n
+    if x0 <= 0.0 and x1 <= 0.0:  # wholly left: only its cover counts
         return _walk_edge(0.0, y0, 0.0, y1, width, cells, n)
-    if xl < 0.0:
-        ym = _y_at(xl, yl, xr, yr, 0.0)
-        if flip:
-            n = _walk_edge(0.0, ym, 0.0, yl, width, cells, n)
+    # Cut at x = 0 (the left part moves onto x = 0) and at x = W (the right
+    # part is dropped).  Pieces are walked in the edge's own direction.
+    if x0 < 0.0 or x1 < 0.0:
+        ym = _clamp(_y_at(x0, y0, x1, y1, 0.0), y0, y1)
+        if x0 < 0.0:
+            n = _walk_edge(0.0, y0, 0.0, ym, width, cells, n)
+            x0, y0 = 0.0, ym
         else:
-            n = _walk_edge(0.0, yl, 0.0, ym, width, cells, n)
-        xl, yl = 0.0, ym
-    if xr > width:
-        xr, yr = width, _y_at(xl, yl, xr, yr, width)
-    if flip:
-        return _walk_edge(xr, yr, xl, yl, width, cells, n)
-    return _walk_edge(xl, yl, xr, yr, width, cells, n)
+            n = _walk_edge(0.0, ym, 0.0, y1, width, cells, n)
+            x1, y1 = 0.0, ym
+    if x0 > width or x1 > width:
+        ym = _clamp(_y_at(x0, y0, x1, y1, width), y0, y1)
+        if x0 > width:
+            x0, y0 = width, ym
+        else:
+            x1, y1 = width, ym
+    return _walk_edge(x0, y0, x1, y1, width, cells, n)
 
 
 @kernel
