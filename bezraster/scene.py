@@ -22,6 +22,7 @@ from numbers import Real
 
 from .canvas import Canvas
 from .color import parse_color
+from .flatten import check_tolerance
 from .path import Path
 
 SCENE_KEYS = {"width", "height", "background", "shapes"}
@@ -32,8 +33,13 @@ STROKE_KEYS = {"stroke", "stroke_width", "line_join", "line_cap", "miter_limit",
 FILL_RULES = ("nonzero", "evenodd")
 
 
-def render(scene) -> Canvas:
-    """Draw a scene (a dict, or the path of a .json file) and return its Canvas."""
+def render(scene, tolerance: float | None = None) -> Canvas:
+    """Draw a scene (a dict, or the path of a .json file) and return its Canvas.
+
+    ``tolerance``: flattening tolerance in pixels for every shape (None:
+    bezraster.DEFAULT_TOLERANCE).
+    """
+    tolerance = check_tolerance(tolerance)
     scene = _load(scene)
     width, height, background = _check_scene(scene)
     fills = [_prepare_shape(shape, f"shapes[{i}]") for i, shape in enumerate(scene["shapes"])]
@@ -43,7 +49,7 @@ def render(scene) -> Canvas:
         raise ValueError(f"scene: {exc}") from None
     for path, color, fill_rule in fills:
         if color is not None:
-            canvas.fill(path, color, fill_rule=fill_rule)
+            canvas.fill(path, color, fill_rule=fill_rule, tolerance=tolerance)
     return canvas
 
 

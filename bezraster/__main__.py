@@ -1,0 +1,5 @@
+"""``python -m bezraster``: the command line."""
+
+from .cli import main
+
+main()
