@@ -69,17 +69,26 @@ def _cache_dir() -> str | None:
 _CACHE_DIR = None if numba.core.config.DISABLE_JIT else _cache_dir()
 
 
-def kernel(fn):
-    """Compile ``fn`` as a numba kernel, cached on disk where possible."""
+def kernel(fn=None, *, inline: bool = False):
+    """Compile ``fn`` as a numba kernel, cached on disk where possible.
+
+    ``inline=True`` (as ``@kernel(inline=True)``) inlines the function into
+    its callers at numba's level: no call, and above all no reference
+    counting of the array arguments, which costs more than the arithmetic
+    in the per-cell helpers of the scan converter.
+    """
+    if fn is None:
+        return lambda f: kernel(f, inline=inline)
+    options = {"nogil": True, "inline": "always" if inline else "never"}
     if _CACHE_DIR is None:
-        return numba.njit(cache=False, nogil=True)(fn)
+        return numba.njit(cache=False, **options)(fn)
     # numba picks a function's cache location when it is decorated, from
     # config.CACHE_DIR; set it for our kernels only and put it back.
     saved = numba.core.config.CACHE_DIR
     numba.core.config.CACHE_DIR = _CACHE_DIR
     try:
-        return numba.njit(cache=True, nogil=True)(fn)
+        return numba.njit(cache=True, **options)(fn)
     except Exception:  # no usable cache locator after all
-        return numba.njit(cache=False, nogil=True)(fn)
+        return numba.njit(cache=False, **options)(fn)
     finally:
         numba.core.config.CACHE_DIR = saved

@@ -36,7 +36,7 @@ import numpy as np
 from ._jit import kernel
 
 
-@kernel
+@kernel(inline=True)
 def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
     """Cells of an edge piece inside one row; y in row-local units [0, 1].
 
@@ -55,10 +55,16 @@ def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
         mid = (xl + xr) * 0.5
         col = math.floor(mid)
         if col < width:
+            area = sign * dy * (1.0 - (mid - col))
+            if n > 0 and cells[n - 1, 0] == col and cells[n - 1, 1] == row:
+                # Short segments often stay in one pixel: merge, fewer cells.
+                cells[n - 1, 2] += sign * dy
+                cells[n - 1, 3] += area
+                return n
             cells[n, 0] = col
             cells[n, 1] = row
             cells[n, 2] = sign * dy
-            cells[n, 3] = sign * dy * (1.0 - (mid - col))
+            cells[n, 3] = area
             n += 1
         return n
     # Several columns: walk left to right.  |dy| per unit x is constant and
@@ -81,7 +87,7 @@ def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
     return n
 
 
-@kernel
+@kernel(inline=True)
 def _walk_edge(x0, y0, x1, y1, width, cells, n):
     """Cells of an edge lying inside the clip box, row by row."""
     if y0 == y1:
@@ -138,7 +144,7 @@ def _clamp(v, a, b):
     return min(max(v, min(a, b)), max(a, b))
 
 
-@kernel
+@kernel(inline=True)
 def add_edge(x0, y0, x1, y1, width, height, cells, n):
     """Clip an edge to [0, W] x [0, H] and append its cells from row n.
 
@@ -178,7 +184,7 @@ def add_edge(x0, y0, x1, y1, width, height, cells, n):
     return _walk_edge(x0, y0, x1, y1, width, cells, n)
 
 
-@kernel
+@kernel(inline=True)
 def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n):
     """Pixel-centre sampling: one full-strength cell per row centre crossed.
 
@@ -238,36 +244,30 @@ def polylines_to_cells(verts, starts, width, height, antialias):
 
 
 @kernel
-def _sort_row(order, lo, hi, cols):
-    """Sort order[lo:hi] by column: insertion sort (cells arrive nearly sorted)."""
-    m = hi - lo
-    if m > 48:
-        seg = order[lo:hi].copy()
-        keys = np.empty(m)
-        for i in range(m):
-            keys[i] = cols[seg[i]]
-        perm = np.argsort(keys, kind="mergesort")
-        for i in range(m):
-            order[lo + i] = seg[perm[i]]
-        return
-    for i in range(lo + 1, hi):
-        item = order[i]
-        key = cols[item]
-        j = i - 1
-        while j >= lo and cols[order[j]] > key:
-            order[j + 1] = order[j]
-            j -= 1
-        order[j + 1] = item
-
-
-@kernel
 def cells_by_row(cells):
-    """Counting sort by row, then by column: (order, row_start, first_row)."""
+    """Order of cells by (row, column): (order, row_start, first_row).
+
+    Two counting sorts (LSD radix): by column, then stably by row, so the
+    work is linear in cells plus the path's width and height in pixels
+    (never the canvas's).  Row r's cells are order[row_start[r]:row_start[r+1]].
+    """
     n = cells.shape[0]
     if n == 0:
         return np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64), 0
+    c0 = int(cells[:, 0].min())
+    c1 = int(cells[:, 0].max())
     r0 = int(cells[:, 1].min())
     r1 = int(cells[:, 1].max())
+    col_next = np.zeros(c1 - c0 + 2, dtype=np.int64)
+    for i in range(n):
+        col_next[int(cells[i, 0]) - c0 + 1] += 1
+    for c in range(c1 - c0 + 1):
+        col_next[c + 1] += col_next[c]
+    by_col = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        c = int(cells[i, 0]) - c0
+        by_col[col_next[c]] = i
+        col_next[c] += 1
     rows = r1 - r0 + 1
     row_start = np.zeros(rows + 1, dtype=np.int64)
     for i in range(n):
@@ -276,13 +276,11 @@ def cells_by_row(cells):
         row_start[r + 1] += row_start[r]
     fill = row_start[:-1].copy()
     order = np.empty(n, dtype=np.int64)
-    for i in range(n):
+    for k in range(n):
+        i = by_col[k]
         r = int(cells[i, 1]) - r0
         order[fill[r]] = i
         fill[r] += 1
-    cols = cells[:, 0].copy()
-    for r in range(rows):
-        _sort_row(order, row_start[r], row_start[r + 1], cols)
     return order, row_start, r0
 
 
