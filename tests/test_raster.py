@@ -240,3 +240,24 @@ def test_thousands_of_segments():
         path.cubic_to(*rng.uniform(-20, 120, 6))
     mask = br.coverage_mask(path.close(), 100, 100, "evenodd")
     assert 0.0 <= mask.min() and mask.max() <= 1.0
+
+
+def _spans_to_mask(spans, width, height):
+    mask = np.zeros((height, width))
+    for (row, x0, x1), c in zip(*spans):
+        mask[row, x0:x1] = c
+    return mask
+
+
+@SETTINGS
+@given(random_paths(on_canvas), st.booleans(), st.booleans())
+def test_dense_and_sorted_sweeps_agree(path, evenodd, antialias):
+    """The two ways from cells to spans (chosen by density) give one image."""
+    from bezraster.flatten import flatten_path
+    from bezraster.kernels import scan
+    verts, starts = flatten_path(path.verbs, path.points, 0.01, (-1, -1, 41, 33))
+    cells = scan.polylines_to_cells(verts, starts, 40.0, 32.0, antialias)
+    sorted_spans = scan.sweep(cells, *scan.cells_by_row(cells), 40.0, evenodd)
+    dense_spans = scan.sweep_dense(cells, 40.0, evenodd)
+    assert np.abs(_spans_to_mask(sorted_spans, 40, 32)
+                  - _spans_to_mask(dense_spans, 40, 32)).max() < 1e-9

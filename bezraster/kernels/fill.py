@@ -13,7 +13,7 @@ import numpy as np
 from ._jit import kernel
 from .composite import composite_spans
 from .flatten import flatten_path_sized
-from .scan import cells_by_row, polylines_to_cells, sweep
+from .scan import cells_to_spans, polylines_to_cells
 
 #: How far outside the canvas curves are still subdivided finely (pixels).
 #: Zero would do for exactness (see flatten.py); a margin keeps pieces that
@@ -39,8 +39,7 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias):
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
     verts, starts = flatten_path_sized(verbs, points, tol, clip)
     cells = polylines_to_cells(verts, starts, width, height, antialias)
-    order, row_start, first_row = cells_by_row(cells)
-    return sweep(cells, order, row_start, first_row, width, evenodd)
+    return cells_to_spans(cells, width, evenodd)
 
 
 @kernel

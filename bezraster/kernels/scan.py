@@ -340,3 +340,77 @@ def sweep(cells, order, row_start, first_row, width, evenodd):
                     span_cov[m] = cov
                     m += 1
     return span_pos[:m], span_cov[:m]
+
+
+#: Dense accumulation is used when the cells' bounding box has at most this
+#: many pixels per cell: scanning a pixel costs about a nanosecond, sorting
+#: and sweeping a cell tens of nanoseconds.  It also bounds the buffer by
+#: the edge length, never by the canvas.
+DENSE_PIXELS_PER_CELL = 16.0
+
+
+@kernel
+def sweep_dense(cells, width, evenodd):
+    """The same spans as cells_by_row + sweep, without sorting.
+
+    Cells are accumulated into a buffer over their bounding box (plus one
+    column): a cell's area goes to its own column and cover - area to the
+    next, so that a prefix sum along the row gives each pixel's value
+    (the font-rs layout).  A run of equal prefix sums is one span; after the
+    last column the value holds to the canvas's right edge.
+    """
+    n = cells.shape[0]
+    span_pos = np.empty((2 * n + 1, 3), dtype=np.int64)
+    span_cov = np.empty(2 * n + 1)
+    if n == 0:
+        return span_pos[:0], span_cov[:0]
+    c0 = int(cells[:, 0].min())
+    r0 = int(cells[:, 1].min())
+    w = int(cells[:, 0].max()) - c0 + 2
+    rows = int(cells[:, 1].max()) - r0 + 1
+    acc = np.zeros((rows, w))
+    for i in range(n):
+        r = int(cells[i, 1]) - r0
+        c = int(cells[i, 0]) - c0
+        acc[r, c] += cells[i, 3]
+        acc[r, c + 1] += cells[i, 2] - cells[i, 3]
+    m = 0
+    right = int(width)
+    for r in range(rows):
+        value = 0.0
+        start = 0
+        for c in range(w):
+            nxt = value + acc[r, c]
+            if nxt != value:
+                if c > start:
+                    cov = apply_fill_rule(value, evenodd)
+                    if cov > 1e-9:
+                        span_pos[m, 0] = r0 + r
+                        span_pos[m, 1] = c0 + start
+                        span_pos[m, 2] = c0 + c
+                        span_cov[m] = cov
+                        m += 1
+                start = c
+                value = nxt
+        if c0 + start < right:
+            cov = apply_fill_rule(value, evenodd)
+            if cov > 1e-9:
+                span_pos[m, 0] = r0 + r
+                span_pos[m, 1] = c0 + start
+                span_pos[m, 2] = right
+                span_cov[m] = cov
+                m += 1
+    return span_pos[:m], span_cov[:m]
+
+
+@kernel
+def cells_to_spans(cells, width, evenodd):
+    """Spans from unsorted cells, densely or by sorting, whichever is cheaper."""
+    n = cells.shape[0]
+    if n > 0:
+        area = (cells[:, 0].max() - cells[:, 0].min() + 2.0) * \
+            (cells[:, 1].max() - cells[:, 1].min() + 1.0)
+        if area <= DENSE_PIXELS_PER_CELL * n:
+            return sweep_dense(cells, width, evenodd)
+    order, row_start, first_row = cells_by_row(cells)
+    return sweep(cells, order, row_start, first_row, width, evenodd)
