@@ -96,6 +96,28 @@ def _box_outside(x0, y0, x1, y1, x2, y2, x3, y3, clip):
             or min(min(y0, y1), min(y2, y3)) > clip[3])
 
 
+#: Wang counts up to this are emitted as uniform pieces (see flatten_cubic).
+UNIFORM_MAX = 8
+
+
+@kernel
+def _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n):
+    """The cubic at t = i / count, i = 1..count (the last point exactly)."""
+    # Power basis: B(t) = a0 + t (a1 + t (a2 + t a3)).
+    a1x, a1y = 3.0 * (bx - ax), 3.0 * (by - ay)
+    a2x, a2y = 3.0 * (cx - 2.0 * bx + ax), 3.0 * (cy - 2.0 * by + ay)
+    a3x, a3y = dx - ax + 3.0 * (bx - cx), dy - ay + 3.0 * (by - cy)
+    step = 1.0 / count
+    for i in range(1, count):
+        t = i * step
+        out[n, 0] = ax + t * (a1x + t * (a2x + t * a3x))
+        out[n, 1] = ay + t * (a1y + t * (a2y + t * a3y))
+        n += 1
+    out[n, 0] = dx
+    out[n, 1] = dy
+    return n + 1
+
+
 @kernel
 def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
     """Append a cubic's polyline (start point excluded) to ``out`` from row n.
@@ -125,12 +147,12 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
         if not (depth >= MAX_DEPTH or _box_outside(ax, ay, bx, by, cx, cy, dx, dy, clip)
                 or _cubic_is_flat(ax, ay, bx, by, cx, cy, dx, dy, tol)):
             count = _cubic_wang_count(ax, ay, bx, by, cx, cy, dx, dy, tol)
-        if count <= 1:
-            if n >= cap:
+        if count <= UNIFORM_MAX:
+            # Wang's count is small: its uniform pieces are within tol, and
+            # evaluating them directly is cheaper than splitting further.
+            if n + count > cap:
                 return OVERFLOW
-            out[n, 0] = dx
-            out[n, 1] = dy
-            n += 1
+            n = _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n)
             continue
         # de Casteljau at t = floor(count / 2) / count.
         t = (count // 2) / count
