@@ -305,7 +305,14 @@ class Bezier:
 
     def bounds(self) -> tuple[float, float, float, float]:
         """Tight (xmin, ymin, xmax, ymax): the curve at ends and derivative roots."""
-        hodo = self.degree * (self._points[1:] - self._points[:-1])
+        # The parameters of the extremes do not change under scaling, so the
+        # roots are found for control points scaled to unit size: tiny
+        # (subnormal) or huge coordinates would under- or overflow in the
+        # quadratic formula and lose a root.
+        scale = np.abs(self._points).max(axis=0)
+        scale[scale == 0.0] = 1.0
+        unit = self._points / scale
+        hodo = self.degree * (unit[1:] - unit[:-1])
         ts = [0.0, 1.0]
         if len(hodo) > 1:  # a line's derivative is constant: no interior extremes
             power = _power_coefficients(hodo)

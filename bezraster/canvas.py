@@ -44,6 +44,8 @@ class Canvas:
     def __init__(self, width: int, height: int, background=None):
         self.width, self.height = _check_size(width, height)
         self._pixels = np.zeros((self.height, self.width), dtype=np.uint32)
+        # Kept all zero between fills; see kernels/scan.py sweep_dense.
+        self._scratch = np.zeros(0)
         if background is not None:
             self._pixels[:] = premultiplied_color(*parse_color(background))
 
@@ -63,8 +65,8 @@ class Canvas:
         verbs, points = path_arrays(path, "Canvas.fill")
         if verbs.size == 0:
             return self
-        bad = fill_path(self._pixels, verbs, points, MAX_COORDINATE, tol, evenodd,
-                        bool(antialias), premul)
+        bad, self._scratch = fill_path(self._pixels, verbs, points, MAX_COORDINATE, tol,
+                                       evenodd, bool(antialias), premul, self._scratch)
         if bad >= 0:
             raise bad_point_error(points, bad, "Canvas.fill")
         return self

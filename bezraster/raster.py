@@ -69,8 +69,9 @@ def fill_spans(verbs: np.ndarray, points: np.ndarray, width: int, height: int,
     ``verbs``/``points`` as in bezraster.path, already in device space and
     checked.  Each contour is closed implicitly.
     """
-    return _fill.path_spans(verbs, points, float(width), float(height), tolerance,
-                            evenodd, antialias)
+    pos, cov, _ = _fill.path_spans(verbs, points, float(width), float(height), tolerance,
+                                   evenodd, antialias, np.zeros(0))
+    return pos, cov
 
 
 def coverage_mask(path, width: int, height: int, fill_rule: str = "nonzero",

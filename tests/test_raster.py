@@ -258,6 +258,6 @@ def test_dense_and_sorted_sweeps_agree(path, evenodd, antialias):
     verts, starts = flatten_path(path.verbs, path.points, 0.01, (-1, -1, 41, 33))
     cells = scan.polylines_to_cells(verts, starts, 40.0, 32.0, antialias)
     sorted_spans = scan.sweep(cells, *scan.cells_by_row(cells), 40.0, evenodd)
-    dense_spans = scan.sweep_dense(cells, 40.0, evenodd)
+    dense_spans = scan.sweep_dense(cells, 40.0, evenodd, np.zeros(0))[:2]
     assert np.abs(_spans_to_mask(sorted_spans, 40, 32)
                   - _spans_to_mask(dense_spans, 40, 32)).max() < 1e-9

@@ -34,25 +34,29 @@ def first_bad_point(points, limit):
 
 
 @kernel
-def path_spans(verbs, points, width, height, tol, evenodd, antialias):
-    """Coverage spans of a filled path (see scan.sweep for the layout)."""
+def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
+    """Coverage spans of a filled path (see scan.sweep for the layout).
+
+    Returns (positions, coverage, scratch); see scan.sweep_dense for the
+    scratch buffer.
+    """
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
     verts, starts = flatten_path_sized(verbs, points, tol, clip)
     cells = polylines_to_cells(verts, starts, width, height, antialias)
-    return cells_to_spans(cells, width, evenodd)
+    return cells_to_spans(cells, width, evenodd, scratch)
 
 
 @kernel
-def fill_path(pixels, verbs, points, limit, tol, evenodd, antialias, color):
+def fill_path(pixels, verbs, points, limit, tol, evenodd, antialias, color, scratch):
     """Fill a path into ``pixels`` (H, W) uint32 premultiplied.
 
-    Returns -1, or the index of the first point beyond ±limit (then nothing
-    is drawn).
+    Returns (bad, scratch): bad is -1, or the index of the first point beyond
+    ±limit (then nothing is drawn); scratch as in scan.sweep_dense.
     """
     bad = first_bad_point(points, limit)
     if bad >= 0:
-        return bad
-    pos, cov = path_spans(verbs, points, float(pixels.shape[1]), float(pixels.shape[0]),
-                          tol, evenodd, antialias)
+        return bad, scratch
+    pos, cov, scratch = path_spans(verbs, points, float(pixels.shape[1]),
+                                   float(pixels.shape[0]), tol, evenodd, antialias, scratch)
     composite_spans(pixels, pos, cov, color)
-    return -1
+    return -1, scratch

@@ -185,6 +185,19 @@ def add_edge(x0, y0, x1, y1, width, height, cells, n):
 
 
 @kernel(inline=True)
+def add_edge_fast(x0, y0, x1, y1, width, height, cells, n):
+    """add_edge, with a shortcut for the commonest edge of a finely flattened
+    curve: inside the canvas and within one pixel row."""
+    row = math.floor(y0)
+    if (row == math.floor(y1) and 0.0 <= y0 and y1 < height
+            and 0.0 <= min(x0, x1) and max(x0, x1) <= width):
+        if y0 < y1:
+            return _row_piece(x0, y0 - row, x1, y1 - row, row, 1.0, width, cells, n)
+        return _row_piece(x1, y1 - row, x0, y0 - row, row, -1.0, width, cells, n)
+    return add_edge(x0, y0, x1, y1, width, height, cells, n)
+
+
+@kernel(inline=True)
 def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n):
     """Pixel-centre sampling: one full-strength cell per row centre crossed.
 
@@ -235,8 +248,8 @@ def polylines_to_cells(verts, starts, width, height, antialias):
         for i in range(a, b):
             j = i + 1 if i + 1 < b else a  # the closing edge last
             if antialias:
-                n = add_edge(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
-                             width, height, cells, n)
+                n = add_edge_fast(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
+                                  width, height, cells, n)
             else:
                 n = add_edge_aliased(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
                                      width, height, cells, n)
@@ -254,10 +267,7 @@ def cells_by_row(cells):
     n = cells.shape[0]
     if n == 0:
         return np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64), 0
-    c0 = int(cells[:, 0].min())
-    c1 = int(cells[:, 0].max())
-    r0 = int(cells[:, 1].min())
-    r1 = int(cells[:, 1].max())
+    c0, r0, c1, r1 = cell_extent(cells)
     col_next = np.zeros(c1 - c0 + 2, dtype=np.int64)
     for i in range(n):
         col_next[int(cells[i, 0]) - c0 + 1] += 1
@@ -346,11 +356,26 @@ def sweep(cells, order, row_start, first_row, width, evenodd):
 #: many pixels per cell: scanning a pixel costs about a nanosecond, sorting
 #: and sweeping a cell tens of nanoseconds.  It also bounds the buffer by
 #: the edge length, never by the canvas.
-DENSE_PIXELS_PER_CELL = 16.0
+DENSE_PIXELS_PER_CELL = 10.0
 
 
 @kernel
-def sweep_dense(cells, width, evenodd):
+def cell_extent(cells):
+    """(first column, first row, last column, last row) of nonempty cells."""
+    c0 = c1 = int(cells[0, 0])
+    r0 = r1 = int(cells[0, 1])
+    for i in range(1, cells.shape[0]):
+        c = int(cells[i, 0])
+        r = int(cells[i, 1])
+        c0 = min(c0, c)
+        c1 = max(c1, c)
+        r0 = min(r0, r)
+        r1 = max(r1, r)
+    return c0, r0, c1, r1
+
+
+@kernel
+def sweep_dense(cells, width, evenodd, scratch):
     """The same spans as cells_by_row + sweep, without sorting.
 
     Cells are accumulated into a buffer over their bounding box (plus one
@@ -358,40 +383,48 @@ def sweep_dense(cells, width, evenodd):
     next, so that a prefix sum along the row gives each pixel's value
     (the font-rs layout).  A run of equal prefix sums is one span; after the
     last column the value holds to the canvas's right edge.
+
+    ``scratch``: an all-zero float64 buffer to accumulate in, used when big
+    enough (fresh memory costs a page fault per 4 KiB on first touch, as
+    much as the whole sweep); it is left all zero again.  Returns (spans
+    positions, coverage, the buffer used), so the caller can keep a larger
+    one for next time.
     """
     n = cells.shape[0]
     span_pos = np.empty((2 * n + 1, 3), dtype=np.int64)
     span_cov = np.empty(2 * n + 1)
     if n == 0:
-        return span_pos[:0], span_cov[:0]
-    c0 = int(cells[:, 0].min())
-    r0 = int(cells[:, 1].min())
-    w = int(cells[:, 0].max()) - c0 + 2
-    rows = int(cells[:, 1].max()) - r0 + 1
-    acc = np.zeros((rows, w))
+        return span_pos[:0], span_cov[:0], scratch
+    c0, r0, c1, r1 = cell_extent(cells)
+    w = c1 - c0 + 2
+    rows = r1 - r0 + 1
+    if scratch.shape[0] < rows * w:
+        scratch = np.zeros(rows * w)
     for i in range(n):
-        r = int(cells[i, 1]) - r0
-        c = int(cells[i, 0]) - c0
-        acc[r, c] += cells[i, 3]
-        acc[r, c + 1] += cells[i, 2] - cells[i, 3]
+        k = (int(cells[i, 1]) - r0) * w + int(cells[i, 0]) - c0
+        scratch[k] += cells[i, 3]
+        scratch[k + 1] += cells[i, 2] - cells[i, 3]
     m = 0
     right = int(width)
     for r in range(rows):
+        acc = scratch[r * w:(r + 1) * w]
         value = 0.0
         start = 0
         for c in range(w):
-            nxt = value + acc[r, c]
-            if nxt != value:
-                if c > start:
-                    cov = apply_fill_rule(value, evenodd)
-                    if cov > 1e-9:
-                        span_pos[m, 0] = r0 + r
-                        span_pos[m, 1] = c0 + start
-                        span_pos[m, 2] = c0 + c
-                        span_cov[m] = cov
-                        m += 1
-                start = c
-                value = nxt
+            delta = acc[c]
+            if delta == 0.0:
+                continue
+            acc[c] = 0.0
+            if c > start:
+                cov = apply_fill_rule(value, evenodd)
+                if cov > 1e-9:
+                    span_pos[m, 0] = r0 + r
+                    span_pos[m, 1] = c0 + start
+                    span_pos[m, 2] = c0 + c
+                    span_cov[m] = cov
+                    m += 1
+            start = c
+            value += delta
         if c0 + start < right:
             cov = apply_fill_rule(value, evenodd)
             if cov > 1e-9:
@@ -400,17 +433,20 @@ def sweep_dense(cells, width, evenodd):
                 span_pos[m, 2] = right
                 span_cov[m] = cov
                 m += 1
-    return span_pos[:m], span_cov[:m]
+    return span_pos[:m], span_cov[:m], scratch
 
 
 @kernel
-def cells_to_spans(cells, width, evenodd):
-    """Spans from unsorted cells, densely or by sorting, whichever is cheaper."""
+def cells_to_spans(cells, width, evenodd, scratch):
+    """Spans from unsorted cells, densely or by sorting, whichever is cheaper.
+
+    Returns (positions, coverage, scratch) as sweep_dense does.
+    """
     n = cells.shape[0]
     if n > 0:
-        area = (cells[:, 0].max() - cells[:, 0].min() + 2.0) * \
-            (cells[:, 1].max() - cells[:, 1].min() + 1.0)
-        if area <= DENSE_PIXELS_PER_CELL * n:
-            return sweep_dense(cells, width, evenodd)
+        c0, r0, c1, r1 = cell_extent(cells)
+        if (c1 - c0 + 2.0) * (r1 - r0 + 1.0) <= DENSE_PIXELS_PER_CELL * n:
+            return sweep_dense(cells, width, evenodd, scratch)
     order, row_start, first_row = cells_by_row(cells)
-    return sweep(cells, order, row_start, first_row, width, evenodd)
+    pos, cov = sweep(cells, order, row_start, first_row, width, evenodd)
+    return pos, cov, scratch
