@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import tempfile
+import threading
 from functools import lru_cache
 
 import numpy as np
@@ -44,8 +45,6 @@ class Canvas:
     def __init__(self, width: int, height: int, background=None):
         self.width, self.height = _check_size(width, height)
         self._pixels = np.zeros((self.height, self.width), dtype=np.uint32)
-        # Kept all zero between fills; see kernels/scan.py sweep_dense.
-        self._scratch = np.zeros(0)
         if background is not None:
             self._pixels[:] = premultiplied_color(*parse_color(background))
 
@@ -65,8 +64,9 @@ class Canvas:
         verbs, points = path_arrays(path, "Canvas.fill")
         if verbs.size == 0:
             return self
-        bad, self._scratch = fill_path(self._pixels, verbs, points, MAX_COORDINATE, tol,
-                                       evenodd, bool(antialias), premul, self._scratch)
+        bad, scratch = fill_path(self._pixels, verbs, points, MAX_COORDINATE, tol,
+                                 evenodd, bool(antialias), premul, _scratch())
+        _keep_scratch(scratch)
         if bad >= 0:
             raise bad_point_error(points, bad, "Canvas.fill")
         return self
@@ -110,6 +110,24 @@ class Canvas:
         except BaseException:
             os.unlink(tmp)
             raise
+
+
+# The dense sweep's accumulation buffer (kernels/scan.py sweep_dense), kept
+# all zero between fills and reused across canvases of one thread: fresh
+# memory costs a page fault per 4 KiB on first touch, as much as the sweep
+# itself.  Buffers over SCRATCH_KEEP_BYTES are not kept.
+SCRATCH_KEEP_BYTES = 64 << 20
+_scratch_pool = threading.local()
+
+
+def _scratch() -> np.ndarray:
+    buf = getattr(_scratch_pool, "buffer", None)
+    return buf if buf is not None else np.zeros(0)
+
+
+def _keep_scratch(buf: np.ndarray) -> None:
+    if buf.nbytes <= SCRATCH_KEEP_BYTES:
+        _scratch_pool.buffer = buf
 
 
 @lru_cache(maxsize=1024)
