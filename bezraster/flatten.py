@@ -3,9 +3,11 @@
 ``tolerance`` is a distance in device pixels: every point of the curve is
 within ``tolerance`` of the polyline and every polyline vertex lies on the
 curve.  The default, DEFAULT_TOLERANCE, was chosen by measurement against
-the exact-area oracle (see tests/test_oracle.py and the README): coverage
-error from flattening grows roughly as (2/3) * tolerance in each edge pixel,
-while the segment count grows as 1 / sqrt(tolerance).
+the exact-area oracle (see tests/oracle.py and the README): chords lie
+inside convex arcs, and the area lost per pixel of outline measured about
+0.55 * tolerance, while the segment count grows as 1 / sqrt(tolerance).
+At 0.01 px the mean error on glyphs is 0.77/255 (target 2/255); at 0.02
+circles already miss that target.
 
 The subdivision itself (adaptive de Casteljau, never more pieces than
 Wang's formula) is in kernels/flatten.py; this module checks inputs.
