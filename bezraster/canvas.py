@@ -106,6 +106,11 @@ class Canvas:
         try:
             with os.fdopen(fd, "wb") as fh:
                 self.to_image().save(fh, format="PNG", pnginfo=info, compress_level=6)
+            # mkstemp makes the file private (0600); give it the permissions
+            # an ordinary open() would have (0666 less the umask).
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
             os.replace(tmp, filename)
         except BaseException:
             os.unlink(tmp)

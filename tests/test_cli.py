@@ -47,3 +47,13 @@ def test_bad_scene_exits_2_and_writes_nothing(tmp_path):
 def test_no_input_is_a_usage_error(tmp_path):
     result = CliRunner().invoke(main, ["render", "-o", str(tmp_path / "x.png")])
     assert result.exit_code == 2
+
+
+def test_saved_png_has_ordinary_permissions(tmp_path):
+    import os
+    import bezraster as br
+    out = tmp_path / "p.png"
+    br.Canvas(4, 4, "white").save(out)
+    umask = os.umask(0)
+    os.umask(umask)
+    assert (out.stat().st_mode & 0o777) == (0o666 & ~umask)
