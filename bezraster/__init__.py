@@ -14,4 +14,5 @@ from .pen import PathPen
 from .text import measure_text, text_path, text_width
 from .scene import render
 from .bezier import Bezier
+from .shapes import classify_cubic
 from . import timing
