@@ -5,14 +5,23 @@ This module only re-exports; each pipeline stage lives in its own module.
 
 __version__ = "0.1.0"
 
+# Geometry: curves, paths, their sources.
+from .bezier import Bezier
+from .path import Path
+from .pen import PathPen
+from .shapes import classify_cubic
+from .text import measure_text, text_path, text_width
+from . import timing
+
+# Drawing.
 from .canvas import Canvas
 from .color import parse_color
 from .flatten import DEFAULT_TOLERANCE
 from .raster import coverage_mask
-from .path import Path
-from .pen import PathPen
-from .text import measure_text, text_path, text_width
 from .scene import render
-from .bezier import Bezier
-from .shapes import classify_cubic
-from . import timing
+
+__all__ = [
+    "Bezier", "Canvas", "DEFAULT_TOLERANCE", "Path", "PathPen", "classify_cubic",
+    "coverage_mask", "measure_text", "parse_color", "render", "text_path", "text_width",
+    "timing",
+]

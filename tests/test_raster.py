@@ -259,5 +259,9 @@ def test_dense_and_sorted_sweeps_agree(path, evenodd, antialias):
     cells = scan.polylines_to_cells(verts, starts, 40.0, 32.0, antialias)
     sorted_spans = scan.sweep(cells, *scan.cells_by_row(cells), 40.0, evenodd)
     dense_spans = scan.sweep_dense(cells, 40.0, evenodd, np.zeros(0))[:2]
+    # Both sum the same cells in another order, so values agree to rounding
+    # (1e-12 here); both drop coverage below MIN_COVERAGE, and rounding may
+    # put a value just under that cutoff in one sweep and just over it in
+    # the other, hence the bound of cutoff plus rounding.
     assert np.abs(_spans_to_mask(sorted_spans, 40, 32)
-                  - _spans_to_mask(dense_spans, 40, 32)).max() < 1e-9
+                  - _spans_to_mask(dense_spans, 40, 32)).max() < scan.MIN_COVERAGE + 1e-12

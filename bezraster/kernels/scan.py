@@ -294,6 +294,12 @@ def cells_by_row(cells):
     return order, row_start, r0
 
 
+#: Coverage below this is no coverage: it is rounding left by cells that
+#: cancel (a closed contour's cover sums to zero only up to rounding), and
+#: at 8 bits it would round to 0 anyway.
+MIN_COVERAGE = 1e-9
+
+
 @kernel
 def apply_fill_rule(value, evenodd):
     """Coverage in [0, 1] from an area-weighted winding value."""
@@ -333,7 +339,7 @@ def sweep(cells, order, row_start, first_row, width, evenodd):
                 cover += cells[order[i], 2]
                 i += 1
             cov = apply_fill_rule(acc + area, evenodd)
-            if cov > 1e-9:
+            if cov > MIN_COVERAGE:
                 span_pos[m, 0] = first_row + r
                 span_pos[m, 1] = int(col)
                 span_pos[m, 2] = int(col) + 1
@@ -343,7 +349,7 @@ def sweep(cells, order, row_start, first_row, width, evenodd):
             nxt = cells[order[i], 0] if i < hi else width
             if nxt > col + 1.0:
                 cov = apply_fill_rule(acc, evenodd)
-                if cov > 1e-9:
+                if cov > MIN_COVERAGE:
                     span_pos[m, 0] = first_row + r
                     span_pos[m, 1] = int(col) + 1
                     span_pos[m, 2] = int(nxt)
@@ -417,7 +423,7 @@ def sweep_dense(cells, width, evenodd, scratch):
             acc[c] = 0.0
             if c > start:
                 cov = apply_fill_rule(value, evenodd)
-                if cov > 1e-9:
+                if cov > MIN_COVERAGE:
                     span_pos[m, 0] = r0 + r
                     span_pos[m, 1] = c0 + start
                     span_pos[m, 2] = c0 + c
@@ -427,7 +433,7 @@ def sweep_dense(cells, width, evenodd, scratch):
             value += delta
         if c0 + start < right:
             cov = apply_fill_rule(value, evenodd)
-            if cov > 1e-9:
+            if cov > MIN_COVERAGE:
                 span_pos[m, 0] = r0 + r
                 span_pos[m, 1] = c0 + start
                 span_pos[m, 2] = right
