@@ -8,6 +8,7 @@ so that blending matches Skia's; ``to_array`` converts to straight RGBA.
 from __future__ import annotations
 
 import os
+import sys
 import tempfile
 import threading
 from functools import lru_cache
@@ -20,6 +21,10 @@ from .flatten import check_tolerance
 from .kernels.composite import premultiplied_color
 from .kernels.fill import fill_path
 from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule, path_arrays
+
+if sys.byteorder != "little":  # the uint32 <-> RGBA byte view below assumes it
+    raise ImportError("bezraster needs a little-endian machine (pixels are RGBA bytes "
+                      "packed in uint32 with R lowest)")
 
 #: Largest canvas side, in pixels.
 MAX_SIDE = 65536
