@@ -37,6 +37,25 @@ from ._jit import kernel
 
 
 @kernel(inline=True)
+def _put_cell(cells, n, col, row, cover, area):
+    """Append a cell, or add it to the last one when in the same pixel.
+
+    Consecutive edges of a polyline share a vertex, so the first cell of an
+    edge is often the last cell of the one before: merging saves a cell
+    per edge for finely flattened curves (sorting and sweeping fewer).
+    """
+    if n > 0 and cells[n - 1, 0] == col and cells[n - 1, 1] == row:
+        cells[n - 1, 2] += cover
+        cells[n - 1, 3] += area
+        return n
+    cells[n, 0] = col
+    cells[n, 1] = row
+    cells[n, 2] = cover
+    cells[n, 3] = area
+    return n + 1
+
+
+@kernel(inline=True)
 def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
     """Cells of an edge piece inside one row; y in row-local units [0, 1].
 
@@ -55,17 +74,7 @@ def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
         mid = (xl + xr) * 0.5
         col = math.floor(mid)
         if col < width:
-            area = sign * dy * (1.0 - (mid - col))
-            if n > 0 and cells[n - 1, 0] == col and cells[n - 1, 1] == row:
-                # Short segments often stay in one pixel: merge, fewer cells.
-                cells[n - 1, 2] += sign * dy
-                cells[n - 1, 3] += area
-                return n
-            cells[n, 0] = col
-            cells[n, 1] = row
-            cells[n, 2] = sign * dy
-            cells[n, 3] = area
-            n += 1
+            n = _put_cell(cells, n, col, row, sign * dy, sign * dy * (1.0 - (mid - col)))
         return n
     # Several columns: walk left to right.  |dy| per unit x is constant and
     # the sign is the edge's, whichever way x runs.
@@ -77,11 +86,8 @@ def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
         xn = min(col + 1.0, xr)
         pdy = dy - done if xn >= xr else (xn - x) * slope
         done += pdy
-        cells[n, 0] = col
-        cells[n, 1] = row
-        cells[n, 2] = sign * pdy
-        cells[n, 3] = sign * pdy * (1.0 - ((x + xn) * 0.5 - col))
-        n += 1
+        n = _put_cell(cells, n, col, row, sign * pdy,
+                      sign * pdy * (1.0 - ((x + xn) * 0.5 - col)))
         x = xn
         col += 1.0
     return n
