@@ -33,17 +33,6 @@ import golden_support as gs  # noqa: E402
 from generate import render_scene  # noqa: E402
 
 
-def edge_mask(premul: np.ndarray) -> np.ndarray:
-    """True where the image is not constant over the pixel's 3x3 neighbourhood."""
-    h, w, _ = premul.shape
-    padded = np.pad(premul, ((1, 1), (1, 1), (0, 0)), mode="edge")
-    edge = np.zeros((h, w), dtype=bool)
-    for dy in range(3):
-        for dx in range(3):
-            edge |= (padded[dy:dy + h, dx:dx + w] != premul).any(axis=-1)
-    return edge
-
-
 def max_mean(d: np.ndarray) -> str:
     return f"{d.max(initial=0):.0f} / {d.mean() if d.size else 0:.2f}"
 
@@ -66,7 +55,7 @@ def main(argv=None) -> int:
                                 (refs.skia, refs.exact, refs.accumulated, actual))
         dist = lambda a, b: np.abs(a - b).max(axis=-1)  # noqa: E731
         model_px = int((dist(acc, exact) > 1).sum())
-        edge = edge_mask(skia)
+        edge = gs.edge_mask(skia)
         m = gs.measure(refs, actual)
         legit.append((name, m))
         bad = gs.violations(m)

@@ -329,3 +329,14 @@ def write_failure_sheet(name: str, refs: References, actual: np.ndarray, title: 
     out = FAILURES_DIR / f"{name}.png"
     failure_sheet(refs, actual, title or name).save(out)
     return out
+
+
+def edge_mask(premul: np.ndarray) -> np.ndarray:
+    """True where the image is not constant over the pixel's 3x3 neighbourhood."""
+    h, w, _ = premul.shape
+    padded = np.pad(premul, ((1, 1), (1, 1), (0, 0)), mode="edge")
+    edge = np.zeros((h, w), dtype=bool)
+    for dy in range(3):
+        for dx in range(3):
+            edge |= (padded[dy:dy + h, dx:dx + w] != premul).any(axis=-1)
+    return edge

@@ -420,11 +420,13 @@ def bezraster_coverage(case: Case, tolerance: float | None = None, eight_bit: bo
 def skia_coverage(case: Case) -> np.ndarray:
     """Skia's coverage: alpha of opaque black drawn anti-aliased on transparent."""
     import skia
+
+    from bezraster.bench import skia_path  # the benchmark's verb-by-verb converter
     surface = skia.Surface(case.width, case.height)
     canvas = surface.getCanvas()
     canvas.clear(skia.ColorTRANSPARENT)
     paint = skia.Paint(Color4f=skia.Color4f(0, 0, 0, 1), AntiAlias=True)
-    canvas.drawPath(as_skia_path(case.verbs, case.points, case.fill_rule), paint)
+    canvas.drawPath(skia_path(case.verbs, case.points, case.fill_rule), paint)
     return surface.makeImageSnapshot().toarray()[..., 3] / 255.0
 
 
@@ -432,36 +434,6 @@ def as_br_path(verbs, points):
     """A bezraster.Path holding exactly these arrays."""
     from bezraster.path import Path
     return Path.from_arrays(verbs, points)
-
-
-def as_skia_path(verbs, points, fill_rule: str = "nonzero"):
-    """A skia.Path with the same segments (lines, quadratics and cubics only)."""
-    import skia
-    path = skia.Path()
-    p = 0
-    for verb in np.asarray(verbs):
-        verb = int(verb)
-        count = 1 if verb == MOVE else 0 if verb == CLOSE else verb
-        c = [float(v) for v in np.asarray(points[p:p + count]).ravel()]
-        if verb == MOVE:
-            path.moveTo(*c)
-            p += 1
-        elif verb == LINE:
-            path.lineTo(*c)
-            p += 1
-        elif verb == QUAD:
-            path.quadTo(*c)
-            p += 2
-        elif verb == CUBIC:
-            path.cubicTo(*c)
-            p += 3
-        elif verb == CLOSE:
-            path.close()
-        else:
-            raise ValueError(f"as_skia_path: Skia has no Bezier of degree {verb}")
-    path.setFillType(skia.PathFillType.kEvenOdd if fill_rule == "evenodd"
-                     else skia.PathFillType.kWinding)
-    return path
 
 
 def circle_case(radii=(1.5, 2.5, 4, 6, 9, 13, 20, 30, 45, 64), name: str = "circles") -> Case:

@@ -94,21 +94,11 @@ def test_exact_reference_agrees_with_skia_where_both_are_flat(name):
     most of Skia's flat pixels must be flat in the exact image too."""
     refs = gs.load_references(name)
     skia, exact = gs.premultiply(refs.skia), gs.premultiply(refs.exact)
-    flat_skia, flat_exact = ~_edges(skia), ~_edges(exact)
+    flat_skia, flat_exact = ~gs.edge_mask(skia), ~gs.edge_mask(exact)
     both = flat_skia & flat_exact
     assert both.sum() >= 0.5 * flat_skia.sum(), "exact reference has few flat pixels"
     worst = np.abs(skia - exact).max(axis=-1)[both].max(initial=0)
     assert worst <= 1, f"exact reference and Skia disagree by {worst}/255 away from edges"
-
-
-def _edges(premul: np.ndarray) -> np.ndarray:
-    h, w, _ = premul.shape
-    padded = np.pad(premul, ((1, 1), (1, 1), (0, 0)), mode="edge")
-    edge = np.zeros((h, w), dtype=bool)
-    for dy in range(3):
-        for dx in range(3):
-            edge |= (padded[dy:dy + h, dx:dx + w] != premul).any(axis=-1)
-    return edge
 
 
 # --- the comparison must reject wrong renders -------------------------------------------
