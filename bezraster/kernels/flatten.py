@@ -179,6 +179,16 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
 
 
 @kernel
+def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n):
+    """A quadratic as its degree-elevated cubic: the same curve, and the same
+    Wang count (the cubic's second differences are a third of the
+    quadratic's, and d(d-1)/8 goes from 1/4 to 3/4)."""
+    return flatten_cubic(x0, y0, (x0 + 2.0 * x1) / 3.0, (y0 + 2.0 * y1) / 3.0,
+                         (2.0 * x1 + x2) / 3.0, (2.0 * y1 + y2) / 3.0, x2, y2,
+                         tol, clip, stack, out, n)
+
+
+@kernel
 def _outside(xs, ys, clip):
     return (xs.max() < clip[0] or ys.max() < clip[1]
             or xs.min() > clip[2] or ys.min() > clip[3])
@@ -248,10 +258,8 @@ def flatten_bezier(xs, ys, tol, clip, out, n):
         out[n, 1] = ys[1]
         return n + 1
     stack = np.empty((_STACK, 9))
-    if d == 2:  # degree-elevated: same curve, same Wang count
-        return flatten_cubic(xs[0], ys[0], (xs[0] + 2.0 * xs[1]) / 3.0, (ys[0] + 2.0 * ys[1]) / 3.0,
-                             (2.0 * xs[1] + xs[2]) / 3.0, (2.0 * ys[1] + ys[2]) / 3.0,
-                             xs[2], ys[2], tol, clip, stack, out, n)
+    if d == 2:
+        return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n)
     if d == 3:
         return flatten_cubic(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], xs[3], ys[3],
                              tol, clip, stack, out, n)
@@ -301,9 +309,7 @@ def flatten_path(verbs, points, tol, clip, out, starts):
             qx, qy = points[p, 0], points[p, 1]
             x, y = points[p + 1, 0], points[p + 1, 1]
             p += 2
-            n = flatten_cubic(cx, cy, (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0,
-                              (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0, x, y,
-                              tol, clip, stack, out, n)
+            n = flatten_quad(cx, cy, qx, qy, x, y, tol, clip, stack, out, n)
         elif verb == 3:
             x, y = points[p + 2, 0], points[p + 2, 1]
             n = flatten_cubic(cx, cy, points[p, 0], points[p, 1], points[p + 1, 0],

@@ -306,6 +306,18 @@ def cells_by_row(cells):
 MIN_COVERAGE = 1e-9
 
 
+@kernel(inline=True)
+def _put_span(span_pos, span_cov, m, row, x0, x1, cov):
+    """Append span (row, x0, x1) with coverage cov unless it is no coverage."""
+    if cov <= MIN_COVERAGE:
+        return m
+    span_pos[m, 0] = row
+    span_pos[m, 1] = x0
+    span_pos[m, 2] = x1
+    span_cov[m] = cov
+    return m + 1
+
+
 @kernel
 def apply_fill_rule(value, evenodd):
     """Coverage in [0, 1] from an area-weighted winding value."""
@@ -344,23 +356,13 @@ def sweep(cells, order, row_start, first_row, width, evenodd):
                 area += cells[order[i], 3]
                 cover += cells[order[i], 2]
                 i += 1
-            cov = apply_fill_rule(acc + area, evenodd)
-            if cov > MIN_COVERAGE:
-                span_pos[m, 0] = first_row + r
-                span_pos[m, 1] = int(col)
-                span_pos[m, 2] = int(col) + 1
-                span_cov[m] = cov
-                m += 1
+            m = _put_span(span_pos, span_cov, m, first_row + r, int(col), int(col) + 1,
+                          apply_fill_rule(acc + area, evenodd))
             acc += cover
             nxt = cells[order[i], 0] if i < hi else width
             if nxt > col + 1.0:
-                cov = apply_fill_rule(acc, evenodd)
-                if cov > MIN_COVERAGE:
-                    span_pos[m, 0] = first_row + r
-                    span_pos[m, 1] = int(col) + 1
-                    span_pos[m, 2] = int(nxt)
-                    span_cov[m] = cov
-                    m += 1
+                m = _put_span(span_pos, span_cov, m, first_row + r, int(col) + 1, int(nxt),
+                              apply_fill_rule(acc, evenodd))
     return span_pos[:m], span_cov[:m]
 
 
@@ -388,6 +390,14 @@ def cell_extent(cells):
 
 @kernel
 def sweep_dense(cells, width, evenodd, scratch):
+    """Dense sweep of any cells (see _sweep_dense)."""
+    if cells.shape[0] == 0:
+        return np.empty((0, 3), dtype=np.int64), np.empty(0), scratch
+    return _sweep_dense(cells, cell_extent(cells), width, evenodd, scratch)
+
+
+@kernel
+def _sweep_dense(cells, extent, width, evenodd, scratch):
     """The same spans as cells_by_row + sweep, without sorting.
 
     Cells are accumulated into a buffer over their bounding box (plus one
@@ -405,9 +415,7 @@ def sweep_dense(cells, width, evenodd, scratch):
     n = cells.shape[0]
     span_pos = np.empty((2 * n + 1, 3), dtype=np.int64)
     span_cov = np.empty(2 * n + 1)
-    if n == 0:
-        return span_pos[:0], span_cov[:0], scratch
-    c0, r0, c1, r1 = cell_extent(cells)
+    c0, r0, c1, r1 = extent
     w = c1 - c0 + 2
     rows = r1 - r0 + 1
     if scratch.shape[0] < rows * w:
@@ -428,23 +436,13 @@ def sweep_dense(cells, width, evenodd, scratch):
                 continue
             acc[c] = 0.0
             if c > start:
-                cov = apply_fill_rule(value, evenodd)
-                if cov > MIN_COVERAGE:
-                    span_pos[m, 0] = r0 + r
-                    span_pos[m, 1] = c0 + start
-                    span_pos[m, 2] = c0 + c
-                    span_cov[m] = cov
-                    m += 1
+                m = _put_span(span_pos, span_cov, m, r0 + r, c0 + start, c0 + c,
+                              apply_fill_rule(value, evenodd))
             start = c
             value += delta
         if c0 + start < right:
-            cov = apply_fill_rule(value, evenodd)
-            if cov > MIN_COVERAGE:
-                span_pos[m, 0] = r0 + r
-                span_pos[m, 1] = c0 + start
-                span_pos[m, 2] = right
-                span_cov[m] = cov
-                m += 1
+            m = _put_span(span_pos, span_cov, m, r0 + r, c0 + start, right,
+                          apply_fill_rule(value, evenodd))
     return span_pos[:m], span_cov[:m], scratch
 
 
@@ -456,9 +454,10 @@ def cells_to_spans(cells, width, evenodd, scratch):
     """
     n = cells.shape[0]
     if n > 0:
-        c0, r0, c1, r1 = cell_extent(cells)
+        extent = cell_extent(cells)
+        c0, r0, c1, r1 = extent
         if (c1 - c0 + 2.0) * (r1 - r0 + 1.0) <= DENSE_PIXELS_PER_CELL * n:
-            return sweep_dense(cells, width, evenodd, scratch)
+            return _sweep_dense(cells, extent, width, evenodd, scratch)
     order, row_start, first_row = cells_by_row(cells)
     pos, cov = sweep(cells, order, row_start, first_row, width, evenodd)
     return pos, cov, scratch
