@@ -19,8 +19,10 @@ from . import __version__
 from .color import parse_color
 from .flatten import check_tolerance
 from .kernels.composite import premultiplied_color
-from .kernels.fill import fill_path
+from .kernels.fill import fill_path, stroke_path
+from .path import check_matrix
 from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule, path_arrays
+from .stroke import MAX_DASHES, hairline_color, plan_stroke, stroke_style
 
 if sys.byteorder != "little":  # the uint32 <-> RGBA byte view below assumes it
     raise ImportError("bezraster needs a little-endian machine (pixels are RGBA bytes "
@@ -57,15 +59,20 @@ class Canvas:
         return f"Canvas({self.width}, {self.height})"
 
     def fill(self, path, color, fill_rule: str = "nonzero", antialias: bool = True,
-             tolerance: float | None = None) -> "Canvas":
-        """Fill ``path`` (device coordinates) with ``color``; returns self.
+             tolerance: float | None = None, transform=None) -> "Canvas":
+        """Fill ``path`` with ``color``; returns self.
 
         Every contour is closed implicitly.  ``tolerance`` is the flatness
         tolerance in pixels (None: bezraster.flatten.DEFAULT_TOLERANCE).
+        ``transform`` (a, b, c, d, e, f), SVG order, maps the path to device
+        pixels; None: the path is in device pixels already.
         """
         premul = _premultiplied(color)
         evenodd = check_fill_rule(fill_rule)
         tol = check_tolerance(tolerance)
+        if transform is not None:
+            path_arrays(path, "Canvas.fill")  # a TypeError naming us for a non-path
+            path = path.transformed(check_matrix("Canvas.fill: transform", transform))
         verbs, points = path_arrays(path, "Canvas.fill")
         if verbs.size == 0:
             return self
@@ -74,6 +81,45 @@ class Canvas:
         _keep_scratch(scratch)
         if bad >= 0:
             raise bad_point_error(points, bad, "Canvas.fill")
+        return self
+
+    def stroke(self, path, color, width: float = 1.0, join: str = "miter", cap: str = "butt",
+               miter_limit: float = 4.0, dash=None, dash_offset: float = 0.0,
+               antialias: bool = True, tolerance: float | None = None,
+               transform=None) -> "Canvas":
+        """Stroke ``path`` with ``color``; returns self.
+
+        Style arguments as in bezraster.stroke (SVG semantics; width 0 is a
+        one-pixel hairline).  ``transform`` maps the path *and the pen* to
+        device pixels (a non-uniform scale makes the stroke thicker one way);
+        ``tolerance`` is in device pixels whatever the transform.
+        """
+        style = stroke_style(width, join, cap, miter_limit, dash, dash_offset, "Canvas.stroke")
+        tol = check_tolerance(tolerance)
+        matrix = None if transform is None else check_matrix("Canvas.stroke: transform", transform)
+        verbs, points = path_arrays(path, "Canvas.stroke")
+        if verbs.size == 0:
+            return self
+        plan = plan_stroke(style, matrix, tol, self.width, self.height, bool(antialias))
+        if plan is None:  # a singular transform: no area anywhere
+            return self
+        if matrix is not None:
+            _check_device_reach(points, plan, "Canvas.stroke")
+        if plan.coverage < 1.0:
+            premul = premultiplied_color(*hairline_color(parse_color(color), plan.coverage))
+        else:
+            premul = _premultiplied(color)
+        bad, dashes, scratch = stroke_path(
+            self._pixels, verbs, points, MAX_COORDINATE, plan.tolerance, plan.clip,
+            plan.radius, style.join, style.cap, style.miter_limit, style.dash,
+            style.dash_phase, float(MAX_DASHES), plan.hairline, plan.extend, plan.matrix,
+            bool(antialias), premul, _scratch())
+        _keep_scratch(scratch)
+        if bad >= 0:
+            raise bad_point_error(points, bad, "Canvas.stroke")
+        if dashes > 0:
+            raise ValueError(f"Canvas.stroke: dash pattern {list(dash)!r} would make about "
+                             f"{dashes:.3g} dashes, over the limit of {MAX_DASHES}")
         return self
 
     def to_premultiplied(self) -> np.ndarray:
@@ -120,6 +166,24 @@ class Canvas:
         except BaseException:
             os.unlink(tmp)
             raise
+
+
+def _check_device_reach(points, plan, where: str) -> None:
+    """Refuse a transformed stroke whose outline would leave the supported
+    coordinate range (the user points themselves are checked by the kernel)."""
+    if not np.isfinite(points).all():
+        return  # the kernel names the bad point
+    a, b, c, d, e, f = plan.matrix
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    corners = np.array([(x, y) for x in (lo[0], hi[0]) for y in (lo[1], hi[1])])
+    with np.errstate(over="ignore", invalid="ignore"):
+        xs = a * corners[:, 0] + c * corners[:, 1] + e
+        ys = b * corners[:, 0] + d * corners[:, 1] + f
+        reach = np.abs(plan.matrix[:4]).sum() * (plan.radius + 1.0)
+        extent = max(np.abs(xs).max(), np.abs(ys).max()) + reach
+    if not extent <= MAX_COORDINATE:
+        raise ValueError(f"{where}: the transformed stroke reaches {extent:.3g} px, beyond the "
+                         f"supported range of ±{MAX_COORDINATE:g}")
 
 
 # The dense sweep's accumulation buffer (kernels/scan.py sweep_dense), kept

@@ -1,4 +1,5 @@
-"""The fill pipeline as one kernel: check, flatten, scan, sweep, composite.
+"""The fill and stroke pipelines as kernels: check, flatten, (dash, stroke),
+scan, sweep, composite.
 
 Each stage is its own kernel module with a narrow interface (polylines,
 cells, spans); this module only chains them, so that drawing one path costs
@@ -12,8 +13,10 @@ import numpy as np
 
 from ._jit import kernel
 from .composite import composite_spans
+from .dash import dash_count, dash_polylines
 from .flatten import flatten_path_sized
 from .scan import cells_to_spans, polylines_to_cells
+from .stroke import hairline_polylines_sized, stroke_polylines_sized
 
 #: How far outside the canvas curves are still subdivided finely (pixels).
 #: Zero would do for exactness (see flatten.py); a margin keeps pieces that
@@ -41,7 +44,7 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
     scratch buffer.
     """
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
-    verts, starts = flatten_path_sized(verbs, points, tol, clip)
+    verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip)
     cells = polylines_to_cells(verts, starts, width, height, antialias)
     return cells_to_spans(cells, width, evenodd, scratch)
 
@@ -60,3 +63,69 @@ def fill_path(pixels, verbs, points, limit, tol, evenodd, antialias, color, scra
                                    float(pixels.shape[0]), tol, evenodd, antialias, scratch)
     composite_spans(pixels, pos, cov, color)
     return -1, scratch
+
+
+@kernel
+def _map_points(verts, matrix):
+    """verts mapped by the affine matrix (a, b, c, d, e, f), in place."""
+    a, b, c, d, e, f = matrix[0], matrix[1], matrix[2], matrix[3], matrix[4], matrix[5]
+    for i in range(verts.shape[0]):
+        x = verts[i, 0]
+        y = verts[i, 1]
+        verts[i, 0] = a * x + c * y + e
+        verts[i, 1] = b * x + d * y + f
+    return verts
+
+
+@kernel
+def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern, phase,
+                   max_dashes, hairline, extend, matrix):
+    """Outline polygons of a stroked path, in device space.
+
+    The path is flattened, dashed and stroked in user space (so the pen is
+    transformed with the path), then mapped by ``matrix``; hairlines are
+    made in device space.  Returns (vertices, contour_starts, dashes): when
+    the dash pattern would make more than ``max_dashes`` dashes nothing is
+    built and ``dashes`` is that count, else it is 0.
+    """
+    verts, starts, corner, closed = flatten_path_sized(verbs, points, tol, clip)
+    begin = starts[:-1]
+    end = starts[1:]
+    if pattern.shape[0] > 0:
+        dashes = dash_count(verts, starts, closed, pattern)
+        if dashes > max_dashes:
+            return np.empty((0, 2)), np.zeros(1, dtype=np.int64), dashes
+        verts, corner, begin, end = dash_polylines(verts, starts, corner, closed, pattern,
+                                                   phase, dashes)
+        closed = np.zeros(begin.shape[0], dtype=np.uint8)
+    if hairline:
+        verts = _map_points(verts.copy(), matrix)
+        outline, ostarts = hairline_polylines_sized(verts, begin, end, closed, extend)
+        return outline, ostarts, 0.0
+    outline, ostarts = stroke_polylines_sized(verts, corner, begin, end, closed, r, join,
+                                              cap, miter_limit, tol)
+    return _map_points(outline, matrix), ostarts, 0.0
+
+
+@kernel
+def stroke_path(pixels, verbs, points, limit, tol, clip, r, join, cap, miter_limit,
+                pattern, phase, max_dashes, hairline, extend, matrix, antialias, color,
+                scratch):
+    """Stroke a path into ``pixels`` (see stroke_outline and fill_path).
+
+    Returns (bad, dashes, scratch): bad as in fill_path; dashes > 0 when
+    the dash pattern was refused (nothing drawn).
+    """
+    bad = first_bad_point(points, limit)
+    if bad >= 0:
+        return bad, 0.0, scratch
+    outline, starts, dashes = stroke_outline(verbs, points, tol, clip, r, join, cap,
+                                             miter_limit, pattern, phase, max_dashes,
+                                             hairline, extend, matrix)
+    if dashes > 0.0:
+        return -1, dashes, scratch
+    cells = polylines_to_cells(outline, starts, float(pixels.shape[1]),
+                               float(pixels.shape[0]), antialias)
+    pos, cov, scratch = cells_to_spans(cells, float(pixels.shape[1]), False, scratch)
+    composite_spans(pixels, pos, cov, color)
+    return -1, 0.0, scratch

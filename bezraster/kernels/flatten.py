@@ -267,13 +267,18 @@ def flatten_bezier(xs, ys, tol, clip, out, n):
 
 
 @kernel
-def flatten_path(verbs, points, tol, clip, out, starts):
+def flatten_path(verbs, points, tol, clip, out, starts, corner, closed):
     """Flatten a whole path (verb codes of bezraster.path) into ``out``.
 
     Writes vertices into ``out`` (cap, 2) and contour start rows into
     ``starts`` (len(verbs) + 1): contour i is out[starts[i]:starts[i + 1]].
     Returns (vertex count, contour count), or (OVERFLOW, 0) when ``out`` is
     too small.  Contours are left open; filling closes them implicitly.
+
+    For the stroker: ``corner`` (cap,) uint8, all zero on entry, gets 1 at
+    every vertex that ends a path segment (where the user's join applies;
+    the other vertices are interior to a flattened curve), and ``closed``
+    (len(verbs) + 1,) gets 1 for each contour that ends with CLOSE.
     """
     stack = np.empty((_STACK, 9))
     n_contours = 0
@@ -290,12 +295,15 @@ def flatten_path(verbs, points, tol, clip, out, starts):
             if n >= cap:
                 return OVERFLOW, 0
             starts[n_contours] = n
+            closed[n_contours] = 0
             n_contours += 1
             out[n, 0] = cx
             out[n, 1] = cy
+            corner[n] = 1
             n += 1
             continue
         if verb == 255:  # CLOSE: filling closes contours anyway
+            closed[n_contours - 1] = 1
             continue
         if verb == 1:
             x, y = points[p, 0], points[p, 1]
@@ -329,6 +337,7 @@ def flatten_path(verbs, points, tol, clip, out, starts):
             n = flatten_high_degree(xs, ys, tol, clip, out, n)
         if n < 0:
             return OVERFLOW, 0
+        corner[n - 1] = 1
         cx = x
         cy = y
     starts[n_contours] = n
@@ -369,13 +378,16 @@ def estimate_vertices(verbs, points, tol):
 def flatten_path_sized(verbs, points, tol, clip):
     """flatten_path into a buffer sized by estimate_vertices, grown on demand.
 
-    Returns (vertices (n, 2), contour_starts (contours + 1,)).
+    Returns (vertices (n, 2), contour_starts (contours + 1,), corner (n,),
+    closed (contours,)) as flatten_path fills them.
     """
     starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
+    closed = np.zeros(verbs.shape[0] + 1, dtype=np.uint8)
     size = estimate_vertices(verbs, points, tol)
     while True:
         out = np.empty((size, 2))
-        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts)
+        corner = np.zeros(size, dtype=np.uint8)
+        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed)
         if n != OVERFLOW:
-            return out[:n], starts[:n_contours + 1]
+            return out[:n], starts[:n_contours + 1], corner[:n], closed[:n_contours]
         size *= 4

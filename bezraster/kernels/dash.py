@@ -1,0 +1,142 @@
+"""Dash kernel: flattened contours to the open polylines of their dashes.
+
+SVG semantics, as Skia implements them: the pattern (even length; the
+caller repeats an odd one) alternates on and off lengths, measured along
+the flattened contour, continuing across segment and curve boundaries.
+Every contour starts the pattern afresh at ``phase`` (the offset, already
+wrapped into [0, period)).  On a closed contour that starts and ends "on",
+the last dash continues through the start into the first one, so the
+closing point gets a join rather than two caps.  A zero-length "on" entry
+makes a zero-length dash: two equal points, which the stroker draws as a
+dot for round and square caps.
+
+Arc length is that of the polyline, within the flattening tolerance of the
+curve's: a chord of length l and sagitta h is shorter than its arc by about
+8 h^2 / (3 l), far below a pixel over any dash.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._jit import kernel
+
+
+@kernel
+def polyline_length(verts, a, b, closed):
+    total = 0.0
+    for i in range(a + 1, b):
+        total += math.hypot(verts[i, 0] - verts[i - 1, 0], verts[i, 1] - verts[i - 1, 1])
+    if closed and b - a > 1:
+        total += math.hypot(verts[a, 0] - verts[b - 1, 0], verts[a, 1] - verts[b - 1, 1])
+    return total
+
+
+@kernel
+def dash_count(verts, starts, closed, pattern):
+    """An upper bound on the dashes the pattern makes of these contours."""
+    period = 0.0
+    for v in pattern:
+        period += v
+    total = 0.0
+    for c in range(starts.shape[0] - 1):
+        length = polyline_length(verts, starts[c], starts[c + 1], closed[c] != 0)
+        total += (length / period + 2.0) * (pattern.shape[0] // 2)
+    return total
+
+
+@kernel(inline=True)
+def _emit(out, corner_out, n, x, y, flag):
+    out[n, 0] = x
+    out[n, 1] = y
+    corner_out[n] = flag
+    return n + 1
+
+
+@kernel
+def _start_state(pattern, phase):
+    """(index, remaining length) of the interval the pattern is in at phase."""
+    i = 0
+    rem = pattern[0]
+    while phase > 0.0:
+        if phase < rem:
+            return i, rem - phase
+        phase -= rem
+        i = (i + 1) % pattern.shape[0]
+        rem = pattern[i]
+    return i, rem
+
+
+@kernel
+def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_out, n,
+                  begin, end, k):
+    """Append one contour's dashes; returns (n, k) after them."""
+    i, rem = _start_state(pattern, phase)
+    on = i % 2 == 0
+    first = k  # the dash that starts at the contour's start, if any
+    starts_on = on
+    if on:
+        begin[k] = n
+        n = _emit(out, corner_out, n, verts[a, 0], verts[a, 1], 1)
+    count = b - a + (1 if is_closed else 0)
+    for s in range(1, count):
+        j = a + s if a + s < b else a  # the closing segment ends at the start
+        x0, y0 = verts[a + s - 1, 0], verts[a + s - 1, 1]
+        x1, y1 = verts[j, 0], verts[j, 1]
+        seg = math.hypot(x1 - x0, y1 - y0)
+        pos = 0.0
+        while seg - pos > rem:
+            pos += rem
+            t = pos / seg
+            x, y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+            if on:
+                n = _emit(out, corner_out, n, x, y, 0)
+                end[k] = n
+                k += 1
+            else:
+                begin[k] = n
+                n = _emit(out, corner_out, n, x, y, 0)
+            on = not on
+            i = (i + 1) % pattern.shape[0]
+            rem = pattern[i]
+        rem -= seg - pos
+        if on:
+            n = _emit(out, corner_out, n, x1, y1, corner[j])
+    if on:
+        if is_closed and starts_on and first < k:
+            # Continue the last dash into the first: copy the first dash's
+            # points (its start is this end) and drop the first dash.
+            for v in range(begin[first] + 1, end[first]):
+                n = _emit(out, corner_out, n, out[v, 0], out[v, 1], corner_out[v])
+            begin[first] = end[first]
+        end[k] = n
+        k += 1
+    return n, k
+
+
+@kernel
+def dash_polylines(verts, starts, corner, closed, pattern, phase, max_dashes):
+    """The dashes of flattened contours as open polylines.
+
+    Returns (vertices, corner flags, begin, end): dash i is
+    vertices[begin[i]:end[i]].  ``max_dashes`` bounds the output (see
+    dash_count, which the caller checks first).
+    """
+    dashes = int(max_dashes) + 4
+    size = verts.shape[0] + 2 * dashes + 2 * starts.shape[0] + 16
+    out = np.empty((size, 2))
+    corner_out = np.zeros(size, dtype=np.uint8)
+    begin = np.empty(dashes, dtype=np.int64)
+    end = np.empty(dashes, dtype=np.int64)
+    n = 0
+    k = 0
+    for c in range(starts.shape[0] - 1):
+        a = starts[c]
+        b = starts[c + 1]
+        if b - a < 2 and not (b - a == 1 and closed[c] != 0):
+            continue
+        n, k = _dash_contour(verts, corner, a, b, closed[c] != 0, pattern, phase,
+                             out, corner_out, n, begin, end, k)
+    return out[:n], corner_out[:n], begin[:k], end[:k]

@@ -1,0 +1,383 @@
+"""Stroke kernels: flattened centre lines to closed outline polygons.
+
+The outline of one polyline
+---------------------------
+Walk the polyline forward along its left offset (distance r), turn around
+the end with the cap, walk back along the right offset, and cap the start.
+Every offset point is r * perp(d) from its vertex, perp the left normal of
+the direction of *travel*: going back along the right side is travelling
+the reversed segments, whose left normal is the forward right normal.  So
+one join routine serves both sides, always building the join on the left
+of travel, and one cap routine both ends.
+
+Why filling that polygon with nonzero gives the stroke exactly
+--------------------------------------------------------------
+Subtract from the outline, segment by segment, the rectangles R_i (left
+offset forward, across, right offset back, across).  What is left at each
+vertex is either nothing (inner side: the outline goes A -> V -> B through
+the vertex V, as the two rectangles' end edges do) or, on the outer side, a
+closed wedge V -> A -> (arc, miter tip or bevel) -> B -> V.  Each piece has
+the same orientation, so the winding number of every point is the number
+of pieces covering it: nonzero fills exactly their union, which is the
+stroke.  Overlaps (thick strokes on tight curves, 180-degree turns) add
+winding, never holes.
+
+On the inner side the A -> V -> B detour overlaps the two rectangles near
+the boundary, where signed-area accumulation would count that area twice
+(see scan.py).  Where the two inner offset lines meet within both segments
+(no further back than half of either), the outline goes through their
+intersection instead, which is the union's true boundary: overlap-free.
+
+Joins inside a flattened curve
+------------------------------
+Vertices inside one flattened curve (``corner`` 0) are not corners of the
+path: the stroke there is the Minkowski sum of the polyline with a disc,
+i.e. a round join, which is within ``tol`` of the true curve's stroke when
+the polyline is within ``tol`` of the curve.  A round join is replaced by
+its miter point when the miter overshoots the arc by at most ``tol``
+(r (1/cos(theta/2) - 1) <= tol, theta the turn): one vertex instead of two
+or more.  So a cusp or a collinear cubic's turn-around gets a round end, as
+Skia's stroker draws them.
+
+Arcs (round joins and caps) are polygons with chords within ``tol`` of the
+circle: a chord of angle phi on radius r deviates r (1 - cos(phi / 2)).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._jit import kernel
+
+JOIN_MITER = 0
+JOIN_ROUND = 1
+JOIN_BEVEL = 2
+CAP_BUTT = 0
+CAP_ROUND = 1
+CAP_SQUARE = 2
+
+
+@kernel(inline=True)
+def _put(out, n, x, y):
+    """Write a vertex if there is room; the count grows regardless, so the
+    caller can size a second attempt exactly."""
+    if n < out.shape[0]:
+        out[n, 0] = x
+        out[n, 1] = y
+    return n + 1
+
+
+@kernel(inline=True)
+def _begin(starts, nc, n):
+    if nc < starts.shape[0]:
+        starts[nc] = n
+    return nc + 1
+
+
+@kernel
+def arc_steps(angle, r, tol):
+    """Chords for an arc of ``angle`` radians on radius r, each within tol."""
+    c = max(-1.0, 1.0 - tol / r)
+    step = 2.0 * math.acos(c)
+    if step <= 0.0:
+        step = 1e-3
+    return max(1, int(math.ceil(angle / step - 1e-9)))
+
+
+@kernel
+def _arc(out, n, vx, vy, ux, uy, mx, my, angle, r, tol):
+    """Interior vertices of the arc of ``angle`` from V + u, turning towards
+    the unit direction m (|u| = r); the end points are the caller's."""
+    k = arc_steps(angle, r, tol)
+    step = angle / k
+    if ux * my - uy * mx < 0.0:
+        step = -step
+    c = math.cos(step)
+    s = math.sin(step)
+    for _ in range(k - 1):
+        ux, uy = ux * c - uy * s, ux * s + uy * c
+        n = _put(out, n, vx + ux, vy + uy)
+    return n
+
+
+@kernel
+def _join(out, n, vx, vy, dix, diy, dox, doy, len_in, len_out, r, join, limit, tol,
+          corner):
+    """The outline at vertex V between travel directions di and do (unit),
+    on the left of travel; see the module notes."""
+    nax, nay = -diy, dix
+    nbx, nby = -doy, dox
+    cross = dix * doy - diy * dox
+    dot = min(1.0, max(-1.0, dix * dox + diy * doy))
+    if dot >= 1.0 - 1e-12:  # straight on: both offsets are the same point
+        return _put(out, n, vx + r * nax, vy + r * nay)
+    if cross > 0.0:  # turning left: this side is the inner one
+        back = r * math.sqrt((1.0 - dot) / (1.0 + dot)) if dot > -1.0 + 1e-9 else math.inf
+        if back <= 0.5 * min(len_in, len_out):
+            k = r / (1.0 + dot)
+            return _put(out, n, vx + (nax + nbx) * k, vy + (nay + nby) * k)
+        n = _put(out, n, vx + r * nax, vy + r * nay)
+        n = _put(out, n, vx, vy)
+        return _put(out, n, vx + r * nbx, vy + r * nby)
+    cos_half = math.sqrt(0.5 * (1.0 + dot))
+    if corner:
+        round_join = join == JOIN_ROUND
+        miter = join == JOIN_MITER and limit > 1.0 and cos_half * limit >= 1.0
+    else:
+        round_join = True
+        miter = cos_half > 0.0 and r * (1.0 / cos_half - 1.0) <= tol
+    if miter:
+        k = r / (1.0 + dot)
+        return _put(out, n, vx + (nax + nbx) * k, vy + (nay + nby) * k)
+    n = _put(out, n, vx + r * nax, vy + r * nay)
+    if round_join:
+        mx, my = dix - dox, diy - doy
+        m = math.hypot(mx, my)
+        theta = math.atan2(abs(cross), dot)
+        n = _arc(out, n, vx, vy, r * nax, r * nay, mx / m, my / m, theta, r, tol)
+    return _put(out, n, vx + r * nbx, vy + r * nby)
+
+
+@kernel
+def _cap(out, n, ex, ey, dx, dy, r, cap, tol):
+    """Vertices of a cap at end E with outward unit direction d, between
+    E + r perp(d) (already written) and E - r perp(d) (written next)."""
+    px, py = -dy * r, dx * r
+    if cap == CAP_SQUARE:
+        n = _put(out, n, ex + px + r * dx, ey + py + r * dy)
+        n = _put(out, n, ex - px + r * dx, ey - py + r * dy)
+    elif cap == CAP_ROUND:
+        n = _arc(out, n, ex, ey, px, py, dx, dy, math.pi, r, tol)
+    return n
+
+
+@kernel
+def _dot(out, n, starts, nc, x, y, r, cap, tol):
+    """A zero-length stroke: a disc (round cap) or an upright square."""
+    if cap == CAP_BUTT:
+        return n, nc
+    nc = _begin(starts, nc, n)
+    if cap == CAP_SQUARE:
+        n = _put(out, n, x - r, y - r)
+        n = _put(out, n, x + r, y - r)
+        n = _put(out, n, x + r, y + r)
+        return _put(out, n, x - r, y + r), nc
+    n = _put(out, n, x + r, y)
+    return _arc(out, n, x, y, r, 0.0, 0.0, 1.0, 2.0 * math.pi, r, tol), nc
+
+
+@kernel
+def _segments(px, py, m, closed, sx, sy, sl):
+    """Unit directions and lengths of the m - 1 (closed: m) segments."""
+    count = m if closed else m - 1
+    for k in range(count):
+        j = k + 1 if k + 1 < m else 0
+        dx = px[j] - px[k]
+        dy = py[j] - py[k]
+        length = math.hypot(dx, dy)
+        sx[k] = dx / length
+        sy[k] = dy / length
+        sl[k] = length
+
+
+@kernel
+def _stroke_open(px, py, pc, m, sx, sy, sl, r, join, cap, limit, tol, out, n, starts, nc):
+    nc = _begin(starts, nc, n)
+    n = _put(out, n, px[0] - r * sy[0], py[0] + r * sx[0])
+    for k in range(1, m - 1):
+        n = _join(out, n, px[k], py[k], sx[k - 1], sy[k - 1], sx[k], sy[k],
+                  sl[k - 1], sl[k], r, join, limit, tol, pc[k])
+    e = m - 1
+    n = _put(out, n, px[e] - r * sy[e - 1], py[e] + r * sx[e - 1])
+    n = _cap(out, n, px[e], py[e], sx[e - 1], sy[e - 1], r, cap, tol)
+    n = _put(out, n, px[e] + r * sy[e - 1], py[e] - r * sx[e - 1])
+    for k in range(m - 2, 0, -1):
+        n = _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[k - 1], -sy[k - 1],
+                  sl[k], sl[k - 1], r, join, limit, tol, pc[k])
+    n = _put(out, n, px[0] + r * sy[0], py[0] - r * sx[0])
+    n = _cap(out, n, px[0], py[0], -sx[0], -sy[0], r, cap, tol)
+    return n, nc
+
+
+@kernel
+def _stroke_closed(px, py, pc, m, sx, sy, sl, r, join, limit, tol, out, n, starts, nc):
+    """Two loops: the left offset forward and the right offset backward."""
+    pc[0] = 1  # where the contour closes is always a corner
+    nc = _begin(starts, nc, n)
+    for k in range(m):
+        i = k - 1 if k > 0 else m - 1
+        n = _join(out, n, px[k], py[k], sx[i], sy[i], sx[k], sy[k], sl[i], sl[k],
+                  r, join, limit, tol, pc[k])
+    nc = _begin(starts, nc, n)
+    for k in range(m - 1, -1, -1):
+        i = k - 1 if k > 0 else m - 1
+        n = _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[i], -sy[i], sl[k], sl[i],
+                  r, join, limit, tol, pc[k])
+    return n, nc
+
+
+@kernel
+def _distinct(verts, corner, a, b, closed, eps, px, py, pc):
+    """Copy verts[a:b] without repeated points (within eps) into px, py, pc;
+    a repeated point keeps the corner flag of either copy.  Returns the count."""
+    m = 0
+    for i in range(a, b):
+        x = verts[i, 0]
+        y = verts[i, 1]
+        if m > 0 and abs(x - px[m - 1]) <= eps and abs(y - py[m - 1]) <= eps:
+            pc[m - 1] = max(pc[m - 1], corner[i])
+            continue
+        px[m] = x
+        py[m] = y
+        pc[m] = corner[i]
+        m += 1
+    if closed and m > 1 and abs(px[m - 1] - px[0]) <= eps and abs(py[m - 1] - py[0]) <= eps:
+        m -= 1
+    return m
+
+
+@kernel
+def stroke_polylines(verts, corner, begin, end, closed, r, join, cap, limit, tol, out, starts):
+    """Outline polygons of polylines verts[begin[i]:end[i]] (``closed`` per
+    polyline).  Writes as much as fits into ``out`` and ``starts`` and
+    returns (vertex count, contour count); when either is larger than its
+    buffer, call again with buffers of that size."""
+    longest = 1
+    for i in range(begin.shape[0]):
+        longest = max(longest, end[i] - begin[i])
+    px = np.empty(longest)
+    py = np.empty(longest)
+    pc = np.empty(longest, dtype=np.uint8)
+    sx = np.empty(longest)
+    sy = np.empty(longest)
+    sl = np.empty(longest)
+    eps = tol * 1e-3
+    n = 0
+    nc = 0
+    for i in range(begin.shape[0]):
+        is_closed = closed[i] != 0
+        m = _distinct(verts, corner, begin[i], end[i], is_closed, eps, px, py, pc)
+        if m == 0:
+            continue
+        if m == 1:
+            if is_closed or end[i] - begin[i] > 1:  # a zero-length stroke
+                n, nc = _dot(out, n, starts, nc, px[0], py[0], r, cap, tol)
+            continue
+        _segments(px, py, m, is_closed, sx, sy, sl)
+        if is_closed:
+            n, nc = _stroke_closed(px, py, pc, m, sx, sy, sl, r, join, limit, tol,
+                                   out, n, starts, nc)
+        else:
+            n, nc = _stroke_open(px, py, pc, m, sx, sy, sl, r, join, cap, limit, tol,
+                                 out, n, starts, nc)
+    _begin(starts, nc, n)
+    return n, nc
+
+
+@kernel
+def stroke_polylines_sized(verts, corner, begin, end, closed, r, join, cap, limit, tol):
+    """stroke_polylines into buffers of the right size.
+
+    Returns (vertices (n, 2), contour_starts (contours + 1,)).
+    """
+    size = 4 * verts.shape[0] + 64
+    contours = 2 * begin.shape[0] + 2
+    while True:
+        out = np.empty((size, 2))
+        starts = np.empty(contours, dtype=np.int64)
+        n, nc = stroke_polylines(verts, corner, begin, end, closed, r, join, cap, limit,
+                                 tol, out, starts)
+        if n <= size and nc + 1 <= contours:
+            return out[:n], starts[:nc + 1]
+        size = max(size, n)
+        contours = max(contours, nc + 1)
+
+
+# Hairlines
+# ---------
+# Skia draws strokes no wider than a device pixel as anti-aliased hairlines:
+# each segment covers, in every column (row, for steep segments) it
+# crosses, one pixel's height (width) centred on the line, so a hairline is
+# a parallelogram of height 1 along its minor axis, not a rectangle of width
+# 1 across it.  Round and square caps lengthen open ends by half a pixel.
+# The parallelograms are all oriented the same way and filled with nonzero.
+
+@kernel
+def _parallelogram(out, n, starts, nc, x0, y0, x1, y1):
+    if abs(x1 - x0) >= abs(y1 - y0):
+        if x1 < x0:
+            x0, y0, x1, y1 = x1, y1, x0, y0
+        nc = _begin(starts, nc, n)
+        n = _put(out, n, x0, y0 - 0.5)
+        n = _put(out, n, x1, y1 - 0.5)
+        n = _put(out, n, x1, y1 + 0.5)
+        n = _put(out, n, x0, y0 + 0.5)
+    else:
+        if y1 < y0:
+            x0, y0, x1, y1 = x1, y1, x0, y0
+        nc = _begin(starts, nc, n)
+        n = _put(out, n, x0 + 0.5, y0)
+        n = _put(out, n, x1 + 0.5, y1)
+        n = _put(out, n, x1 - 0.5, y1)
+        n = _put(out, n, x0 - 0.5, y0)
+    return n, nc
+
+
+@kernel
+def _hairline(verts, a, b, is_closed, extend, out, n, starts, nc):
+    count = b - a - 1 + (1 if is_closed else 0)
+    for s in range(count):
+        i = a + s
+        j = i + 1 if i + 1 < b else a
+        x0, y0, x1, y1 = verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1]
+        length = math.hypot(x1 - x0, y1 - y0)
+        if length == 0.0:
+            continue
+        if not is_closed and extend > 0.0:
+            ux, uy = (x1 - x0) / length * extend, (y1 - y0) / length * extend
+            if s == 0:
+                x0, y0 = x0 - ux, y0 - uy
+            if s == count - 1:
+                x1, y1 = x1 + ux, y1 + uy
+        n, nc = _parallelogram(out, n, starts, nc, x0, y0, x1, y1)
+    return n, nc
+
+
+@kernel
+def hairline_polylines(verts, begin, end, closed, extend, out, starts):
+    """Hairline parallelograms of polylines (device space), as
+    stroke_polylines returns its outlines; ``extend`` is 0.5 for round and
+    square caps, else 0.  A zero-length open polyline with caps is a
+    one-pixel square."""
+    n = 0
+    nc = 0
+    for i in range(begin.shape[0]):
+        a = begin[i]
+        b = end[i]
+        if b - a < 1:
+            continue
+        zero = True
+        for v in range(a + 1, b):
+            if verts[v, 0] != verts[a, 0] or verts[v, 1] != verts[a, 1]:
+                zero = False
+                break
+        if zero:
+            if extend > 0.0 and (b - a > 1 or closed[i] != 0):
+                x, y = verts[a, 0], verts[a, 1]
+                n, nc = _parallelogram(out, n, starts, nc, x - 0.5, y, x + 0.5, y)
+            continue
+        n, nc = _hairline(verts, a, b, closed[i] != 0, extend, out, n, starts, nc)
+    _begin(starts, nc, n)
+    return n, nc
+
+
+@kernel
+def hairline_polylines_sized(verts, begin, end, closed, extend):
+    size = 4 * verts.shape[0] + 16
+    contours = verts.shape[0] + 2
+    out = np.empty((size, 2))
+    starts = np.empty(contours, dtype=np.int64)
+    n, nc = hairline_polylines(verts, begin, end, closed, extend, out, starts)
+    return out[:n], starts[:nc + 1]

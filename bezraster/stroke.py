@@ -1,0 +1,200 @@
+"""Strokes: checking a stroke's style and planning how the kernels draw it.
+
+The geometry is in kernels/stroke.py (outlines, joins, caps, hairlines) and
+kernels/dash.py (dashes); this module validates the user's arguments,
+decides between a true stroke and a hairline the way Skia does, and works
+out the user-space tolerance and culling box when a transform is given.
+
+Semantics (SVG's, which are Skia's):
+
+* ``width`` is the full width in user units; 0 is a hairline (one device
+  pixel, whatever the transform).  A stroke whose pen maps to at most one
+  device pixel in both axes is also drawn as a hairline, with its alpha
+  scaled by that width, as Skia does (a true 0.3 px stroke and a 0.3-alpha
+  hairline differ in look only where the line runs off-axis).
+* ``join``: "miter", "round" or "bevel"; ``miter_limit`` (>= 1) is the
+  largest ratio of miter length to stroke width: sharper corners are
+  bevelled.  ``cap``: "butt", "round" or "square"; a zero-length subpath is
+  a dot for round and square caps (an upright square) and nothing for butt.
+* ``dash``: lengths, alternately on and off, along the path; an odd-length
+  list is repeated to make it even; ``dash_offset`` shifts the start (it
+  wraps, and may be negative).  Every subpath starts the pattern afresh.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+from typing import NamedTuple
+
+import numpy as np
+
+from .kernels import stroke as _k
+
+JOINS = {"miter": _k.JOIN_MITER, "round": _k.JOIN_ROUND, "bevel": _k.JOIN_BEVEL}
+CAPS = {"butt": _k.CAP_BUTT, "round": _k.CAP_ROUND, "square": _k.CAP_SQUARE}
+
+#: Most dashes one stroke may make.  A pattern of 1e-9 along a long path
+#: would otherwise make billions; Skia has the same cap (it then ignores
+#: the pattern, bezraster refuses it).
+MAX_DASHES = 1_000_000
+
+#: Widest accepted stroke, in user units (as MAX_COORDINATE for points).
+MAX_WIDTH = 1e15
+
+#: How far outside the canvas (device pixels, beyond the stroke's reach)
+#: curves are still flattened finely; see kernels/fill.py CULL_MARGIN.
+CULL_MARGIN = 2.0
+
+_NO_DASH = np.zeros(0)
+_IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+
+
+class StrokeStyle(NamedTuple):
+    """A checked stroke style, in user units."""
+    width: float
+    join: int
+    cap: int
+    miter_limit: float
+    dash: np.ndarray      # even length, or empty for a solid stroke
+    dash_phase: float     # dash_offset wrapped into [0, period)
+
+
+def _number(value, name: str, where: str) -> float:
+    if isinstance(value, bool):
+        raise TypeError(f"{where}: {name} must be a number, got {value!r}")
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise TypeError(f"{where}: {name} must be a number, got {value!r}") from None
+    if not math.isfinite(number):
+        raise ValueError(f"{where}: {name} must be finite, got {value!r}")
+    return number
+
+
+def _choice(value, table: dict, name: str, where: str) -> int:
+    try:
+        return table[value]
+    except (KeyError, TypeError):
+        options = ", ".join(repr(k) for k in table)
+        raise ValueError(f"{where}: {name} must be one of {options}, got {value!r}") from None
+
+
+def check_dash(dash, dash_offset, where: str) -> tuple[np.ndarray, float]:
+    """(pattern of even length, phase in [0, period)), or (empty, 0.0)."""
+    offset = _number(dash_offset, "dash_offset", where)
+    if dash is None:
+        return _NO_DASH, 0.0
+    if isinstance(dash, (str, bytes)) or not hasattr(dash, "__iter__"):
+        raise TypeError(f"{where}: dash must be a list of lengths, got {dash!r}")
+    pattern = [_number(v, f"dash[{i}]", where) for i, v in enumerate(dash)]
+    if not pattern:
+        return _NO_DASH, 0.0
+    for i, v in enumerate(pattern):
+        if v < 0:
+            raise ValueError(f"{where}: dash[{i}] = {v!r} is negative; dash lengths must be >= 0")
+    period = sum(pattern) * (2 if len(pattern) % 2 else 1)
+    if period <= 0:
+        raise ValueError(f"{where}: dash {list(dash)!r} has no length (all entries are zero)")
+    if len(pattern) % 2:
+        pattern = pattern * 2
+    return np.array(pattern, dtype=np.float64), offset % period
+
+
+@lru_cache(maxsize=256)
+def _stroke_style_cached(width, join, cap, miter_limit, dash, dash_offset, where):
+    return _check_style(width, join, cap, miter_limit, dash, dash_offset, where)
+
+
+def _check_style(width, join, cap, miter_limit, dash, dash_offset, where) -> StrokeStyle:
+    w = _number(width, "width", where)
+    if not 0 <= w <= MAX_WIDTH:
+        raise ValueError(f"{where}: width must be between 0 and {MAX_WIDTH:g}, got {width!r}")
+    limit = _number(miter_limit, "miter_limit", where)
+    if limit < 1:
+        raise ValueError(f"{where}: miter_limit must be >= 1 (SVG), got {miter_limit!r}")
+    pattern, phase = check_dash(dash, dash_offset, where)
+    pattern.flags.writeable = False
+    return StrokeStyle(w, _choice(join, JOINS, "join", where), _choice(cap, CAPS, "cap", where),
+                       limit, pattern, phase)
+
+
+def stroke_style(width=1.0, join="miter", cap="butt", miter_limit=4.0, dash=None,
+                 dash_offset=0.0, where: str = "stroke") -> StrokeStyle:
+    """Check a stroke's style; ValueError or TypeError naming the argument."""
+    if isinstance(dash, list):
+        dash = tuple(dash)
+    try:
+        return _stroke_style_cached(width, join, cap, miter_limit, dash, dash_offset, where)
+    except TypeError as exc:
+        if "unhashable" not in str(exc):
+            raise
+        return _check_style(width, join, cap, miter_limit, dash, dash_offset, where)
+
+
+class StrokePlan(NamedTuple):
+    """How the kernels draw one stroke on one canvas."""
+    tolerance: float      # user units
+    clip: np.ndarray      # user-space culling box
+    radius: float         # half the width, user units
+    hairline: bool
+    coverage: float       # alpha scale of a hairline (1 for true strokes)
+    extend: float         # hairline cap extension, device pixels
+    matrix: np.ndarray    # user to device
+
+
+def _fast_len(x: float, y: float) -> float:
+    """Skia's cheap vector length (max + min / 2), which decides hairlines."""
+    x, y = abs(x), abs(y)
+    return max(x, y) + 0.5 * min(x, y)
+
+
+def plan_stroke(style: StrokeStyle, matrix, tolerance: float, width: int, height: int,
+                antialias: bool) -> StrokePlan | None:
+    """The plan for ``style`` under ``matrix`` (a checked 6-tuple, or None),
+    or None when the transform flattens everything (nothing to draw)."""
+    a, b, c, d, e, f = _IDENTITY if matrix is None else matrix
+    det = a * d - b * c
+    if det == 0.0 or not math.isfinite(det):
+        return None
+    # The largest singular value: user lengths grow at most this much.
+    s = math.sqrt(0.5 * (a * a + b * b + c * c + d * d)
+                  + math.sqrt(0.25 * (a * a + b * b - c * c - d * d) ** 2 + (a * c + b * d) ** 2))
+    w = style.width
+    hairline, coverage = w == 0.0, 1.0
+    if w > 0.0 and antialias:
+        len_x = _fast_len(a * w, b * w)
+        len_y = _fast_len(c * w, d * w)
+        if len_x <= 1.0 and len_y <= 1.0:
+            hairline, coverage = True, 0.5 * (len_x + len_y)
+    extend = 0.5 if hairline and style.cap != _k.CAP_BUTT else 0.0
+    reach = 1.0 if hairline else 0.5 * w * s * max(style.miter_limit, math.sqrt(2.0))
+    clip = _user_clip(a, b, c, d, e, f, det, width, height, reach + CULL_MARGIN,
+                      dashed=style.dash.size > 0)
+    return StrokePlan(tolerance / s, clip, 0.5 * w, hairline, coverage, extend,
+                      np.array((a, b, c, d, e, f), dtype=np.float64))
+
+
+def _user_clip(a, b, c, d, e, f, det, width, height, margin, dashed) -> np.ndarray:
+    """The device box grown by ``margin``, mapped back to user space (its
+    bounding box).  Dashed strokes are not culled: replacing an off-canvas
+    curve by its chord would shift the dashes that follow."""
+    if dashed:
+        return np.array([-np.inf, -np.inf, np.inf, np.inf])
+    xs = (-margin, width + margin)
+    ys = (-margin, height + margin)
+    ux, uy = [], []
+    for x in xs:
+        for y in ys:
+            x0, y0 = x - e, y - f
+            ux.append((d * x0 - c * y0) / det)
+            uy.append((-b * x0 + a * y0) / det)
+    return np.array([min(ux), min(uy), max(ux), max(uy)])
+
+
+def hairline_color(rgba: tuple[float, float, float, float], coverage: float):
+    """The color Skia draws a thin hairline with: 8-bit alpha times coverage,
+    rounded."""
+    r, g, b, alpha = rgba
+    a8 = int(alpha * 255.0 + 0.5)
+    return r, g, b, int(coverage * a8 + 0.5) / 255.0
