@@ -142,6 +142,37 @@ def fill_op(verbs: np.ndarray, points: np.ndarray, color, fill_rule: str = "nonz
     return DrawOp(draw_bezraster, draw_skia, segments)
 
 
+_SKIA_JOINS = {"miter": "kMiter_Join", "round": "kRound_Join", "bevel": "kBevel_Join"}
+_SKIA_CAPS = {"butt": "kButt_Cap", "round": "kRound_Cap", "square": "kSquare_Cap"}
+
+
+def stroke_op(verbs: np.ndarray, points: np.ndarray, color, width: float,
+              join: str = "miter", cap: str = "butt", dash=None) -> DrawOp:
+    """A stroke of one path in ``color``, anti-aliased, Skia's defaults
+    otherwise (miter limit 4)."""
+    path = Path.from_arrays(verbs, points)
+
+    def draw_bezraster(canvas):
+        canvas.stroke(path, color, width=width, join=join, cap=cap, dash=dash)
+
+    draw_skia = None
+    skia = _skia()
+    if skia is not None:
+        sk_path = skia_path(verbs, points)
+        paint = skia.Paint(Color4f=skia.Color4f(*color), AntiAlias=True,
+                           Style=skia.Paint.kStroke_Style, StrokeWidth=width,
+                           StrokeJoin=getattr(skia.Paint, _SKIA_JOINS[join]),
+                           StrokeCap=getattr(skia.Paint, _SKIA_CAPS[cap]))
+        if dash:
+            paint.setPathEffect(skia.DashPathEffect.Make(list(dash), 0.0))
+
+        def draw_skia(canvas):
+            canvas.drawPath(sk_path, paint)
+
+    segments = int(np.count_nonzero((np.asarray(verbs) != MOVE) & (np.asarray(verbs) != CLOSE)))
+    return DrawOp(draw_bezraster, draw_skia, segments)
+
+
 def closed_spline(knots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Closed Catmull-Rom spline through ``knots`` (k, 2) as cubic path arrays.
 
@@ -157,8 +188,11 @@ def closed_spline(knots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return verbs, np.vstack([knots[:1], segs])
 
 
-def _random_blobs(fill_rule: str, count: int = 200, seed: int = 1) -> list[DrawOp]:
-    """``count`` closed 8-segment splines, radius 20-200 px, random colors at alpha 0.6."""
+def _random_blobs(fill_rule: str | None, count: int = 200, seed: int = 1,
+                  **stroke) -> list[DrawOp]:
+    """``count`` closed 8-segment splines, radius 20-200 px, random colors at
+    alpha 0.6, filled with ``fill_rule`` or, when it is None, stroked with
+    the ``stroke`` keywords of stroke_op."""
     rng = np.random.default_rng(seed)
     ops = []
     for _ in range(count):
@@ -168,7 +202,10 @@ def _random_blobs(fill_rule: str, count: int = 200, seed: int = 1) -> list[DrawO
         radii = radius * rng.uniform(0.3, 1.0, 8)
         knots = center + np.column_stack([radii * np.cos(angles), radii * np.sin(angles)])
         color = (*rng.uniform(0, 1, 3).tolist(), 0.6)
-        ops.append(fill_op(*closed_spline(knots), color, fill_rule))
+        if fill_rule is None:
+            ops.append(stroke_op(*closed_spline(knots), color, **stroke))
+        else:
+            ops.append(fill_op(*closed_spline(knots), color, fill_rule))
     return ops
 
 
@@ -244,6 +281,34 @@ def scene_long_spline() -> BenchScene:
     return BenchScene("c", "one closed spline of 10000 cubics wandering over the canvas, "
                       "alpha 0.6, nonzero", 1024, 1024, WHITE,
                       [fill_op(*closed_spline(knots), (0.12, 0.47, 0.71, 0.6))])
+
+
+@scene("e")
+def scene_blobs_stroked() -> BenchScene:
+    return BenchScene("e", "the splines of (a) stroked at width 6, round joins", 1024, 1024,
+                      WHITE, _random_blobs(None, width=6.0, join="round"))
+
+
+@scene("f")
+def scene_short_strokes() -> BenchScene:
+    """5000 short open cubics (10-40 px across), width 1.5, butt caps."""
+    rng = np.random.default_rng(5)
+    ops = []
+    verbs = np.array([MOVE, CUBIC], dtype=np.uint8)
+    for _ in range(5000):
+        start = rng.uniform(16, 1008, 2)
+        size = rng.uniform(10, 40)
+        points = start + np.cumsum(rng.normal(0.0, size / 3, (4, 2)), axis=0)
+        color = (*rng.uniform(0, 0.8, 3).tolist(), 1.0)
+        ops.append(stroke_op(verbs, points, color, 1.5, cap="butt"))
+    return BenchScene("f", "5000 short open cubics, width 1.5, butt caps, one path each",
+                      1024, 1024, WHITE, ops)
+
+
+@scene("g")
+def scene_blobs_dashed() -> BenchScene:
+    return BenchScene("g", "the strokes of (e) dashed [12, 6]", 1024, 1024, WHITE,
+                      _random_blobs(None, width=6.0, join="round", dash=(12.0, 6.0)))
 
 
 # ----------------------------------------------------------------- timing

@@ -22,7 +22,7 @@ from .kernels.composite import premultiplied_color
 from .kernels.fill import fill_path, stroke_path
 from .path import check_matrix
 from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule, path_arrays
-from .stroke import MAX_DASHES, hairline_color, plan_stroke, stroke_style
+from .stroke import MAX_DASHES, hairline_color, prepare_stroke
 
 if sys.byteorder != "little":  # the uint32 <-> RGBA byte view below assumes it
     raise ImportError("bezraster needs a little-endian machine (pixels are RGBA bytes "
@@ -94,16 +94,12 @@ class Canvas:
         device pixels (a non-uniform scale makes the stroke thicker one way);
         ``tolerance`` is in device pixels whatever the transform.
         """
-        style = stroke_style(width, join, cap, miter_limit, dash, dash_offset, "Canvas.stroke")
-        tol = check_tolerance(tolerance)
-        matrix = None if transform is None else check_matrix("Canvas.stroke: transform", transform)
+        style, plan = prepare_stroke(width, join, cap, miter_limit, dash, dash_offset,
+                                     tolerance, transform, self.width, self.height, antialias)
         verbs, points = path_arrays(path, "Canvas.stroke")
-        if verbs.size == 0:
+        if verbs.size == 0 or plan is None:  # None: a singular transform, no area anywhere
             return self
-        plan = plan_stroke(style, matrix, tol, self.width, self.height, bool(antialias))
-        if plan is None:  # a singular transform: no area anywhere
-            return self
-        if matrix is not None:
+        if transform is not None:
             _check_device_reach(points, plan, "Canvas.stroke")
         if plan.coverage < 1.0:
             premul = premultiplied_color(*hairline_color(parse_color(color), plan.coverage))

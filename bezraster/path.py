@@ -455,6 +455,30 @@ class Path:
         return (float(b[:, 0].min()), float(b[:, 1].min()),
                 float(b[:, 2].max()), float(b[:, 3].max()))
 
+    def stroked(self, width: float = 1.0, join: str = "miter", cap: str = "butt",
+                miter_limit: float = 4.0, dash=None, dash_offset: float = 0.0,
+                tolerance: float | None = None) -> "Path":
+        """The outline of this path's stroke, as closed polygons to fill with
+        the nonzero rule (they may overlap; see bezraster/kernels/stroke.py).
+
+        Arguments as Canvas.stroke; ``tolerance`` is in this path's units.
+        Width 0 (a hairline) has no area: the outline is empty.
+        """
+        from .flatten import check_tolerance
+        from .stroke import outline_arrays, stroke_style
+        style = stroke_style(width, join, cap, miter_limit, dash, dash_offset, "Path.stroked")
+        tol = check_tolerance(tolerance)
+        if style.width == 0.0 or self.verbs.size == 0:
+            return Path()
+        verts, starts = outline_arrays(self.verbs, self.points, style, tol)
+        verbs = []
+        for a, b in zip(starts[:-1].tolist(), starts[1:].tolist()):
+            if b - a >= 2:
+                verbs += [MOVE] + [LINE] * (b - a - 1) + [CLOSE]
+        keep = np.concatenate([np.arange(a, b) for a, b in zip(starts[:-1], starts[1:])
+                               if b - a >= 2] or [np.zeros(0, dtype=np.int64)])
+        return Path._from_trusted_arrays(np.array(verbs, dtype=np.uint8), verts[keep])
+
     def transformed(self, matrix) -> "Path":
         """The path mapped by the affine matrix (a, b, c, d, e, f), SVG order:
         x' = a x + c y + e,  y' = b x + d y + f.

@@ -27,6 +27,9 @@ def check_fill_rule(fill_rule: str) -> bool:
 
 
 def _read_only(array: np.ndarray, dtype) -> np.ndarray:
+    if (type(array) is np.ndarray and array.dtype == dtype and not array.flags.writeable
+            and array.flags.c_contiguous):
+        return array  # what Path keeps: no new view per call
     view = np.ascontiguousarray(array, dtype=dtype).view()
     view.flags.writeable = False
     return view

@@ -198,3 +198,54 @@ def hairline_color(rgba: tuple[float, float, float, float], coverage: float):
     r, g, b, alpha = rgba
     a8 = int(alpha * 255.0 + 0.5)
     return r, g, b, int(coverage * a8 + 0.5) / 255.0
+
+
+def outline_arrays(verbs: np.ndarray, points: np.ndarray, style: StrokeStyle,
+                   tolerance: float) -> tuple[np.ndarray, np.ndarray]:
+    """The stroke outline polygons of a path (user space, nothing culled):
+    (vertices (n, 2), contour_starts).  Raises ValueError for too many dashes."""
+    from .kernels.fill import stroke_outline
+    no_clip = np.array([-np.inf, -np.inf, np.inf, np.inf])
+    verts, starts, dashes = stroke_outline(
+        verbs, points, tolerance, no_clip, 0.5 * style.width, style.join, style.cap,
+        style.miter_limit, style.dash, style.dash_phase, float(MAX_DASHES), False, 0.0,
+        np.array(_IDENTITY))
+    if dashes > 0:
+        raise ValueError(f"dash pattern would make about {dashes:.3g} dashes, over the limit "
+                         f"of {MAX_DASHES}")
+    return verts, starts
+
+
+def _hashable(value):
+    return tuple(value) if isinstance(value, list) else value
+
+
+@lru_cache(maxsize=512)
+def _prepare_cached(width, join, cap, miter_limit, dash, dash_offset, tolerance, transform,
+                    canvas_width, canvas_height, antialias):
+    return _prepare(width, join, cap, miter_limit, dash, dash_offset, tolerance, transform,
+                    canvas_width, canvas_height, antialias)
+
+
+def _prepare(width, join, cap, miter_limit, dash, dash_offset, tolerance, transform,
+             canvas_width, canvas_height, antialias):
+    from .flatten import check_tolerance
+    from .path import check_matrix
+    style = _check_style(width, join, cap, miter_limit, dash, dash_offset, "Canvas.stroke")
+    tol = check_tolerance(tolerance)
+    matrix = None if transform is None else check_matrix("Canvas.stroke: transform", transform)
+    return style, plan_stroke(style, matrix, tol, canvas_width, canvas_height, bool(antialias))
+
+
+def prepare_stroke(width, join, cap, miter_limit, dash, dash_offset, tolerance, transform,
+                   canvas_width: int, canvas_height: int, antialias) -> tuple:
+    """(StrokeStyle, StrokePlan or None) for Canvas.stroke's arguments,
+    cached: a scene of thousands of strokes in one style checks it once."""
+    args = (width, join, cap, miter_limit, _hashable(dash), dash_offset, tolerance,
+            _hashable(transform), canvas_width, canvas_height, antialias)
+    try:
+        return _prepare_cached(*args)
+    except TypeError as exc:
+        if "unhashable" not in str(exc):
+            raise
+        return _prepare(*args)

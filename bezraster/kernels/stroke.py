@@ -102,7 +102,7 @@ def _arc(out, n, vx, vy, ux, uy, mx, my, angle, r, tol):
     return n
 
 
-@kernel
+@kernel(inline=True)
 def _join(out, n, vx, vy, dix, diy, dox, doy, len_in, len_out, r, join, limit, tol,
           corner):
     """The outline at vertex V between travel directions di and do (unit),
@@ -247,12 +247,9 @@ def stroke_polylines(verts, corner, begin, end, closed, r, join, cap, limit, tol
     longest = 1
     for i in range(begin.shape[0]):
         longest = max(longest, end[i] - begin[i])
-    px = np.empty(longest)
-    py = np.empty(longest)
+    work = np.empty((5, longest))  # one allocation: thousands of tiny strokes
+    px, py, sx, sy, sl = work[0], work[1], work[2], work[3], work[4]
     pc = np.empty(longest, dtype=np.uint8)
-    sx = np.empty(longest)
-    sy = np.empty(longest)
-    sl = np.empty(longest)
     eps = tol * 1e-3
     n = 0
     nc = 0
