@@ -1,0 +1,104 @@
+"""Writing figures: a Canvas to PNG, a list of frames to GIF or APNG.
+
+The format follows the file name: ``.png`` a still (or, for frames, an
+APNG: a PNG that animates in browsers and shows its first frame elsewhere),
+``.apng`` an APNG, ``.gif`` a GIF.  Files are written atomically (a
+temporary file renamed into place), so a failed write leaves nothing.
+
+GIF holds 256 colors per frame and timing in 10 ms units: frames are
+flattened onto white, quantised by Pillow (median cut, no dithering: the
+figures are flat colors with anti-aliased edges, where dithering only adds
+noise), and the frame time is rounded to 10 ms.  APNG keeps full RGBA.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from typing import Sequence
+
+STILL_EXTENSIONS = (".png",)
+ANIMATION_EXTENSIONS = (".gif", ".apng", ".png")
+
+
+def extension(filename) -> str:
+    return os.path.splitext(os.fspath(filename))[1].lower()
+
+
+def check_filename(filename, animated: bool) -> str:
+    """The lower-case extension, or ValueError naming what is accepted."""
+    ext = extension(filename)
+    ok = ANIMATION_EXTENSIONS if animated else STILL_EXTENSIONS
+    if ext not in ok:
+        what = "an animation" if animated else "a still figure"
+        raise ValueError(f"{os.fspath(filename)!r}: {what} is written as "
+                         f"{' or '.join(ok)}, not {ext or 'a name without extension'!r}")
+    return ext
+
+
+def _flatten_on_white(image):
+    from PIL import Image
+    rgb = Image.new("RGB", image.size, (255, 255, 255))
+    rgb.paste(image, mask=image.getchannel("A"))
+    return rgb
+
+
+def _atomic_write(filename, write) -> None:
+    filename = os.fspath(filename)
+    folder = os.path.dirname(os.path.abspath(filename))
+    fd, tmp = tempfile.mkstemp(prefix=".bezraster-", suffix=extension(filename), dir=folder)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            write(fh)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, filename)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def _shared_palette(images):
+    """All frames quantised to one palette (made from a first, middle and
+    last frame side by side): pixels that do not change between frames keep
+    their index, so the GIF encoder stores only the changed rectangle."""
+    from PIL import Image
+    picks = [images[0], images[len(images) // 2], images[-1]]
+    w, h = images[0].size
+    sheet = Image.new("RGB", (w * len(picks), h), (255, 255, 255))
+    for i, im in enumerate(picks):
+        sheet.paste(im, (i * w, 0))
+    palette = sheet.quantize(colors=256, method=Image.Quantize.MEDIANCUT,
+                             dither=Image.Dither.NONE)
+    return [im.quantize(palette=palette, dither=Image.Dither.NONE) for im in images]
+
+
+def save(figure, filename, duration: float = 3.0) -> None:
+    """Write a Canvas (PNG) or a list of Canvas frames (GIF or APNG, by
+    extension); ``duration`` is the whole animation's length in seconds."""
+    if not isinstance(figure, (list, tuple)):
+        check_filename(filename, animated=False)
+        figure.save(filename)
+        return
+    frames: Sequence = figure
+    if not frames:
+        raise ValueError("save: no frames to write")
+    if not (isinstance(duration, (int, float)) and duration > 0):
+        raise ValueError(f"save: duration={duration!r} must be a positive number of seconds")
+    ext = check_filename(filename, animated=True)
+    ms = 1000.0 * duration / len(frames)
+    images = [f.to_image() for f in frames]
+    if ext == ".gif":
+        from PIL import Image
+        ms = max(20, int(round(ms / 10.0)) * 10)  # GIF: 10 ms units; < 20 ms is slowed by browsers
+        pal = _shared_palette([_flatten_on_white(im) for im in images])
+
+        def write(fh):
+            pal[0].save(fh, format="GIF", save_all=True, append_images=pal[1:],
+                        duration=ms, loop=0, optimize=False, disposal=1)
+    else:
+        def write(fh):
+            images[0].save(fh, format="PNG", save_all=True, append_images=images[1:],
+                           duration=int(round(ms)), loop=0, disposal=0, blend=0)
+    _atomic_write(filename, write)
