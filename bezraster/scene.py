@@ -1,160 +1,317 @@
-"""Scenes: the JSON format of DESIGN.md, drawn onto a Canvas (fills only, for now).
+"""Scenes: the JSON format of DESIGN.md (data/scene.schema.json) drawn onto a Canvas.
 
-A scene is a dict (or a .json file holding one)::
+A scene is a dict, or a .json file holding one::
 
-    {"width": 128, "height": 96, "background": "#ffffff",
+    {"width": 128, "height": 96, "background": "#ffffff", "scale": 2,
      "shapes": [{"path": "M 10 10 L 100 20 L 50 80 Z", "fill": "#1f77b4",
-                 "fill_rule": "evenodd", "transform": [1, 0, 0, 1, 0, 4]}]}
+                 "stroke": "black", "stroke_width": 2, "line_join": "round"},
+                {"curves": [[[10, 90], [60, 40], [118, 90]]], "closed": true,
+                 "fill": "#ff7f0e80", "transform": [1, 0, 0, 1, 0, -4]}]}
 
-`render` checks the whole scene first and builds every Path, and only then
-draws: an invalid scene is refused as a whole, with a message naming the
-place (``shapes[3].fill: 'blu' is not a color``), and never leaves a half
-drawn canvas behind. Strokes are refused here until the stroker lands; a
-later version replaces these hand-written checks with the JSON Schema.
+Rendering happens in two steps, and only the second touches pixels:
+
+1. ``plan``: load the document, validate it (scene_schema: finite numbers,
+   then the JSON Schema), then build every shape's Path and check what needs
+   geometry: colors that parse, SVG path syntax, every point inside
+   MAX_COORDINATE once mapped to the canvas, the canvas within the Canvas
+   limits.  Any problem anywhere refuses the whole scene (SceneError, a
+   ValueError, listing each problem by its place).
+2. ``paint``: the planned calls, in order, on a Canvas: for each shape its
+   fill (Canvas.fill, on the path mapped to the canvas), then its stroke
+   (Canvas.stroke with the path in shape coordinates and ``transform=``, so
+   that the pen is mapped too: a scaled or skewed pen draws a scaled or
+   skewed line, as in SVG).
+
+``scale`` multiplies everything: canvas size (rounded up), geometry, pen
+widths and dashes.  It is applied as one more transform, outside the
+shape's own: canvas = scale x transform x shape coordinates.
 """
 
 from __future__ import annotations
 
-import json
 import math
-import os
-from numbers import Real
+from dataclasses import dataclass, field
 
-from .canvas import Canvas
+import numpy as np
+
+from .bezier import Bezier
+from .canvas import MAX_PIXELS, MAX_SIDE, Canvas
 from .color import parse_color
 from .flatten import check_tolerance
 from .path import Path
+from .raster import MAX_COORDINATE
+from .scene_schema import SceneError, load, validate
+from .stroke import stroke_style
 
-SCENE_KEYS = {"width", "height", "background", "shapes"}
-GEOMETRY_KEYS = ("curves", "path")
-SHAPE_KEYS = {*GEOMETRY_KEYS, "fill", "fill_rule", "transform"}
-STROKE_KEYS = {"stroke", "stroke_width", "line_join", "line_cap", "miter_limit",
-               "dash", "dash_offset"}
-FILL_RULES = ("nonzero", "evenodd")
+IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
 
 
-def render(scene, tolerance: float | None = None) -> Canvas:
+@dataclass
+class Call:
+    """One drawing call: ``getattr(canvas, method)(path, color, **options)``."""
+    method: str          # "fill" or "stroke"
+    path: Path           # fill: canvas coordinates; stroke: shape coordinates
+    color: object
+    options: dict = field(default_factory=dict)
+    where: str = ""      # the shape's place, for error messages
+
+
+@dataclass
+class Plan:
+    """A checked scene, ready to paint."""
+    width: int
+    height: int
+    background: object
+    calls: list[Call]
+    source: str | None = None
+
+
+def render(scene, tolerance: float | None = None, scale: float | None = None,
+           background=None) -> Canvas:
     """Draw a scene (a dict, or the path of a .json file) and return its Canvas.
 
-    ``tolerance``: flattening tolerance in pixels for every shape (None:
-    bezraster.DEFAULT_TOLERANCE).
+    ``tolerance``: flattening tolerance in canvas pixels (None:
+    bezraster.DEFAULT_TOLERANCE).  ``scale``: multiplies the scene's own
+    ``scale`` (None: 1).  ``background``: replaces the scene's background
+    ("none" for transparent; None keeps the scene's).  An invalid scene
+    raises SceneError (a ValueError) before anything is drawn.
     """
-    tolerance = check_tolerance(tolerance)
-    scene = _load(scene)
-    width, height, background = _check_scene(scene)
-    fills = [_prepare_shape(shape, f"shapes[{i}]") for i, shape in enumerate(scene["shapes"])]
-    try:
-        canvas = Canvas(width, height, background)
-    except ValueError as exc:  # size limits
-        raise ValueError(f"scene: {exc}") from None
-    for path, color, fill_rule in fills:
-        if color is not None:
-            canvas.fill(path, color, fill_rule=fill_rule, tolerance=tolerance)
+    tol = check_tolerance(tolerance)
+    drawing = plan(scene, scale=scale, background=background)
+    canvas = Canvas(drawing.width, drawing.height, drawing.background)
+    return paint(canvas, drawing, tol)
+
+
+def paint(canvas, drawing: Plan, tolerance: float | None = None):
+    """Make the planned calls on ``canvas`` (any object with fill/stroke).
+
+    What the plan cannot know before drawing (a dash pattern that would make
+    more than stroke.MAX_DASHES dashes along its path) is refused here, as a
+    SceneError naming the shape; the canvas is then half drawn and should
+    be thrown away, as render does.
+    """
+    for call in drawing.calls:
+        try:
+            getattr(canvas, call.method)(call.path, call.color, tolerance=tolerance,
+                                         **call.options)
+        except ValueError as exc:
+            raise SceneError([f"{call.where}: {exc}"], drawing.source) from exc
     return canvas
 
 
-def _load(scene) -> dict:
-    if isinstance(scene, (str, os.PathLike)):
-        filename = os.fspath(scene)
-        with open(filename, encoding="utf-8") as fh:
-            try:
-                scene = json.load(fh)
-            except json.JSONDecodeError as exc:
-                raise ValueError(f"{filename}: not valid JSON: {exc}") from None
-    if not isinstance(scene, dict):
-        raise TypeError(f"scene: expected a dict (a JSON object), got {type(scene).__name__}")
-    return scene
-
-
-def _check_scene(scene: dict):
-    _refuse_unknown_keys(scene, SCENE_KEYS, "scene")
-    for key in ("width", "height", "shapes"):
-        if key not in scene:
-            raise ValueError(f"scene: missing required key {key!r}")
-    for key in ("width", "height"):
-        value = scene[key]
-        if isinstance(value, bool) or not isinstance(value, int) or value <= 0:
-            raise ValueError(f"{key}: must be a positive integer, got {value!r}")
-    if not isinstance(scene["shapes"], list):
-        raise ValueError(f"shapes: must be a list, got {type(scene['shapes']).__name__}")
-    background = scene.get("background")
-    if background is not None:
-        _check_color(background, "background")
-    return scene["width"], scene["height"], background
-
-
-def _prepare_shape(shape, where: str):
-    """Check one shape and build its device-space Path: (path, color or None, fill_rule)."""
-    if not isinstance(shape, dict):
-        raise ValueError(f"{where}: a shape must be an object, got {type(shape).__name__}")
-    strokes = sorted(STROKE_KEYS & shape.keys())
-    if strokes:
-        raise ValueError(f"{where}.{strokes[0]}: strokes are not supported by this version "
-                         "of bezraster.render (fills only)")
-    _refuse_unknown_keys(shape, SHAPE_KEYS, where)
-    geometry = [key for key in GEOMETRY_KEYS if key in shape]
-    if len(geometry) != 1:
-        raise ValueError(f"{where}: needs exactly one of 'curves' or 'path', got "
-                         f"{', '.join(map(repr, geometry)) or 'neither'}")
-    color = shape.get("fill")
-    if color is not None:
-        _check_color(color, f"{where}.fill")
-    fill_rule = shape.get("fill_rule", "nonzero")
-    if fill_rule not in FILL_RULES:
-        raise ValueError(f"{where}.fill_rule: must be 'nonzero' or 'evenodd', got {fill_rule!r}")
-    path = _build_path(shape, geometry[0], f"{where}.{geometry[0]}")
-    if "transform" in shape:
-        path = path.transformed(_check_transform(shape["transform"], f"{where}.transform"))
-    return path, color, fill_rule
-
-
-def _build_path(shape: dict, key: str, where: str) -> Path:
-    value = shape[key]
-    if key == "path":
-        if not isinstance(value, str):
-            raise ValueError(f"{where}: must be SVG path data (a string), got {type(value).__name__}")
-        build = Path.from_svg
+def plan(scene, scale: float | None = None, background=None) -> Plan:
+    """Load, validate and build a scene; SceneError lists every problem."""
+    doc, source = load(scene)
+    validate(doc, source)
+    s = float(doc.get("scale", 1)) * _check_scale(scale)
+    problems: list[str] = []
+    width, height = _canvas_size(doc, s, problems)
+    if background is None:
+        background = _paint(doc.get("background"), "background", problems)
     else:
-        _check_curves(value, where)
-        build = Path.from_curves
+        background = _override_background(background)
+    calls: list[Call] = []
+    for i, shape in enumerate(doc["shapes"]):
+        calls.extend(_shape_calls(shape, f"shapes[{i}]", s, problems))
+    if problems:
+        raise SceneError(problems, source)
+    return Plan(width, height, background, calls, source)
+
+
+# ---------------------------------------------------------------- document level
+def _check_scale(scale) -> float:
+    if scale is None:
+        return 1.0
+    if isinstance(scale, bool) or not isinstance(scale, (int, float)) \
+            or not math.isfinite(scale) or scale <= 0:
+        raise ValueError(f"render: scale must be a positive finite number, got {scale!r}")
+    return float(scale)
+
+
+def _override_background(background):
+    if isinstance(background, str) and background.strip().lower() == "none":
+        return None
     try:
-        return build(value)
-    except ValueError as exc:  # (the parser's own error types need more arguments)
-        raise ValueError(f"{where}: {exc}") from exc
-    except TypeError as exc:
-        raise TypeError(f"{where}: {exc}") from exc
+        parse_color(background)
+    except (ValueError, TypeError) as exc:
+        raise ValueError(f"render: background {exc}") from None
+    return background
 
 
-def _check_curves(curves, where: str) -> None:
-    if not isinstance(curves, list) or not curves:
-        raise ValueError(f"{where}: must be a non-empty list of curves")
-    for i, curve in enumerate(curves):
-        if not isinstance(curve, list) or len(curve) < 2:
-            raise ValueError(f"{where}[{i}]: a curve is a list of at least 2 points, got {curve!r}")
-        for j, point in enumerate(curve):
-            if not (isinstance(point, list) and len(point) == 2 and all(map(_is_finite, point))):
-                raise ValueError(f"{where}[{i}][{j}]: a point is [x, y] with finite numbers, "
-                                 f"got {point!r}")
+def _canvas_size(doc: dict, s: float, problems: list) -> tuple[int, int]:
+    """Canvas pixels for the scene at scale s, rounded up (so nothing of the
+    scene is cut off), checked against the Canvas limits."""
+    size, oversized = [], False
+    for key in ("width", "height"):
+        # round() first: 0.1 * 3 * 10 is 3.0000000000000004, which is 3 pixels
+        pixels = round(doc[key] * s, 6)
+        if not pixels <= MAX_SIDE:  # also inf, from a huge scale
+            scaled = f" x scale {s:g} = {pixels:g}" if s != 1 else ""
+            problems.append(f"{key}: {doc[key]}{scaled} pixels is over the limit of "
+                            f"{MAX_SIDE} pixels a side")
+            pixels, oversized = MAX_SIDE, True
+        size.append(max(1, math.ceil(pixels)))
+    w, h = size
+    if not oversized and w * h > MAX_PIXELS:
+        problems.append(f"scene: a canvas of {w} x {h} = {w * h} pixels is over the limit "
+                        f"of {MAX_PIXELS} pixels (1 GiB of RGBA)")
+    return w, h
 
 
-def _check_transform(transform, where: str) -> tuple:
-    if not (isinstance(transform, list) and len(transform) == 6 and all(map(_is_finite, transform))):
-        raise ValueError(f"{where}: must be 6 finite numbers [a, b, c, d, e, f], got {transform!r}")
-    return tuple(float(v) for v in transform)
-
-
-def _check_color(value, where: str) -> None:
+def _paint(value, where: str, problems: list):
+    """A color to paint with, or None for no paint (null, "none")."""
+    if value is None or (isinstance(value, str) and value.strip().lower() == "none"):
+        return None
     try:
         parse_color(value)
-    except (ValueError, TypeError):
-        raise ValueError(f"{where}: {value!r} is not a color") from None
+    except (ValueError, TypeError) as exc:
+        problems.append(f"{where}: {exc}")
+        return None
+    return value if isinstance(value, str) else tuple(value)
 
 
-def _refuse_unknown_keys(obj: dict, known: set, where: str) -> None:
-    unknown = sorted(set(obj) - known)
-    if unknown:
-        raise ValueError(f"{where}: unknown key {unknown[0]!r} (known: {', '.join(sorted(known))})")
+# ---------------------------------------------------------------------- shapes
+def _shape_calls(shape: dict, where: str, s: float, problems: list) -> list[Call]:
+    """The fill and stroke calls of one shape (none if it has a problem)."""
+    before = len(problems)
+    fill = _paint(shape.get("fill"), f"{where}.fill", problems)
+    stroke = _paint(shape.get("stroke"), f"{where}.stroke", problems)
+    matrix = _scaled(shape.get("transform", IDENTITY), s)
+    path = _geometry(shape, where, matrix, problems)
+    if stroke is not None:
+        _check_pen(shape, where, matrix, problems)
+    if len(problems) > before or path is None:
+        return []
+    calls = []
+    if fill is not None:
+        device = path if matrix == IDENTITY else path.transformed(matrix)
+        calls.append(Call("fill", device, fill,
+                          {"fill_rule": shape.get("fill_rule", "nonzero")}, where))
+    if stroke is not None:
+        calls.append(Call("stroke", path, stroke, _pen_options(shape, matrix), where))
+    return calls
 
 
-def _is_finite(v) -> bool:
-    return isinstance(v, Real) and not isinstance(v, bool) and math.isfinite(v)
+def _scaled(transform, s: float) -> tuple:
+    """scale x transform, as an SVG matrix: every entry times s."""
+    return tuple(float(v) * s for v in transform)
+
+
+def _pen_options(shape: dict, matrix: tuple) -> dict:
+    dash = shape.get("dash") or None
+    return {
+        "width": float(shape.get("stroke_width", 1.0)),
+        "join": shape.get("line_join", "miter"),
+        "cap": shape.get("line_cap", "butt"),
+        "miter_limit": float(shape.get("miter_limit", 4.0)),
+        "dash": None if dash is None else [float(v) for v in dash],
+        "dash_offset": float(shape.get("dash_offset", 0.0)),
+        "transform": None if matrix == IDENTITY else matrix,
+    }
+
+
+def _check_pen(shape: dict, where: str, matrix: tuple, problems: list) -> None:
+    """The stroker's own checks of the style (a dash pattern of zeros, ...),
+    and pen sizes on the canvas within MAX_COORDINATE (bounded by the matrix
+    norm |a| + |b| + |c| + |d|, which is at least its largest stretch)."""
+    options = _pen_options(shape, matrix)
+    del options["transform"]
+    try:
+        stroke_style(**options, where=where)
+    except (ValueError, TypeError) as exc:
+        problems.append(_in_scene_terms(str(exc), where))
+        return
+    stretch = sum(abs(v) for v in matrix[:4])
+    lengths = [("stroke_width", shape.get("stroke_width", 1.0)),
+               ("dash_offset", shape.get("dash_offset", 0.0))]
+    lengths += [(f"dash[{k}]", v) for k, v in enumerate(shape.get("dash") or ())]
+    for key, value in lengths:
+        if abs(value) * stretch > MAX_COORDINATE:
+            problems.append(f"{where}.{key}: {value!r} is {abs(value) * stretch:g} pixels on "
+                            f"the canvas, beyond the supported range of {MAX_COORDINATE:g}")
+
+
+# The stroker's argument names, as the scene calls them.
+_SCENE_KEYS = {"width": "stroke_width", "join": "line_join", "cap": "line_cap",
+               "miter_limit": "miter_limit", "dash": "dash", "dash_offset": "dash_offset"}
+
+
+def _in_scene_terms(message: str, where: str) -> str:
+    """"shapes[1]: width must be ..." -> "shapes[1].stroke_width: must be ..."."""
+    text = message.removeprefix(f"{where}: ")
+    name, _, rest = text.partition(" ")
+    key = _SCENE_KEYS.get(name.split("[")[0])
+    if key is None:
+        return message
+    return f"{where}.{key}{name[len(name.split('[')[0]):]}: {rest}"
+
+
+def _geometry(shape: dict, where: str, matrix: tuple, problems: list) -> Path | None:
+    """The shape's Path in shape coordinates, its points checked on the canvas."""
+    if "path" in shape:
+        try:
+            path = Path.from_svg(shape["path"])
+        except ValueError as exc:
+            problems.append(f"{where}.path: {exc}")
+            return None
+        bad = _first_bad_point(path.points, matrix)
+        if bad is not None:
+            problems.append(f"{where}.path: point {bad} {_out_of_range(path.points[bad], matrix)}")
+            return None
+        return path
+    curves = []
+    for j, curve in enumerate(shape["curves"]):
+        points = _control_points(curve, f"{where}.curves[{j}]", problems)
+        if points is None:
+            return None
+        bad = _first_bad_point(points, matrix)
+        if bad is not None:
+            name = f"[{bad}]" if isinstance(curve, list) else f".coefficients (control point {bad})"
+            problems.append(f"{where}.curves[{j}]{name}: {_out_of_range(points[bad], matrix)}")
+            return None
+        curves.append(points)
+    return Path.from_curves(curves, closed=bool(shape.get("closed", False)))
+
+
+def _control_points(curve, where: str, problems: list) -> np.ndarray | None:
+    """A curve's control points, (n, 2) float64, from either form."""
+    if isinstance(curve, list):
+        return np.array(curve, dtype=np.float64)
+    xs, ys = curve["coefficients"]["x"], curve["coefficients"]["y"]
+    if len(xs) != len(ys):
+        problems.append(f"{where}.coefficients: x has {len(xs)} coefficients and y has "
+                        f"{len(ys)}; both need one per power of t")
+        return None
+    with np.errstate(over="ignore", invalid="ignore"):
+        points = Bezier.from_coefficients(np.column_stack([xs, ys]).astype(np.float64)) \
+            .control_points
+    if not np.isfinite(points).all():
+        problems.append(f"{where}.coefficients: the control points overflow to infinity")
+        return None
+    return points
+
+
+def _device(points: np.ndarray, matrix: tuple) -> np.ndarray:
+    a, b, c, d, e, f = matrix
+    with np.errstate(over="ignore", invalid="ignore"):
+        return points @ np.array([[a, b], [c, d]]) + (e, f)
+
+
+def _first_bad_point(points: np.ndarray, matrix: tuple) -> int | None:
+    """Index of the first point that is not finite, or beyond MAX_COORDINATE,
+    on the canvas."""
+    if len(points) == 0:
+        return None
+    device = _device(points, matrix)
+    bad = ~(np.abs(device) <= MAX_COORDINATE).all(axis=1)  # NaN compares False
+    return int(np.argmax(bad)) if bad.any() else None
+
+
+def _out_of_range(point: np.ndarray, matrix: tuple) -> str:
+    x, y = (float(v) for v in point)
+    dx, dy = (float(v) for v in _device(point[None, :], matrix)[0])
+    mapped = "" if (dx, dy) == (x, y) else f", at ({dx:g}, {dy:g}) on the canvas,"
+    return f"({x:g}, {y:g}){mapped} is beyond the supported range of ±{MAX_COORDINATE:g}"
+
+
+__all__ = ["Call", "Plan", "SceneError", "paint", "plan", "render"]
