@@ -36,6 +36,11 @@ checks would agree with its bugs. So the scene geometry goes straight into a
   float tuples go in as skia.Color4f.
 - transform: SVG order (a, b, c, d, e, f) concatenated on the canvas as the
   matrix [[a, c, e], [b, d, f], [0, 0, 1]].
+- strokes (`stroke` and the stroke keys of DESIGN.md): a Skia stroke paint,
+  `stroke_paint` below; a shape with both is filled first, then stroked (SVG
+  order). Skia strokes in user space, so the transform maps the pen too, and
+  it draws device widths <= 1 px as hairlines; goldens/stroke_oracle.py
+  makes the exact references of strokes.
 
 Paint: anti-alias on, fill style, kWinding (nonzero) or kEvenOdd, default
 source-over blending on an N32 premultiplied surface without a color space
@@ -248,6 +253,33 @@ def fill_paint(color) -> skia.Paint:
     return paint
 
 
+JOINS = {"miter": skia.Paint.kMiter_Join, "round": skia.Paint.kRound_Join,
+         "bevel": skia.Paint.kBevel_Join}
+CAPS = {"butt": skia.Paint.kButt_Cap, "round": skia.Paint.kRound_Cap,
+        "square": skia.Paint.kSquare_Cap}
+
+
+def dash_intervals(dash) -> list[float]:
+    """An SVG dash array as Skia intervals: an odd-length array repeats once (SVG)."""
+    intervals = [float(v) for v in dash]
+    return intervals * 2 if len(intervals) % 2 else intervals
+
+
+def stroke_paint(shape: dict) -> skia.Paint:
+    """Skia's paint for a shape's stroke keys, with the DESIGN.md defaults
+    (width 1, miter join, butt cap, miter limit 4, no dash)."""
+    paint = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style,
+                       StrokeWidth=float(shape.get("stroke_width", 1.0)),
+                       StrokeJoin=JOINS[shape.get("line_join", "miter")],
+                       StrokeCap=CAPS[shape.get("line_cap", "butt")],
+                       StrokeMiter=float(shape.get("miter_limit", 4.0)))
+    paint.setColor4f(skia_color(shape["stroke"]))
+    if shape.get("dash"):
+        paint.setPathEffect(skia.DashPathEffect.Make(dash_intervals(shape["dash"]),
+                                                     float(shape.get("dash_offset", 0.0))))
+    return paint
+
+
 def render_scene(sc: dict) -> np.ndarray:
     """The scene drawn by Skia, as straight RGBA8 of shape (height, width, 4)."""
     surface = skia.Surface(int(sc["width"]), int(sc["height"]))
@@ -255,12 +287,15 @@ def render_scene(sc: dict) -> np.ndarray:
     background = sc.get("background")
     canvas.clear(skia.Color4f(0, 0, 0, 0) if background is None else skia_color(background))
     for shape in sc["shapes"]:
-        if shape.get("fill") is None:
+        if shape.get("fill") is None and shape.get("stroke") is None:
             continue
         canvas.save()
         if "transform" in shape:
             canvas.concat(skia_matrix(shape["transform"]))
-        canvas.drawPath(shape_path(shape), fill_paint(shape["fill"]))
+        if shape.get("fill") is not None:
+            canvas.drawPath(shape_path(shape), fill_paint(shape["fill"]))
+        if shape.get("stroke") is not None:
+            canvas.drawPath(shape_path(shape), stroke_paint(shape))
         canvas.restore()
     return read_straight_rgba(surface)
 
@@ -332,8 +367,15 @@ def straight_rgba8(premul: np.ndarray) -> np.ndarray:
 
 def write_exact(f: Path, sc: dict) -> None:
     import oracle
-    exact, accumulated = oracle.render_exact_cached(f.stem, sc)
-    made_by = f"goldens/oracle.py (shapely {oracle.shapely.__version__}, FLAT_TOL {oracle.FLAT_TOL})"
+    import stroke_oracle
+    if stroke_oracle.has_strokes(sc):
+        exact, accumulated = stroke_oracle.render_exact_cached(f.stem, sc)
+        made_by = (f"goldens/stroke_oracle.py (skia-python {skia.__version__} stroke outlines at "
+                   f"resScale {stroke_oracle.RES_SCALE:g}, shapely {oracle.shapely.__version__}, "
+                   f"FLAT_TOL {oracle.FLAT_TOL})")
+    else:
+        exact, accumulated = oracle.render_exact_cached(f.stem, sc)
+        made_by = f"goldens/oracle.py (shapely {oracle.shapely.__version__}, FLAT_TOL {oracle.FLAT_TOL})"
     save_png(straight_rgba8(exact), f.with_suffix(".exact.png"), sc, made_by)
     acc_file = f.with_suffix(".accumulated.png")
     if np.abs(exact - accumulated).max() > 0.5:
