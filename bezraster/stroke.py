@@ -154,8 +154,11 @@ def plan_stroke(style: StrokeStyle, matrix, tolerance: float, width: int, height
     """The plan for ``style`` under ``matrix`` (a checked 6-tuple, or None),
     or None when the transform flattens everything (nothing to draw)."""
     a, b, c, d, e, f = _IDENTITY if matrix is None else matrix
+    if max(abs(a), abs(b), abs(c), abs(d), abs(e), abs(f)) > MAX_WIDTH:
+        raise ValueError(f"Canvas.stroke: transform {matrix!r} has entries beyond the "
+                         f"supported range of ±{MAX_WIDTH:g}")
     det = a * d - b * c
-    if det == 0.0 or not math.isfinite(det):
+    if det == 0.0:
         return None
     # The largest singular value: user lengths grow at most this much.
     s = math.sqrt(0.5 * (a * a + b * b + c * c + d * d)
