@@ -25,3 +25,7 @@ __all__ = [
     "coverage_mask", "measure_text", "parse_color", "render", "text_path", "text_width",
     "timing",
 ]
+
+# Explanatory figures (br.figures.anatomy(...), ...).
+from . import figures  # noqa: E402
+from .svg import UnsupportedSVGWarning, render_svg  # noqa: E402  (SVG documents)
