@@ -1,14 +1,15 @@
 """Command line: ``bezraster`` (also ``python -m bezraster``).
 
 Exit status: 0 done, 1 a render failed, 2 bad input or usage.  A failed or
-refused render leaves no file behind (Canvas.save writes atomically).
+refused render leaves no file behind (PNGs are written atomically: see
+bezraster/batch.py, which does the work of ``render``).
 """
 
 from __future__ import annotations
 
-import os
+import importlib.util
+import math
 import sys
-import time
 
 import click
 
@@ -27,43 +28,78 @@ def main() -> None:
 
 
 @main.command()
-@click.argument("inputs", nargs=-1, type=click.Path(dir_okay=False))
+@click.argument("inputs", nargs=-1, type=click.Path())
 @click.option("-o", "--output", required=True, type=click.Path(),
-              help="PNG file (one input) or folder (several inputs).")
+              help="PNG file (one input) or folder (several inputs, or a folder of them).")
 @click.option("--example", is_flag=True, help="Render the built-in example scene.")
+@click.option("--scale", type=float, default=None,
+              help="Render at this many times the size (canvas, geometry, pen widths).")
+@click.option("--width", type=click.IntRange(min=1), default=None,
+              help="SVG inputs: width in pixels (scenes have their own).")
+@click.option("--height", type=click.IntRange(min=1), default=None,
+              help="SVG inputs: height in pixels (scenes have their own).")
+@click.option("--background", default=None,
+              help='Background color for every input ("none": transparent).')
 @click.option("--tolerance", type=float, default=None,
               help="Flattening tolerance in pixels (default: bezraster.DEFAULT_TOLERANCE).")
-def render(inputs, output, example, tolerance) -> None:
-    """Render JSON scenes to PNG files."""
-    from .scene import render as render_scene
-    jobs = []
-    if example:
-        from .example import scene
-        jobs.append(("example", scene()))
-    jobs.extend((name, name) for name in inputs)
-    if not jobs:
-        raise click.UsageError("give one or more scene files, or --example")
-    if len(jobs) > 1 and not os.path.isdir(output):
-        raise click.UsageError(f"several inputs need an existing folder for -o, got {output!r}")
-    failed = 0
-    start = time.perf_counter()
-    for name, source in jobs:
-        target = output
-        if os.path.isdir(output):
-            base = os.path.splitext(os.path.basename(name))[0]
-            target = os.path.join(output, base + ".png")
-        try:
-            canvas = render_scene(source, tolerance=tolerance)
-            canvas.save(target, tolerance=tolerance)
-        except (ValueError, TypeError, OSError) as exc:
-            failed += 1
-            click.echo(f"bezraster: {name}: {exc}", err=True)
-            continue
-        click.echo(f"wrote {target} ({canvas.width} x {canvas.height})", err=True)
-    elapsed = time.perf_counter() - start
-    click.echo(f"{len(jobs) - failed} rendered, {failed} failed, {elapsed:.2f} s", err=True)
-    if failed:
-        sys.exit(2 if len(jobs) == 1 else 1)
+@click.option("-j", "--jobs", type=click.IntRange(min=1), default=None,
+              help="Worker processes (default: one per core; 1 renders in this process).")
+def render(inputs, output, example, scale, width, height, background, tolerance, jobs) -> None:
+    """Render JSON scenes and SVG files (or folders of them) to PNG files.
+
+    Exit status: 0 all rendered; 1 some input failed; 2 usage errors (bad
+    options, missing inputs, two inputs writing the same PNG) or every input
+    refused as invalid.  A failed render leaves no file behind.
+    """
+    from . import batch
+    options = batch.Options(scale=_positive(scale, "--scale"), width=width, height=height,
+                            background=_color(background), tolerance=_tolerance(tolerance))
+    try:
+        work = batch.plan_jobs(inputs, output, example)
+    except batch.UsageError as exc:
+        raise click.UsageError(str(exc)) from None
+    if (width or height) and any(job.kind != "svg" for job in work):
+        click.echo("bezraster: --width/--height apply to SVG inputs only; scenes keep their "
+                   "own size (use --scale)", err=True)
+    try:
+        summary = batch.run(work, options, workers=jobs)
+    except KeyboardInterrupt:
+        click.echo("bezraster: interrupted; no partial files were left", err=True)
+        sys.exit(130)
+    click.echo(summary.line(), err=True)
+    sys.exit(summary.exit_status)
+
+
+def _positive(value, option: str):
+    if value is not None and not (math.isfinite(value) and value > 0):
+        raise click.BadParameter(f"must be a positive number, got {value!r}", param_hint=option)
+    return value
+
+
+def _color(value):
+    if value is None or value.strip().lower() == "none":
+        return value
+    from .color import parse_color
+    try:
+        parse_color(value)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc), param_hint="--background") from None
+    return value
+
+
+def _tolerance(value):
+    from .flatten import check_tolerance
+    try:
+        return None if value is None else check_tolerance(value)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc), param_hint="--tolerance") from None
+
+
+@main.command()
+def schema() -> None:
+    """Print the JSON Schema of the scene format."""
+    from .scene_schema import schema_text
+    click.echo(schema_text(), nl=False)
 
 
 @main.command()
@@ -86,3 +122,10 @@ def bench(repeats, scenes, no_cold, as_json) -> None:
     if as_json:
         argv.append("--json")
     sys.exit(bench_main(argv))
+
+
+# ``compare`` lives in its own module (another task's); registered when present.
+if importlib.util.find_spec(f"{__package__}.compare_cli") is not None:
+    from .compare_cli import compare
+
+    main.add_command(compare)

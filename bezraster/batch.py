@@ -1,0 +1,382 @@
+"""``bezraster render``: scene (.json) and SVG files to PNGs, many at once.
+
+The work is split so that nothing half-done ever reaches the output folder:
+
+- a *job* (one input, one target) is rendered and encoded to PNG bytes by
+  ``render_job``, in a worker process (or in-process for ``--jobs 1``).  It
+  never raises for bad input: it returns an Outcome saying what went wrong;
+- the parent process alone writes files, each atomically (a temporary file
+  in the target's folder, renamed over the target only when complete).  A
+  worker that dies, or Ctrl-C at any moment, leaves at worst a target that
+  was never written: never a partial PNG, never a good one overwritten
+  with garbage.
+
+A worker that dies (killed, out of memory, a crash) breaks the whole
+process pool, and the jobs in flight cannot tell whose fault it was; those
+jobs are therefore rendered again one at a time in a fresh single worker,
+where a death is the current job's, reported as its failure.
+
+Exit status (``run`` returns it): 0 every input rendered; 1 some input
+failed; 2 usage errors (bad options, missing inputs, unsupported file
+types, two inputs that would write the same PNG: all found before anything
+is rendered), or every input refused as invalid.
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import signal
+import sys
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass, field
+
+from . import __version__
+
+INPUT_TYPES = {".json": "scene", ".svg": "svg"}
+#: zlib level for PNGs. Measured on 512-1280 px renders: level 9 is 3 to 9
+#: times slower than 6 for 2 to 4 % smaller files; level 6 is Pillow's default.
+PNG_COMPRESS_LEVEL = 6
+
+
+class UsageError(Exception):
+    """Bad options or inputs, found before anything is rendered (exit status 2)."""
+
+
+@dataclass(frozen=True)
+class Options:
+    """What applies to every input."""
+    scale: float | None = None
+    width: float | None = None        # SVG only
+    height: float | None = None       # SVG only
+    background: object = None         # None: each input's own
+    tolerance: float | None = None
+
+
+@dataclass(frozen=True)
+class Job:
+    name: str      # as the user named it (a path, or "example")
+    kind: str      # "scene", "svg" or "example"
+    target: str    # the PNG to write
+
+
+@dataclass
+class Outcome:
+    job: Job
+    png: bytes | None = None
+    size: tuple[int, int] = (0, 0)
+    error: str | None = None
+    refused: bool = False            # the input itself is invalid (not a failure to render it)
+    seconds: float = 0.0
+
+
+@dataclass
+class Summary:
+    rendered: int = 0
+    refused: int = 0
+    failed: int = 0
+    seconds: float = 0.0
+    messages: list[str] = field(default_factory=list)
+
+    @property
+    def exit_status(self) -> int:
+        if self.failed or (self.refused and self.rendered):
+            return 1
+        return 2 if self.refused else 0
+
+    def line(self) -> str:
+        bad = self.refused + self.failed
+        return f"{self.rendered} rendered, {bad} failed, {self.seconds:.2f} s"
+
+
+# ------------------------------------------------------------------- the jobs
+def plan_jobs(inputs, output: str, example: bool = False) -> list[Job]:
+    """One Job per input file (folders expanded), or UsageError."""
+    named: list[tuple[str, str]] = [("example", "example")] if example else []
+    any_folder = False
+    for given in inputs:
+        if os.path.isdir(given):
+            any_folder = True
+            found = sorted(e.path for e in os.scandir(given)
+                           if e.is_file() and _input_kind(e.name) is not None)
+            if not found:
+                raise UsageError(f"{given}: no .json or .svg files in this folder")
+            named.extend((p, _input_kind(p)) for p in found)
+        elif not os.path.exists(given):
+            raise UsageError(f"{given}: no such file or folder")
+        elif _input_kind(given) is None:
+            raise UsageError(f"{given}: not a .json scene or an .svg file")
+        else:
+            named.append((given, _input_kind(given)))
+    if not named:
+        raise UsageError("give one or more .json or .svg files (or folders of them), or --example")
+    to_folder = len(named) > 1 or any_folder or os.path.isdir(output) or output.endswith(os.sep)
+    if to_folder and os.path.exists(output) and not os.path.isdir(output):
+        raise UsageError(f"-o {output}: several inputs need a folder, and this is a file")
+    if to_folder and output.lower().endswith(".png"):
+        raise UsageError(f"-o {output}: several inputs need a folder, not a .png name")
+    jobs = [Job(name, kind, _target(name, output) if to_folder else output) for name, kind in named]
+    _refuse_clashes(jobs)
+    return jobs
+
+
+def _input_kind(name: str) -> str | None:
+    return INPUT_TYPES.get(os.path.splitext(name)[1].lower())
+
+
+def _target(name: str, folder: str) -> str:
+    return os.path.join(folder, os.path.splitext(os.path.basename(name))[0] + ".png")
+
+
+def _refuse_clashes(jobs: list[Job]) -> None:
+    seen: dict[str, Job] = {}
+    for job in jobs:
+        key = os.path.normcase(os.path.abspath(job.target))
+        if key in seen:
+            raise UsageError(f"{seen[key].name} and {job.name} would both write {job.target}")
+        seen[key] = job
+
+
+# --------------------------------------------------------- rendering one job
+def render_job(job: Job, options: Options) -> Outcome:
+    """Render and encode one job; every error becomes the Outcome's."""
+    start = time.perf_counter()
+    try:
+        canvas, tolerance = _render(job, options)
+        png = encode_png(canvas, {"bezraster:tolerance": repr(tolerance),
+                                  "bezraster:source": os.path.basename(job.name)})
+        return Outcome(job, png, (canvas.width, canvas.height),
+                       seconds=time.perf_counter() - start)
+    except (ValueError, TypeError) as exc:  # the input is invalid (SceneError is a ValueError)
+        return Outcome(job, error=_explain(exc), refused=True)
+    except MemoryError:
+        return Outcome(job, error="out of memory")
+    except RecursionError:
+        return Outcome(job, error="input nested too deeply")
+    except OSError as exc:
+        return Outcome(job, error=f"cannot read: {exc.strerror or exc}")
+    except ImportError as exc:
+        return Outcome(job, error=str(exc))
+    except Exception as exc:  # a bug: report it, and carry on with the others
+        return Outcome(job, error=f"internal error: {type(exc).__name__}: {exc}")
+
+
+def _render(job: Job, options: Options):
+    from .flatten import check_tolerance
+    tolerance = check_tolerance(options.tolerance)
+    if job.kind == "svg":
+        try:
+            from .svg import render_svg
+        except ModuleNotFoundError as exc:
+            if exc.name != f"{__package__}.svg":
+                raise  # bezraster.svg is there, something it needs is not
+            raise ImportError("SVG input needs bezraster.svg, which this version lacks") from None
+        canvas = render_svg(job.name, options.width, options.height, tolerance=tolerance,
+                            background=options.background, scale=options.scale)
+        return canvas, tolerance
+    from .scene import render
+    if job.kind == "example":
+        from .example import scene
+        source = scene()
+    else:
+        source = job.name
+    return render(source, tolerance=tolerance, scale=options.scale,
+                  background=options.background), tolerance
+
+
+def _explain(exc: Exception) -> str:
+    from .scene_schema import SceneError
+    if isinstance(exc, SceneError):
+        return exc.describe()
+    return str(exc)
+
+
+def encode_png(canvas, text: dict[str, str]) -> bytes:
+    """PNG bytes of a canvas, with a Software chunk and ``text`` chunks."""
+    from PIL.PngImagePlugin import PngInfo
+    info = PngInfo()
+    info.add_text("Software", f"bezraster {__version__}")
+    for key, value in text.items():
+        if value.isascii():
+            info.add_text(key, value)
+        else:  # tEXt is Latin-1; iTXt holds UTF-8 (a file name in any script)
+            info.add_itxt(key, value)
+    buf = io.BytesIO()
+    canvas.to_image().save(buf, format="PNG", pnginfo=info, compress_level=PNG_COMPRESS_LEVEL)
+    return buf.getvalue()
+
+
+def write_atomic(filename: str, data: bytes) -> None:
+    """Write ``data`` to a temporary file beside ``filename``, then rename it
+    into place; on any failure (Ctrl-C included) the temporary file goes."""
+    folder = os.path.dirname(os.path.abspath(filename))
+    fd, tmp = tempfile.mkstemp(prefix=".bezraster-", suffix=".png.part", dir=folder)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        umask = os.umask(0)  # mkstemp's 0600 -> what open() would give
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, filename)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+
+
+# -------------------------------------------------------------- the batch run
+def run(jobs: list[Job], options: Options, workers: int | None = None,
+        progress: bool | None = None, err=None) -> Summary:
+    """Render every job, write the PNGs, report on ``err`` (stderr)."""
+    err = err or sys.stderr
+    workers = max(1, min(workers or default_workers(), len(jobs)))
+    if progress is None:
+        progress = len(jobs) > 1 and hasattr(err, "isatty") and err.isatty()
+    summary = Summary()
+    start = time.perf_counter()
+    report = _Reporter(summary, len(jobs), progress, err)
+    try:
+        if workers == 1:
+            for job in jobs:
+                report.outcome(_save(render_job(job, options)))
+        else:
+            _run_in_workers(jobs, options, workers, lambda o: report.outcome(_save(o)))
+    finally:
+        report.close()
+        summary.seconds = time.perf_counter() - start
+    return summary
+
+
+def default_workers() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def _save(outcome: Outcome) -> Outcome:
+    if outcome.png is not None:
+        try:
+            os.makedirs(os.path.dirname(os.path.abspath(outcome.job.target)), exist_ok=True)
+            write_atomic(outcome.job.target, outcome.png)
+        except OSError as exc:
+            outcome.error = f"cannot write {outcome.job.target}: {exc.strerror or exc}"
+        outcome.png = None
+    return outcome
+
+
+class _Reporter:
+    """Messages and the progress bar (tqdm, when stderr is a terminal)."""
+
+    def __init__(self, summary: Summary, total: int, progress: bool, err):
+        self.summary, self.err = summary, err
+        self.bar = None
+        if progress:
+            from tqdm import tqdm
+            self.bar = tqdm(total=total, unit="file", file=err, leave=False, dynamic_ncols=True)
+
+    def outcome(self, o: Outcome) -> None:
+        s = self.summary
+        if o.error is None:
+            s.rendered += 1
+            if self.bar is None:
+                self._say(f"wrote {o.job.target} ({o.size[0]} x {o.size[1]})")
+        else:
+            s.refused += o.refused
+            s.failed += not o.refused
+            self._say(f"bezraster: {o.job.name}: {o.error}")
+        if self.bar is not None:
+            self.bar.update(1)
+
+    def _say(self, text: str) -> None:
+        self.summary.messages.append(text)
+        if self.bar is not None:
+            self.bar.write(text, file=self.err)
+        else:
+            print(text, file=self.err, flush=True)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _ignore_sigint() -> None:
+    # Ctrl-C reaches the whole process group; only the parent acts on it
+    # (and ends the workers), so that no worker prints a traceback.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _pool(workers: int) -> ProcessPoolExecutor:
+    import multiprocessing
+    # fork: the workers start with bezraster already imported (0.6 s each
+    # otherwise).  The parent has no threads of its own yet at this point.
+    context = multiprocessing.get_context("fork") \
+        if "fork" in multiprocessing.get_all_start_methods() else None
+    return ProcessPoolExecutor(workers, mp_context=context, initializer=_ignore_sigint)
+
+
+DIED = "the worker process died while rendering it (killed, out of memory, or a crash)"
+
+
+def _run_in_workers(jobs: list[Job], options: Options, workers: int, done) -> None:
+    lost = _run_pool(jobs, options, workers, done)
+    while lost:  # a worker died: one worker, one job at a time, finds whose job it was
+        lost = _run_one_by_one(lost, options, done)
+
+
+def _run_pool(jobs: list[Job], options: Options, workers: int, done) -> list[Job]:
+    """Render jobs in a pool; returns the jobs lost to a dead worker, in order."""
+    pool = _pool(workers)
+    lost = []
+    try:
+        futures = {pool.submit(render_job, job, options): i for i, job in enumerate(jobs)}
+        for future in as_completed(futures):
+            try:
+                outcome = future.result()
+            except BrokenProcessPool:
+                lost.append(futures[future])
+                continue
+            done(outcome)
+    except BaseException:
+        _end_workers(pool)
+        raise
+    pool.shutdown(wait=True)
+    return [jobs[i] for i in sorted(lost)]
+
+
+def _run_one_by_one(jobs: list[Job], options: Options, done) -> list[Job]:
+    """Render jobs in order in one worker until it dies; the dying job fails,
+    and the jobs after it are returned."""
+    pool = _pool(1)
+    try:
+        for i, job in enumerate(jobs):
+            try:
+                outcome = pool.submit(render_job, job, options).result()
+            except BrokenProcessPool:
+                done(Outcome(job, error=DIED))
+                return jobs[i + 1:]
+            done(outcome)
+    except BaseException:
+        _end_workers(pool)
+        raise
+    pool.shutdown(wait=True)
+    return []
+
+
+def _end_workers(pool: ProcessPoolExecutor) -> None:
+    """Stop at once (Ctrl-C): no new jobs, and the running ones killed; their
+    results would only be thrown away, and nothing of theirs is on disk."""
+    if hasattr(pool, "terminate_workers"):  # Python 3.14
+        pool.terminate_workers()
+        return
+    # Before 3.14 there is no public way; shutdown() forgets the processes,
+    # so take them first.
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        process.terminate()
