@@ -36,18 +36,25 @@ goldens/README.md.
 
 Hairlines
 ---------
-Skia draws a stroke whose device width is <= 1 px (both axis vectors of the
-pen mapped by the transform, with its `fast_len` = max + min / 2) as a 1-px
-anti-aliased hairline with alpha scaled by the width, and width 0 as a 1-px
-hairline. The reference for those is defined to be what that rule means with
-exact area: the dash applied in user space, the path mapped to device space,
-stroked there with a 1-px pen of the shape's own cap and join, its
-exact coverage multiplied by the device width (the mean length of the pen's
-mapped axis vectors; 1 for width 0). For a 1-px-wide line this equals the
-true area coverage of the thin line wherever the line is centred on a pixel
-or on a pixel boundary, and is blurred over two pixels like Skia's hairline
-elsewhere. Cases are kept out of the zone where Skia's fast_len and the true
-mapped length disagree about being <= 1 (`hairline_factor` refuses them).
+Skia draws a stroke whose pen maps to at most 1 device px (both axis vectors
+of the pen, measured with Skia's `fast_len` = max + min / 2) as an
+anti-aliased hairline with alpha scaled by that width (the mean fast_len of
+the two), and width 0 as a hairline of alpha 1. A Skia hairline is not a
+1-px-wide stroke: in every column it crosses (row, for a steep line) it
+covers one pixel's height centred on the line, so a 45-degree hairline
+carries 1/sqrt(2) of a 1-px stroke's ink; round caps lengthen an open end by
+pi/8 px (the area of the half disk), square caps by 1/2 px, and a zero-length
+subpath with caps is a horizontal run of twice that length. bezraster
+implements the same model (kernels/stroke.py). The reference is that model
+computed exactly (`hairline_region`): the dash applied in user space, the
+path mapped to device space and flattened to FLAT_TOL, each piece's
+parallelogram of unit height along its minor axis, the end pieces of open
+subpaths lengthened by the cap, all united and intersected with the pixel
+squares, times the alpha factor. (The alternative, a 1-px-wide true stroke
+times the width, has up to sqrt(2) times the ink of what both renderers draw
+on diagonals: measured on stroke_thin_below_1px, 45.3 px^2 against Skia's
+34.0 and bezraster's 34.0 on the same 1-px diagonal, so it would judge both
+by a look neither draws.)
 
 Accumulator
 -----------
@@ -58,14 +65,9 @@ stroke pixels are held to the true coverage (accumulated = exact).
 
 from __future__ import annotations
 
-import argparse
-import copy
 import hashlib
 import json
 import math
-import os
-import sys
-from pathlib import Path
 
 import numpy as np
 import shapely
@@ -102,22 +104,13 @@ def _fast_len(x: float, y: float) -> float:
 
 
 def hairline_factor(width: float, transform) -> float | None:
-    """Alpha factor if Skia draws this pen as a hairline (None: a real stroke).
-
-    Raises ValueError when Skia's rule (fast_len of the mapped pen axes <= 1)
-    and the true mapped lengths disagree: no honest reference exists there.
-    """
+    """Alpha factor if Skia draws this pen as a hairline, None for a real stroke
+    (SkDrawTreatAsHairline: the pen's mapped axes both have fast_len <= 1)."""
     if width == 0:
         return 1.0
     a, b, c, d, _, _ = (float(v) for v in transform)
-    axes = [(a * width, b * width), (c * width, d * width)]
-    skia_hair = all(_fast_len(x, y) <= 1.0 for x, y in axes)
-    lengths = [math.hypot(x, y) for x, y in axes]
-    true_hair = all(v <= 1.0 for v in lengths)
-    if skia_hair != true_hair:
-        raise ValueError(f"pen width {width} under {tuple(transform)}: Skia's hairline test "
-                         f"(fast_len) and the device width ({lengths}) disagree")
-    return sum(lengths) / 2 if skia_hair else None
+    lengths = [_fast_len(a * width, b * width), _fast_len(c * width, d * width)]
+    return sum(lengths) / 2 if all(v <= 1.0 for v in lengths) else None
 
 
 # --- the outline -------------------------------------------------------------------------
@@ -128,25 +121,72 @@ def _fill_path(paint: skia.Paint, path: skia.Path, scale: float) -> skia.Path:
     return out
 
 
-def stroke_outline(shape: dict) -> tuple[skia.Path, float]:
-    """(device-space outline to fill nonzero, alpha factor) of a shape's stroke."""
-    transform = shape.get("transform", IDENTITY)
-    matrix = skia_matrix(transform)
-    paint = stroke_paint(shape)
-    factor = hairline_factor(paint.getStrokeWidth(), transform)
+def stroke_outline(shape: dict) -> skia.Path:
+    """Skia's device-space outline (to fill nonzero) of a shape's true stroke."""
+    matrix = skia_matrix(shape.get("transform", IDENTITY))
+    outline = _fill_path(stroke_paint(shape), shape_path(shape), RES_SCALE * res_scale(matrix))
+    outline.transform(matrix)
+    return outline
+
+
+# --- hairlines ---------------------------------------------------------------------------
+
+#: How far Skia's hairline caps lengthen an open end (device px): a square cap
+#: by half a pixel, a round one by the area of a half disk of diameter 1.
+HAIRLINE_CAP_EXTENSION = {"butt": 0.0, "square": 0.5, "round": math.pi / 8}
+
+
+def hairline_polylines(shape: dict) -> list[tuple[np.ndarray, bool]]:
+    """[(device-space polyline (n, 2), closed)] of a hairline shape: dashed in user
+    space (Skia's dash path effect), mapped to device space, flattened to FLAT_TOL."""
     path = shape_path(shape)
-    scale = RES_SCALE * res_scale(matrix)
-    if factor is None:
-        outline = _fill_path(paint, path, scale)
-        outline.transform(matrix)
-        return outline, 1.0
-    if paint.getPathEffect() is not None:  # dash in user space, as Skia does
-        dasher = skia.Paint(paint)
-        dasher.setStrokeWidth(0)
-        path = _fill_path(dasher, path, scale)
+    matrix = skia_matrix(shape.get("transform", IDENTITY))
+    if shape.get("dash"):
+        dasher = stroke_paint({**shape, "stroke_width": 0})
+        path = _fill_path(dasher, path, RES_SCALE * res_scale(matrix))
     path.transform(matrix)
-    pen = stroke_paint({**shape, "stroke_width": 1.0, "dash": None})
-    return _fill_path(pen, path, RES_SCALE), factor
+    out = []
+    for segs, closed, start in svg_stroke.subpaths(path):
+        pts = [np.array([start])]
+        for ctrl, w in segs:
+            n = oracle._pieces(ctrl, w)
+            pts.append(svg_stroke.evaluate(ctrl, w, np.arange(1, n + 1) / n)[0])
+        out.append((np.vstack(pts), closed))
+    return out
+
+
+def _parallelograms(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Per piece a -> b, the parallelogram of unit height along its minor axis, (k, 4, 2)."""
+    d = b - a
+    x_major = (np.abs(d[:, 0]) >= np.abs(d[:, 1]))[:, None, None]
+    up = np.array([0.0, 0.5])
+    side = np.array([0.5, 0.0])
+    across = np.where(x_major, up, side)[:, 0, :]
+    return np.stack([a - across, b - across, b + across, a + across], axis=1)
+
+
+def hairline_region(shape: dict, width: int, height: int):
+    """The exact region of Skia's hairline model (module docstring), in the canvas."""
+    extend = HAIRLINE_CAP_EXTENSION[shape.get("line_cap", "butt")]
+    parts = []
+    for poly, closed in hairline_polylines(shape):
+        if np.all(poly == poly[0]):            # zero length: a dot when capped
+            if extend > 0 and (len(poly) > 1 or closed):  # not a lone moveTo
+                x, y = poly[0]
+                parts.append(shapely.box(x - extend, y - 0.5, x + extend, y + 0.5))
+            continue
+        keep = np.concatenate([[True], np.any(poly[1:] != poly[:-1], axis=1)])
+        poly = poly[keep]                       # drop zero-length pieces
+        if closed and not np.array_equal(poly[0], poly[-1]):
+            poly = np.vstack([poly, poly[:1]])
+        a, b = poly[:-1].copy(), poly[1:].copy()
+        if not closed and extend > 0:
+            u0 = (a[0] - b[0]) / np.hypot(*(a[0] - b[0]))
+            u1 = (b[-1] - a[-1]) / np.hypot(*(b[-1] - a[-1]))
+            a[0], b[-1] = a[0] + extend * u0, b[-1] + extend * u1
+        parts.extend(shapely.polygons(_parallelograms(a, b)))
+    region = shapely.union_all(parts) if parts else shapely.Polygon()
+    return shapely.intersection(region, shapely.box(0, 0, width, height))
 
 
 def nonzero_region(outline: skia.Path, width: int, height: int):
@@ -165,32 +205,32 @@ def svg_region(shape: dict, width: int, height: int):
     w = float(shape.get("stroke_width", 1.0))
     keys = (shape.get("line_join", "miter"), shape.get("line_cap", "butt"),
             float(shape.get("miter_limit", 4.0)))
-    path = shape_path(shape)
-    if hairline_factor(w, transform) is None:
-        a, b, c, d, e, f = (float(v) for v in transform)
-        region = svg_stroke.svg_stroke_region(path, w / 2, *keys, scale=res_scale(matrix))
-        region = shapely.affinity.affine_transform(region, [a, c, b, d, e, f])
-    else:  # a hairline: the 1-px pen is in device space
-        path.transform(matrix)
-        region = svg_stroke.svg_stroke_region(path, 0.5, *keys, scale=1.0)
+    a, b, c, d, e, f = (float(v) for v in transform)
+    region = svg_stroke.svg_stroke_region(shape_path(shape), w / 2, *keys, scale=res_scale(matrix))
+    region = shapely.affinity.affine_transform(region, [a, c, b, d, e, f])
     return shapely.intersection(region, shapely.box(0, 0, width, height))
 
 
 def stroke_region(shape: dict, width: int, height: int, which: str = "reference"):
     """(device-space region within the canvas, hairline alpha factor) of a shape's stroke.
 
-    which: "skia" Skia's outline, "svg" the SVG definition, "reference" (the
-    golden reference) their union: Skia's geometry, where it adds to the SVG
-    definition (a circle at a cusp, a join where a collinear curve doubles
-    back), and the definition's area where Skia's outline leaves it out (the
-    hole Skia leaves in a circle stroked wider than its diameter).
+    A hairline's region is hairline_region (whatever `which`). For a true
+    stroke, which: "skia" Skia's outline, "svg" the SVG definition,
+    "reference" (the golden reference) their union: Skia's geometry, where it
+    adds to the SVG definition (a circle at a cusp, a join where a collinear
+    curve doubles back), and the definition's area where Skia's outline
+    leaves it out (the hole Skia leaves in a circle stroked wider than its
+    diameter).
     """
-    outline, factor = stroke_outline(shape)
+    factor = hairline_factor(float(shape.get("stroke_width", 1.0)),
+                             shape.get("transform", IDENTITY))
+    if factor is not None:
+        return hairline_region(shape, width, height), factor
     if which == "svg":
-        return svg_region(shape, width, height), factor
-    region = nonzero_region(outline, width, height)
+        return svg_region(shape, width, height), 1.0
+    region = nonzero_region(stroke_outline(shape), width, height)
     rebuilt = svg_region(shape, width, height) if which == "reference" else None
-    return (region if rebuilt is None else shapely.union(region, rebuilt)), factor
+    return (region if rebuilt is None else shapely.union(region, rebuilt)), 1.0
 
 
 def stroke_coverage(shape: dict, width: int, height: int, which: str = "reference") -> np.ndarray:
@@ -231,7 +271,7 @@ def _key(sc: dict) -> str:
 
 
 #: Bump when the construction of the reference changes (invalidates the cache).
-VERSION = 2
+VERSION = 3
 
 
 def render_exact_cached(name: str, sc: dict) -> tuple[np.ndarray, np.ndarray]:
