@@ -101,15 +101,17 @@ def paint(canvas, drawing: Plan, tolerance: float | None = None):
 
 def plan(scene, scale: float | None = None, background=None) -> Plan:
     """Load, validate and build a scene; SceneError lists every problem."""
+    extra_scale = _check_scale(scale)
+    override = None if background is None else _override_background(background)
     doc, source = load(scene)
     validate(doc, source)
-    s = float(doc.get("scale", 1)) * _check_scale(scale)
+    s = float(doc.get("scale", 1)) * extra_scale
     problems: list[str] = []
     width, height = _canvas_size(doc, s, problems)
     if background is None:
         background = _paint(doc.get("background"), "background", problems)
     else:
-        background = _override_background(background)
+        background = override
     calls: list[Call] = []
     for i, shape in enumerate(doc["shapes"]):
         calls.extend(_shape_calls(shape, f"shapes[{i}]", s, problems))

@@ -73,7 +73,7 @@ def schema() -> dict:
 @lru_cache(maxsize=1)
 def _validator():
     from jsonschema import Draft202012Validator
-    Draft202012Validator.check_schema(schema())
+    # (that the schema itself is valid is checked by tests/test_scene.py, not at each start)
     return Draft202012Validator(schema())
 
 
