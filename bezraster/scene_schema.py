@@ -14,8 +14,9 @@ format; the jsonschema library applies it.  Around it:
   A curve that is plainly a list of 2 to 255 [x, y] pairs of JSON numbers
   is therefore checked by a direct type test and not shown to the
   validator; anything else goes to the validator as it is (error places
-  mapped back to the document), so the errors are the schema's own.  tests/test_scene.py checks that this
-  shortcut accepts nothing the schema refuses and changes no message.
+  mapped back to the document), so the errors are the schema's own.
+  tests/test_scene.py checks that this shortcut accepts nothing the schema
+  refuses and changes no message.
 
 The checks that need geometry (coordinate range after transform and scale,
 SVG path syntax, canvas size) are made in scene.py while building paths,
