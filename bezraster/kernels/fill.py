@@ -44,7 +44,7 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
     scratch buffer.
     """
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
-    verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip)
+    verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip, False)
     cells = polylines_to_cells(verts, starts, width, height, antialias)
     return cells_to_spans(cells, width, evenodd, scratch)
 
@@ -88,7 +88,7 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
     the dash pattern would make more than ``max_dashes`` dashes nothing is
     built and ``dashes`` is that count, else it is 0.
     """
-    verts, starts, corner, closed = flatten_path_sized(verbs, points, tol, clip)
+    verts, starts, corner, closed = flatten_path_sized(verbs, points, tol, clip, True)
     begin = starts[:-1]
     end = starts[1:]
     if pattern.shape[0] > 0:

@@ -267,7 +267,7 @@ def flatten_bezier(xs, ys, tol, clip, out, n):
 
 
 @kernel
-def flatten_path(verbs, points, tol, clip, out, starts, corner, closed):
+def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangents):
     """Flatten a whole path (verb codes of bezraster.path) into ``out``.
 
     Writes vertices into ``out`` (cap, 2) and contour start rows into
@@ -279,6 +279,12 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed):
     every vertex that ends a path segment (where the user's join applies;
     the other vertices are interior to a flattened curve), and ``closed``
     (len(verbs) + 1,) gets 1 for each contour that ends with CLOSE.
+
+    ``tangents`` (strokes): each curve also gets a vertex a hair's breadth
+    along its true tangent after its start and before its end (see
+    _insert_tangent_vertices), so that caps and corner joins are built on
+    the curve's tangents rather than on its first and last chords, which
+    are off by half a chord's turn (0.3 px at the corners of a 12 px pen).
     """
     stack = np.empty((_STACK, 9))
     n_contours = 0
@@ -305,6 +311,8 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed):
         if verb == 255:  # CLOSE: filling closes contours anyway
             closed[n_contours - 1] = 1
             continue
+        p0 = p
+        n0 = n
         if verb == 1:
             x, y = points[p, 0], points[p, 1]
             p += 1
@@ -337,11 +345,67 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed):
             n = flatten_high_degree(xs, ys, tol, clip, out, n)
         if n < 0:
             return OVERFLOW, 0
+        if tangents and verb >= 2:
+            n = _insert_tangent_vertices(out, n0, n, cx, cy, points, p0, p - p0, tol)
+            if n < 0:
+                return OVERFLOW, 0
         corner[n - 1] = 1
         cx = x
         cy = y
     starts[n_contours] = n
     return n, n_contours
+
+
+@kernel
+def _end_tangent(x0, y0, points, first, count, reverse):
+    """Unit tangent at the start of the curve (x0, y0), points[first:first +
+    count] (reverse: at its end, pointing into the curve's end), or (0, 0)
+    when every control point coincides."""
+    if reverse:
+        ex, ey = points[first + count - 1, 0], points[first + count - 1, 1]
+        for k in range(count - 2, -2, -1):
+            px = x0 if k < 0 else points[first + k, 0]
+            py = y0 if k < 0 else points[first + k, 1]
+            d = math.hypot(ex - px, ey - py)
+            if d > 0.0:
+                return (ex - px) / d, (ey - py) / d
+        return 0.0, 0.0
+    for k in range(count):
+        d = math.hypot(points[first + k, 0] - x0, points[first + k, 1] - y0)
+        if d > 0.0:
+            return (points[first + k, 0] - x0) / d, (points[first + k, 1] - y0) / d
+    return 0.0, 0.0
+
+
+#: How far along the tangent the extra stroke vertices sit, in tolerances:
+#: far enough that the stroker does not merge them (it merges within
+#: 1e-3 tol), close enough to be on the curve within far less than tol.
+TANGENT_STEP = 0.05
+
+
+@kernel
+def _insert_tangent_vertices(out, n0, n, x0, y0, points, first, count, tol):
+    """Put a vertex at start + step * tangent before out[n0:n] (the curve's
+    vertices after its start) and one at end - step * tangent before its
+    last vertex.  Returns the new count, or OVERFLOW."""
+    if n + 2 > out.shape[0]:
+        return OVERFLOW
+    t0x, t0y = _end_tangent(x0, y0, points, first, count, False)
+    t1x, t1y = _end_tangent(x0, y0, points, first, count, True)
+    if t0x == 0.0 and t0y == 0.0:
+        return n  # a point: nothing to orient
+    step = TANGENT_STEP * tol
+    for i in range(n - 1, n0 - 1, -1):
+        out[i + 1, 0] = out[i, 0]
+        out[i + 1, 1] = out[i, 1]
+    out[n0, 0] = x0 + step * t0x
+    out[n0, 1] = y0 + step * t0y
+    n += 1
+    out[n, 0] = out[n - 1, 0]
+    out[n, 1] = out[n - 1, 1]
+    out[n - 1, 0] = out[n, 0] - step * t1x
+    out[n - 1, 1] = out[n, 1] - step * t1y
+    return n + 1
 
 
 @kernel
@@ -375,7 +439,7 @@ def estimate_vertices(verbs, points, tol):
 
 
 @kernel
-def flatten_path_sized(verbs, points, tol, clip):
+def flatten_path_sized(verbs, points, tol, clip, tangents=False):
     """flatten_path into a buffer sized by estimate_vertices, grown on demand.
 
     Returns (vertices (n, 2), contour_starts (contours + 1,), corner (n,),
@@ -383,11 +447,12 @@ def flatten_path_sized(verbs, points, tol, clip):
     """
     starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
     closed = np.zeros(verbs.shape[0] + 1, dtype=np.uint8)
-    size = estimate_vertices(verbs, points, tol)
+    size = estimate_vertices(verbs, points, tol) + (2 * verbs.shape[0] if tangents else 0)
     while True:
         out = np.empty((size, 2))
         corner = np.zeros(size, dtype=np.uint8)
-        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed)
+        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
+                                     tangents)
         if n != OVERFLOW:
             return out[:n], starts[:n_contours + 1], corner[:n], closed[:n_contours]
         size *= 4

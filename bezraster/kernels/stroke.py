@@ -50,6 +50,7 @@ import math
 import numpy as np
 
 from ._jit import kernel
+from .flatten import TANGENT_STEP
 
 JOIN_MITER = 0
 JOIN_ROUND = 1
@@ -104,20 +105,31 @@ def _arc(out, n, vx, vy, ux, uy, mx, my, angle, r, tol):
 
 @kernel(inline=True)
 def _join(out, n, vx, vy, dix, diy, dox, doy, len_in, len_out, r, join, limit, tol,
-          corner):
+          corner, backward):
     """The outline at vertex V between travel directions di and do (unit),
-    on the left of travel; see the module notes."""
+    on the left of travel; see the module notes.  ``backward``: this is the
+    return pass; at an exact 180-degree turn (no side is inner) the join is
+    built on the outward pass only, since both passes building it would
+    wind its area twice, which area accumulation cannot clamp at the edge."""
     nax, nay = -diy, dix
     nbx, nby = -doy, dox
     cross = dix * doy - diy * dox
     dot = min(1.0, max(-1.0, dix * dox + diy * doy))
     if dot >= 1.0 - 1e-12:  # straight on: both offsets are the same point
         return _put(out, n, vx + r * nax, vy + r * nay)
-    if cross > 0.0:  # turning left: this side is the inner one
+    if cross > 0.0 or (cross == 0.0 and backward):  # turning left: the inner side
         back = r * math.sqrt((1.0 - dot) / (1.0 + dot)) if dot > -1.0 + 1e-9 else math.inf
         if back <= 0.5 * min(len_in, len_out):
             k = r / (1.0 + dot)
             return _put(out, n, vx + (nax + nbx) * k, vy + (nay + nby) * k)
+        # A tangent stub (kernels/flatten.py _insert_tangent_vertices) next
+        # to a chord: the boundary runs from the stub's offset point along
+        # the chord's offset line, which it meets within r (1/cos - 1).
+        stub = 1.5 * TANGENT_STEP * tol
+        if not corner and len_in <= stub < len_out:
+            return _put(out, n, vx + r * nax, vy + r * nay)
+        if not corner and len_out <= stub < len_in:
+            return _put(out, n, vx + r * nbx, vy + r * nby)
         n = _put(out, n, vx + r * nax, vy + r * nay)
         n = _put(out, n, vx, vy)
         return _put(out, n, vx + r * nbx, vy + r * nby)
@@ -188,14 +200,14 @@ def _stroke_open(px, py, pc, m, sx, sy, sl, r, join, cap, limit, tol, out, n, st
     n = _put(out, n, px[0] - r * sy[0], py[0] + r * sx[0])
     for k in range(1, m - 1):
         n = _join(out, n, px[k], py[k], sx[k - 1], sy[k - 1], sx[k], sy[k],
-                  sl[k - 1], sl[k], r, join, limit, tol, pc[k])
+                  sl[k - 1], sl[k], r, join, limit, tol, pc[k], False)
     e = m - 1
     n = _put(out, n, px[e] - r * sy[e - 1], py[e] + r * sx[e - 1])
     n = _cap(out, n, px[e], py[e], sx[e - 1], sy[e - 1], r, cap, tol)
     n = _put(out, n, px[e] + r * sy[e - 1], py[e] - r * sx[e - 1])
     for k in range(m - 2, 0, -1):
         n = _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[k - 1], -sy[k - 1],
-                  sl[k], sl[k - 1], r, join, limit, tol, pc[k])
+                  sl[k], sl[k - 1], r, join, limit, tol, pc[k], True)
     n = _put(out, n, px[0] + r * sy[0], py[0] - r * sx[0])
     n = _cap(out, n, px[0], py[0], -sx[0], -sy[0], r, cap, tol)
     return n, nc
@@ -209,12 +221,12 @@ def _stroke_closed(px, py, pc, m, sx, sy, sl, r, join, limit, tol, out, n, start
     for k in range(m):
         i = k - 1 if k > 0 else m - 1
         n = _join(out, n, px[k], py[k], sx[i], sy[i], sx[k], sy[k], sl[i], sl[k],
-                  r, join, limit, tol, pc[k])
+                  r, join, limit, tol, pc[k], False)
     nc = _begin(starts, nc, n)
     for k in range(m - 1, -1, -1):
         i = k - 1 if k > 0 else m - 1
         n = _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[i], -sy[i], sl[k], sl[i],
-                  r, join, limit, tol, pc[k])
+                  r, join, limit, tol, pc[k], True)
     return n, nc
 
 
