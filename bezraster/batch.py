@@ -151,7 +151,7 @@ def render_job(job: Job, options: Options) -> Outcome:
         return Outcome(job, png, (canvas.width, canvas.height),
                        seconds=time.perf_counter() - start)
     except (ValueError, TypeError) as exc:  # the input is invalid (SceneError is a ValueError)
-        return Outcome(job, error=_explain(exc), refused=True)
+        return Outcome(job, error=_explain(exc, job.name), refused=True)
     except MemoryError:
         return Outcome(job, error="out of memory")
     except RecursionError:
@@ -187,11 +187,12 @@ def _render(job: Job, options: Options):
                   background=options.background), tolerance
 
 
-def _explain(exc: Exception) -> str:
+def _explain(exc: Exception, name: str) -> str:
+    """The reason, without the input's name (the report puts it first)."""
     from .scene_schema import SceneError
     if isinstance(exc, SceneError):
         return exc.describe()
-    return str(exc)
+    return str(exc).removeprefix(f"{name}: ")
 
 
 def encode_png(canvas, text: dict[str, str]) -> bytes:

@@ -268,6 +268,18 @@ def test_svg_input_without_the_svg_module_fails_clearly(tmp_path, monkeypatch):
     assert not out.exists()
 
 
+def test_bad_svg_is_named_once_and_skipped(tmp_path):
+    pytest.importorskip("bezraster.svg", reason="bezraster.svg (another task) not there yet")
+    bad = write(tmp_path, "broken.svg", "<svg")
+    good = write(tmp_path, "good.json", GOOD)
+    out = tmp_path / "out"
+    result = invoke("render", bad, good, "-o", out, "--jobs", "1")
+    assert result.exit_code == 1
+    assert pngs(out) == ["good.png"]
+    line = next(l for l in result.output.splitlines() if "broken.svg" in l)
+    assert line.startswith(f"bezraster: {bad}: ") and line.count("broken.svg") == 1, line
+
+
 def test_svg_input_renders_through_render_svg(tmp_path):
     svg = pytest.importorskip("bezraster.svg", reason="bezraster.svg (another task) not there yet")
     src = write(tmp_path, "icon.svg", '<svg xmlns="http://www.w3.org/2000/svg" width="8" '
