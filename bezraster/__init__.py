@@ -26,4 +26,6 @@ __all__ = [
     "timing",
 ]
 
+# Explanatory figures (br.figures.anatomy(...), ...).
+from . import figures  # noqa: E402
 from .svg import UnsupportedSVGWarning, render_svg  # noqa: E402  (SVG documents)

@@ -1,6 +1,7 @@
 """Shared pytest set-up.
 
-- The --regen-goldens option (see golden_support).
+- The --regen-goldens option (see golden_support), and --regen-figures
+  (rewrites tests/figures/*.png, see test_figures.py).
 - Under CI (CI=true), hypothesis runs derandomized: the same examples on
   every run, so a submission's result does not depend on luck.  Local runs
   stay random and keep exploring; a failure found there is replayed from
@@ -11,7 +12,14 @@ import os
 
 from hypothesis import settings
 
-from golden_support import add_options as pytest_addoption  # noqa: F401
+from golden_support import add_options as _golden_options
+
+
+def pytest_addoption(parser):
+    _golden_options(parser)
+    parser.addoption("--regen-figures", action="store_true", default=False,
+                     help="rewrite tests/figures/*.png from the current figures")
+
 
 settings.register_profile("ci", derandomize=True)
 if os.environ.get("CI", "").lower() in ("1", "true", "yes"):

@@ -22,7 +22,8 @@ import numpy as np
 
 from ..bezier import Bezier
 from . import style
-from .draw import Drawing, View, block_extent, cap_height, measure, number, point_text
+from .draw import (Drawing, View, block_extent, cap_height, check_canvas, measure, number,
+                   point_text)
 from .layout import Layout, align_for
 from .legend import PAD, legend_extent, legend_panel, panel
 
@@ -101,7 +102,7 @@ def _coefficient_panel(d: Drawing, curve: Bezier, x0: float, y0: float, width: f
     y += line * 0.2
     d.text("x", col_x, y, style.SMALL, style.MUTED, anchor="end")
     d.text("y", col_y, y, style.SMALL, style.MUTED, anchor="end")
-    d.line((x0 + PAD, y + 5), (x0 + width - PAD, y + 5), style.PANEL_EDGE, style.HAIR, cap="butt")
+    d.line((x0 + PAD, y + 5), (x0 + width - PAD, y + 5), style.PANEL_EDGE, style.HAIR, cap="butt", crisp=True)
     y += line
     for name, (vx, vy) in zip(names, rows):
         label = name if name != "start" else "x_0, y_0"
@@ -160,7 +161,7 @@ def anatomy(points=DEFAULT_POINTS, t: float | None = None, ticks: int = 0,
     up) as a Canvas; ``t``: draw the de Casteljau construction there;
     ``ticks``: mark t = k / ticks; ``scale``: pixel density (2 for 2x)."""
     curve = _check(points, t, ticks)
-    ctrl = curve.control_points
+    check_canvas("anatomy", width, height, scale)
     n = curve.degree
     if title is None:
         kind = DEGREE_NAMES.get(n, f"degree-{n}")
@@ -310,9 +311,9 @@ def _draw_casteljau(d, curve, view, t, lay):
         color = style.LEVELS[min(k, len(style.LEVELS) - 1)]
         if len(level) > 1:
             d.polyline(level, color, style.THIN)
-            lay.avoid_polyline(level, 3.0, 5.0)
+            lay.avoid_polyline(level, 3.0, 8.0)
         for p in (level if len(level) > 1 else []):
-            d.dot(*p, style.DOT_SMALL + 0.5, color, edge="white", edge_width=1.0)
+            d.dot(*p, style.DOT_SMALL + 0.5, color, edge="white", edge_width=style.HAIR)
             lay.avoid_point(*p, style.DOT_SMALL + 2)
         k += 1
     p = level[0]

@@ -120,7 +120,12 @@ class Drawing:
                cap: str = "round", join: str = "round", dash_offset: float = 0.0) -> "Drawing":
         s = self.scale
         dev_dash = None if dash is None else [d * s for d in dash]
-        args = dict(width=width * s, join=join, cap=cap, dash=dev_dash,
+        dev_width = width * s
+        if abs(dev_width - 1.0) < 0.02:
+            # At most 1 device px is a hairline (drawn differently); keep
+            # clear of that switch so rounding cannot flip it.
+            dev_width = 1.02
+        args = dict(width=dev_width, join=join, cap=cap, dash=dev_dash,
                     dash_offset=dash_offset * s)
         self.canvas.stroke(self._device(path), color, **args)
         return self
@@ -136,7 +141,15 @@ class Drawing:
         return self.stroke(path, color, width, dash=dash, cap=cap, join=join)
 
     def line(self, p, q, color, width: float = style.REGULAR, dash=None,
-             cap: str = "round") -> "Drawing":
+             cap: str = "round", crisp: bool = False) -> "Drawing":
+        """A segment; ``crisp``: an axis-aligned line is moved to the nearest
+        pixel centre (see ``snap``) so that a 1 px line covers one pixel
+        column fully instead of two by half."""
+        if crisp:
+            p, q = list(p), list(q)
+            for i in (0, 1):
+                if p[i] == q[i]:
+                    p[i] = q[i] = snap(p[i])
         return self.polyline([p, q], color, width, dash=dash, cap=cap)
 
     def curve(self, control_points, color, width: float = style.BOLD, dash=None) -> "Drawing":
@@ -152,12 +165,22 @@ class Drawing:
         return self.fill(path.close(), color)
 
     def rect(self, x0: float, y0: float, x1: float, y1: float, fill=None, edge=None,
-             width: float = style.HAIR, dash=None) -> "Drawing":
+             width: float = style.HAIR, dash=None, crisp: bool = True) -> "Drawing":
+        """A rectangle, filled and/or outlined; ``crisp`` snaps an outlined
+        rectangle's sides to pixel centres (see ``snap``)."""
+        if crisp and edge is not None:
+            x0, y0, x1, y1 = (snap(v) for v in (x0, y0, x1, y1))
         path = Path.rect(x0, y0, x1 - x0, y1 - y0)
         if fill is not None:
             self.fill(path, fill)
         if edge is not None:
-            self.stroke(path, edge, width, dash=dash, cap="butt", join="miter")
+            # A snapped rectangle has whole-pixel sides, so a dash boundary
+            # could fall exactly on a corner or the closing point, where the
+            # tiniest rounding decides whether a miter is drawn; an offset
+            # of half a pixel keeps every dash boundary off whole lengths.
+            offset = 0.5 if crisp and dash else 0.0
+            self.stroke(path, edge, width, dash=dash, cap="butt", join="miter",
+                        dash_offset=offset)
         return self
 
     def dot(self, x: float, y: float, r: float, color, edge=None,
@@ -241,6 +264,13 @@ def block_extent(lines: Sequence[tuple[str, float, object]], leading: float = 1.
     return width, bottom
 
 
+def snap(v: float) -> float:
+    """The pixel centre at or below v (logical px).  A line of about 1 px
+    centred there covers one pixel column at 1x, and two whole device
+    columns at 2x (the centre maps to a device pixel boundary)."""
+    return math.floor(v) + 0.5
+
+
 class View:
     """Maps user coordinates (y up, as in PostScript) into a box of the
     drawing (y down), uniformly scaled and centred: ``view(points)``."""
@@ -284,3 +314,12 @@ def number(v: float, digits: int = 2) -> str:
 
 def point_text(p) -> str:
     return f"({number(p[0])}, {number(p[1])})"
+
+
+def check_canvas(where: str, width, height, scale) -> None:
+    """Refuse sizes a figure cannot be laid out in, and silly scales."""
+    for what, v, lo in (("width", width, 200), ("height", height, 150)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not lo <= v <= 4000:
+            raise ValueError(f"{where}: {what}={v!r} must be a number from {lo} to 4000")
+    if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not 0 < scale <= 8:
+        raise ValueError(f"{where}: scale={scale!r} must be a number in (0, 8]")

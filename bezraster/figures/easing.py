@@ -24,8 +24,9 @@ import numpy as np
 from ..bezier import Bezier
 from ..timing import NAMED, cubic_bezier
 from . import style
-from .draw import Drawing, View, block_extent, cap_height, number
+from .draw import Drawing, View, block_extent, cap_height, check_canvas, number, snap
 from .layout import Layout, align_for
+from .legend import legend_row
 from .motion import _with_alpha
 
 #: The path the marker follows (user coordinates, y up): a gentle wave.
@@ -115,9 +116,11 @@ class _Scene:
         self.yhi = max(1.0, float(ys.max()), values[1], values[3])
         self.width, self.height = width, height
         top = style.MARGIN + 44
-        side = min(height - top - style.MARGIN - 44, 320.0)
+        side = min(height - top - style.MARGIN - 90, 320.0)
         px0 = style.MARGIN + 44
-        self.plot = (px0, top + 14, px0 + side, top + 14 + side)
+        # Corners on pixel centres, so the box outline is crisp and the data
+        # (mapped through the same corners) meets it exactly.
+        self.plot = tuple(snap(v) for v in (px0, top + 14, px0 + side, top + 14 + side))
         px0, py0, px1, py1 = self.plot
         self.sx = px1 - px0
         self.sy = (py1 - py0) / (self.yhi - self.ylo)
@@ -143,10 +146,10 @@ class _Scene:
         d.rect(px0, py0, px1, py1, fill="white", edge=style.PANEL_EDGE, width=style.HAIR)
         for v in (0.25, 0.5, 0.75):
             x = px0 + v * self.sx
-            d.line((x, py0), (x, py1), style.PANEL_EDGE, style.HAIR, cap="butt")
+            d.line((x, py0), (x, py1), style.PANEL_EDGE, style.HAIR, cap="butt", crisp=True)
         for v in np.arange(math.ceil(self.ylo * 4), math.floor(self.yhi * 4) + 1) / 4:
             y = self.to_plot(0, v)[1]
-            d.line((px0, y), (px1, y), style.PANEL_EDGE, style.HAIR, cap="butt")
+            d.line((px0, y), (px1, y), style.PANEL_EDGE, style.HAIR, cap="butt", crisp=True)
         for v in (0.0, 0.5, 1.0):
             p = self.to_plot(v, self.ylo)
             d.text(number(v), p[0], py1 + 16, style.SMALL, style.MUTED, anchor="middle")
@@ -185,6 +188,12 @@ class _Scene:
             d.text_block(lines, box, align_for(box, p))
         return lay
 
+    def draw_legend(self, d: Drawing, still: bool) -> None:
+        items = [("curve", "progress against time"), ("control", "control points"),
+                 ("dashed_reference", "linear timing")]
+        items.append(("timed", f"equal steps of time") if still else ("timed", "now"))
+        legend_row(d, items, self.height - style.MARGIN - 12)
+
     def draw_rows(self, d: Drawing, shown: float | None, snapshots: int) -> None:
         """Both strips; ``shown`` None: the still (markers at each snapshot),
         else the animation's time (marker there, trail of snapshots before)."""
@@ -208,7 +217,7 @@ class _Scene:
                 else:
                     d.dot(*p, style.DOT_MEDIUM, _with_alpha(colors[i], 0.75 if shown is None
                                                             else 0.45),
-                          edge="white", edge_width=1.0)
+                          edge="white", edge_width=style.HAIR)
             if shown is None:
                 lay = Layout((x0 + 4, y0 + 26, x1 - 4, y1 - 4))
                 lay.avoid_polyline(track.view(track.curve.points(np.linspace(0, 1, 101))), 4.0)
@@ -222,16 +231,10 @@ class _Scene:
                     d.text_block([(text, style.TINY, style.MUTED)], box, align_for(box, p))
 
 
-def _check_size(width, height) -> None:
-    for what, v in (("width", width), ("height", height)):
-        if not (isinstance(v, (int, float)) and not isinstance(v, bool) and 300 <= v <= 4000):
-            raise ValueError(f"easing: {what}={v!r} must be a number from 300 to 4000")
-
-
-def easing(timing="ease", width: float = 880, height: float = 420, scale: float = 1.0):
+def easing(timing="ease", width: float = 880, height: float = 450, scale: float = 1.0):
     """The still: the timing curve plotted, and the marker strips at equal
     steps of time.  ``timing``: a CSS keyword, "cubic-bezier(...)" or 4 numbers."""
-    _check_size(width, height)
+    check_canvas("easing", width, height, scale)
     name, values = parse_timing(timing)
     scene = _Scene(values, name, width, height)
     d = Drawing(width, height, scale)
@@ -239,13 +242,14 @@ def easing(timing="ease", width: float = 880, height: float = 420, scale: float 
            style.INK)
     scene.draw_plot(d, SNAPSHOTS)
     scene.draw_rows(d, None, SNAPSHOTS)
+    scene.draw_legend(d, still=True)
     return d.canvas
 
 
-def easing_frames(timing="ease", frames: int = 48, width: float = 880, height: float = 420,
+def easing_frames(timing="ease", frames: int = 48, width: float = 880, height: float = 450,
                   scale: float = 1.0) -> list:
     """The animation: a cursor runs along the timing curve, the markers move."""
-    _check_size(width, height)
+    check_canvas("easing", width, height, scale)
     if isinstance(frames, bool) or not isinstance(frames, int) or not 2 <= frames <= 1000:
         raise ValueError(f"easing: frames={frames!r} must be an integer from 2 to 1000")
     name, values = parse_timing(timing)
@@ -263,5 +267,6 @@ def easing_frames(timing="ease", frames: int = 48, width: float = 880, height: f
         d.line((px0, p[1]), p, style.CURVE_ALT, style.HAIR, dash=(3, 3), cap="butt")
         d.dot(*p, style.DOT_LARGE, style.CURVE_ALT, edge="white", edge_width=1.5)
         scene.draw_rows(d, time, frames - 1)
+        scene.draw_legend(d, still=False)
         out.append(d.canvas)
     return out

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Sequence
 
 from . import style
-from .draw import Drawing, block_extent, cap_height, measure
+from .draw import Drawing, cap_height, measure
 
 SWATCH_W = 26.0       # legend swatch width
 ROW = 21.0            # legend row pitch
@@ -22,6 +22,8 @@ def swatch(d: Drawing, kind: str, x: float, y: float) -> None:
         d.line((x, y), (x1, y), style.CURVE_ALT, style.BOLD)
     elif kind == "reference":
         d.line((x, y), (x1, y), style.FAINT, style.MEDIUM)
+    elif kind == "dashed_reference":
+        d.line((x, y), (x1, y), style.FAINT, style.THIN, dash=style.DASHED, cap="butt")
     elif kind == "endpoint":
         d.dot(xm, y, style.DOT_LARGE - 0.5, style.INK, edge="white", edge_width=1.5)
     elif kind == "control":
@@ -52,6 +54,8 @@ def swatch(d: Drawing, kind: str, x: float, y: float) -> None:
         for i in range(4):
             tx = x + 3 + i * (SWATCH_W - 6) / 3
             d.line((tx, y - 5), (tx, y + 5), style.INK, style.THIN, cap="butt")
+    elif kind == "timed":
+        d.dot(xm, y, style.DOT_MEDIUM, style.CURVE_ALT, edge="white", edge_width=1.25)
     elif kind == "marker":
         d.dot(xm, y, style.DOT_LARGE, style.CURVE, edge="white", edge_width=1.5)
     elif kind == "error":
@@ -96,5 +100,12 @@ def legend_panel(d: Drawing, items, x0: float, y0: float, width: float,
     return y1
 
 
-def text_lines_extent(lines):
-    return block_extent(lines)
+def legend_row(d: Drawing, items, y: float, x0: float | None = None, x1: float | None = None) -> None:
+    """The legend as one row, centred between x0 and x1 (default: the figure)."""
+    x0 = 0.0 if x0 is None else x0
+    x1 = d.width if x1 is None else x1
+    widths = [legend_extent([it])[0] + 26 for it in items]
+    x = (x0 + x1 - sum(widths) + 26) / 2
+    for item, w in zip(items, widths):
+        draw_legend(d, [item], x, y)
+        x += w

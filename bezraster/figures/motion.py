@@ -21,14 +21,13 @@ import numpy as np
 from ..bezier import Bezier
 from ..color import parse_color
 from . import style
-from .draw import Drawing, View, cap_height, number
+from .draw import Drawing, View, cap_height, check_canvas, number
 
 #: An arch with a long first handle and a short last one: the speed drops
 #: about threefold from the start to the end.
 DEFAULT_POINTS = ((0, 20), (120, 300), (380, 120), (400, 40))
 
 PANEL_TITLES = ("Equal steps of t", "Equal steps of arc length")
-PANEL_NOTES = ("the marker speeds up and slows down", "constant speed")
 COLORS = (style.CURVE_ALT, style.CURVE)
 
 
@@ -42,12 +41,6 @@ def motion_ticks(points, steps: int) -> tuple[np.ndarray, np.ndarray]:
     total = curve.length()
     even_s = np.array([curve.t_at_length(total * k / steps) for k in range(steps + 1)])
     return even_t, even_s
-
-
-def _check_size(name: str, width, height) -> None:
-    for what, v in (("width", width), ("height", height)):
-        if not (isinstance(v, (int, float)) and not isinstance(v, bool) and 200 <= v <= 4000):
-            raise ValueError(f"{name}: {what}={v!r} must be a number from 200 to 4000")
 
 
 def _with_alpha(color, alpha: float):
@@ -80,13 +73,19 @@ class _Scene:
     def positions(self, ts_pair):
         return [v(self.curve.points(ts)) for v, ts in zip(self.views, ts_pair)]
 
-    def draw_base(self, d: Drawing, title: str) -> None:
+    def notes(self, px_steps) -> tuple[str, str]:
+        """What each panel shows, from the measured step lengths (px)."""
+        a, b = px_steps
+        return (f"uneven speed: steps from {a.min():.1f} to {a.max():.1f} px",
+                f"constant speed: every step {b.mean():.1f} px")
+
+    def draw_base(self, d: Drawing, title: str, notes) -> None:
         d.text(title, style.MARGIN, style.MARGIN + cap_height(style.TITLE), style.TITLE, style.INK)
         for i, (x0, y0, x1, y1) in enumerate(self.panels):
             d.rect(x0, y0, x1, y1, fill=style.PANEL, edge=style.PANEL_EDGE, width=style.HAIR)
             d.text(PANEL_TITLES[i], x0 + 14, y0 + 14 + cap_height(style.LABEL), style.LABEL,
                    COLORS[i])
-            d.text(PANEL_NOTES[i], x0 + 14, y0 + 36 + cap_height(style.SMALL), style.SMALL,
+            d.text(notes[i], x0 + 14, y0 + 36 + cap_height(style.SMALL), style.SMALL,
                    style.MUTED)
             d.curve(self.curve_pts[i], style.FAINT, style.MEDIUM + 1.0)
 
@@ -105,7 +104,7 @@ class _Scene:
             h = self.chart_h * steps[k] / scale_max
             bx = cx0 + k * pitch + (pitch - bar_w) / 2
             d.rect(bx, base - h, bx + bar_w, base, fill=_with_alpha(color, 0.8))
-        d.line((cx0, base + 0.5), (cx1, base + 0.5), style.MUTED, style.HAIR, cap="butt")
+        d.line((cx0, base), (cx1, base), style.MUTED, style.HAIR, cap="butt", crisp=True)
         ratio = steps.max() / steps.min() if steps.min() > 0 else float("inf")
         note = (f"longest / shortest = {ratio:.2f}" if shown >= n else "")
         if note:
@@ -127,15 +126,15 @@ def _marker(d: Drawing, p, color) -> None:
 def motion(points=DEFAULT_POINTS, steps: int = 16, width: float = 880, height: float = 420,
            scale: float = 1.0, title: str = "Moving along a B\u00e9zier curve"):
     """The still: both panels with all ``steps + 1`` positions as ticks."""
-    _check_size("motion", width, height)
+    check_canvas("motion", width, height, scale)
     scene = _Scene(points, width, height)
     ts_pair = motion_ticks(points, steps)
     d = Drawing(width, height, scale)
-    scene.draw_base(d, title)
     pos = scene.positions(ts_pair)
     lengths = [_step_lengths(scene.curve, ts) for ts in ts_pair]
     # Pixel step lengths on the drawing (both views have the same scale).
     px = [l * scene.views[0].k for l in lengths]
+    scene.draw_base(d, title, scene.notes(px))
     scale_max = max(float(p.max()) for p in px)
     for i in range(2):
         vel = scene.views[i].vector(scene.curve.derivative().points(ts_pair[i]))
@@ -156,7 +155,7 @@ def motion_frames(points=DEFAULT_POINTS, frames: int = 48, width: float = 880,
                   title: str = "Moving along a B\u00e9zier curve") -> list:
     """The animation: one Canvas per frame, the markers at equal steps of
     t (left) and of arc length (right), trails behind them."""
-    _check_size("motion", width, height)
+    check_canvas("motion", width, height, scale)
     if isinstance(frames, bool) or not isinstance(frames, int) or not 2 <= frames <= 1000:
         raise ValueError(f"motion: frames={frames!r} must be an integer from 2 to 1000")
     scene = _Scene(points, width, height)
@@ -167,7 +166,7 @@ def motion_frames(points=DEFAULT_POINTS, frames: int = 48, width: float = 880,
     out = []
     for f in range(frames):
         d = Drawing(width, height, scale)
-        scene.draw_base(d, title)
+        scene.draw_base(d, title, scene.notes(px))
         for i in range(2):
             for j in range(f):  # the trail (one alpha: frames differ only near the marker)
                 d.dot(*pos[i][j], style.DOT_SMALL + 0.5, _with_alpha(COLORS[i], 0.6))

@@ -14,14 +14,14 @@ import numpy as np
 from ..bezier import Bezier
 from ..shapes import classify_cubic, cusp, inflections, self_intersection
 from . import style
-from .draw import Drawing, View, cap_height, number
-from .legend import draw_legend, legend_extent
+from .draw import Drawing, View, cap_height, check_canvas, number
+from .legend import legend_row
 
 #: One cubic of each kind, in the order of the grid (user coordinates, y up).
 DEFAULT_CURVES = (
     ((0, 0), (20, 85), (80, 85), (100, 0)),        # arch
-    ((0, 0), (30, 100), (70, -100), (100, 0)),     # one bend
-    ((0, 0), (80, 80), (20, 80), (100, 0)),        # two bends
+    ((0, 0), (70, 0), (30, 100), (100, 100)),      # one bend
+    ((0, 60), (75, -25), (25, -25), (100, 60)),    # two bends
     ((0, 0), (100, 100), (0, 100), (100, 0)),      # cusp
     ((0, 0), (130, 100), (-30, 100), (100, 0)),    # loop
     ((0, 0), (90, 60), (30, 20), (75, 50)),        # collinear
@@ -108,6 +108,7 @@ def shapes(curves=DEFAULT_CURVES, columns: int = 3, width: float = 880,
            height: float | None = None, scale: float = 1.0, title: str | None = None):
     """A grid of cubics, each panel titled with its computed kind (Canvas)."""
     ctrls = _check(curves, columns)
+    check_canvas("shapes", width, 400 if height is None else height, scale)
     columns = min(columns, len(ctrls))
     rows = -(-len(ctrls) // columns)
     gap = 14.0
@@ -128,14 +129,5 @@ def shapes(curves=DEFAULT_CURVES, columns: int = 3, width: float = 880,
         x0 = style.MARGIN + c * (cell_w + gap)
         y0 = top + r * (cell_h + gap)
         _panel(d, ctrl, (x0, y0, x0 + cell_w, y0 + cell_h))
-    _legend_row(d, legend, height - style.MARGIN - legend_h)
+    legend_row(d, legend, height - style.MARGIN - legend_h)
     return d.canvas
-
-
-def _legend_row(d: Drawing, items, y: float) -> None:
-    """The legend as one centred row."""
-    widths = [legend_extent([it])[0] + 26 for it in items]
-    x = (d.width - sum(widths)) / 2
-    for item, w in zip(items, widths):
-        draw_legend(d, [item], x, y)
-        x += w

@@ -35,7 +35,12 @@ LEVELS = ("#1a7f37", "#bf8700", "#8250df", "#0a7ea4", "#57606a")
 
 # ---------------------------------------------------------- line weights
 # One scale; every stroke in every figure is one of these (logical px).
-HAIR = 1.0
+# HAIR is a little over 1 px: a stroke of at most 1 device pixel is drawn as
+# a Skia-style hairline, which looks different from a true stroke, and a
+# width of exactly 1 would sit on that switch (the 1x figure a hairline,
+# the 2x one a stroke; and any rounding flips it, measured as up to 54/255
+# in tests/test_figures.py).  1.1 is a true stroke at every scale >= 1.
+HAIR = 1.1
 THIN = 1.25
 REGULAR = 1.75
 MEDIUM = 2.25
