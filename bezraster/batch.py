@@ -278,8 +278,8 @@ class _Reporter:
         self.summary, self.err = summary, err
         self.bar = None
         if progress:
-            from tqdm import tqdm
-            self.bar = tqdm(total=total, unit="file", file=err, leave=False, dynamic_ncols=True)
+            self.bar = _quiet_tqdm()(total=total, unit="file", file=err, leave=False,
+                                     dynamic_ncols=True)
 
     def outcome(self, o: Outcome) -> None:
         s = self.summary
@@ -304,6 +304,18 @@ class _Reporter:
     def close(self) -> None:
         if self.bar is not None:
             self.bar.close()
+
+
+def _quiet_tqdm():
+    """tqdm without its monitor thread: worker processes are forked after the
+    bar exists, and forking a process that has threads can deadlock the
+    child (Python 3.12 warns of it).  The bar is updated on every file, so
+    the monitor (which wakes up stalled bars) has nothing to do."""
+    from tqdm import tqdm
+
+    class Bar(tqdm):
+        monitor_interval = 0
+    return Bar
 
 
 def _ignore_sigint() -> None:

@@ -330,6 +330,8 @@ def test_progress_bar_on_a_terminal_only(tmp_path):
     assert batch.run(jobs, batch.Options(), workers=1, err=tty).rendered == 3
     assert batch.run(jobs, batch.Options(), workers=1, err=pipe).rendered == 3
     assert "/3 [" in tty.getvalue() and "wrote" not in tty.getvalue()  # tqdm drew a bar
+    import threading
+    assert not [t for t in threading.enumerate() if type(t).__name__ == "TMonitor"]
     assert "/3 [" not in pipe.getvalue() and pipe.getvalue().count("wrote") == 3
 
 
