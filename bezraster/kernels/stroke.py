@@ -119,7 +119,7 @@ def _join(out, n, vx, vy, dix, diy, dox, doy, len_in, len_out, r, join, limit, t
         return _put(out, n, vx + r * nax, vy + r * nay)
     if cross > 0.0 or (cross == 0.0 and backward):  # turning left: the inner side
         back = r * math.sqrt((1.0 - dot) / (1.0 + dot)) if dot > -1.0 + 1e-9 else math.inf
-        if back <= 0.5 * min(len_in, len_out):
+        if back <= min(len_in, len_out):
             k = r / (1.0 + dot)
             return _put(out, n, vx + (nax + nbx) * k, vy + (nay + nby) * k)
         # A tangent stub (kernels/flatten.py _insert_tangent_vertices) next
@@ -195,38 +195,55 @@ def _segments(px, py, m, closed, sx, sy, sl):
 
 
 @kernel
-def _stroke_open(px, py, pc, m, sx, sy, sl, r, join, cap, limit, tol, out, n, starts, nc):
+def _inner_cuts(sx, sy, m, closed, r, bk):
+    """bk[k]: how far back along both segments the inner offset lines meet
+    at vertex k, r tan(theta / 2) (0 at open ends).  A segment can take the
+    inner intersection at one end only if both ends' cuts fit in it, so the
+    joins are given each segment's length less the cut at its other end."""
+    for k in range(m):
+        if not closed and (k == 0 or k == m - 1):
+            bk[k] = 0.0
+            continue
+        i = k - 1 if k > 0 else m - 1
+        dot = min(1.0, sx[i] * sx[k] + sy[i] * sy[k])
+        bk[k] = r * math.sqrt((1.0 - dot) / (1.0 + dot)) if dot > -1.0 + 1e-9 else math.inf
+
+
+@kernel
+def _stroke_open(px, py, pc, m, sx, sy, sl, bk, r, join, cap, limit, tol, out, n, starts, nc):
     nc = _begin(starts, nc, n)
     n = _put(out, n, px[0] - r * sy[0], py[0] + r * sx[0])
     for k in range(1, m - 1):
         n = _join(out, n, px[k], py[k], sx[k - 1], sy[k - 1], sx[k], sy[k],
-                  sl[k - 1], sl[k], r, join, limit, tol, pc[k], False)
+                  sl[k - 1] - bk[k - 1], sl[k] - bk[k + 1], r, join, limit, tol, pc[k], False)
     e = m - 1
     n = _put(out, n, px[e] - r * sy[e - 1], py[e] + r * sx[e - 1])
     n = _cap(out, n, px[e], py[e], sx[e - 1], sy[e - 1], r, cap, tol)
     n = _put(out, n, px[e] + r * sy[e - 1], py[e] - r * sx[e - 1])
     for k in range(m - 2, 0, -1):
         n = _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[k - 1], -sy[k - 1],
-                  sl[k], sl[k - 1], r, join, limit, tol, pc[k], True)
+                  sl[k] - bk[k + 1], sl[k - 1] - bk[k - 1], r, join, limit, tol, pc[k], True)
     n = _put(out, n, px[0] + r * sy[0], py[0] - r * sx[0])
     n = _cap(out, n, px[0], py[0], -sx[0], -sy[0], r, cap, tol)
     return n, nc
 
 
 @kernel
-def _stroke_closed(px, py, pc, m, sx, sy, sl, r, join, limit, tol, out, n, starts, nc):
+def _stroke_closed(px, py, pc, m, sx, sy, sl, bk, r, join, limit, tol, out, n, starts, nc):
     """Two loops: the left offset forward and the right offset backward."""
     pc[0] = 1  # where the contour closes is always a corner
     nc = _begin(starts, nc, n)
     for k in range(m):
         i = k - 1 if k > 0 else m - 1
-        n = _join(out, n, px[k], py[k], sx[i], sy[i], sx[k], sy[k], sl[i], sl[k],
-                  r, join, limit, tol, pc[k], False)
+        j = k + 1 if k + 1 < m else 0
+        n = _join(out, n, px[k], py[k], sx[i], sy[i], sx[k], sy[k], sl[i] - bk[i],
+                  sl[k] - bk[j], r, join, limit, tol, pc[k], False)
     nc = _begin(starts, nc, n)
     for k in range(m - 1, -1, -1):
         i = k - 1 if k > 0 else m - 1
-        n = _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[i], -sy[i], sl[k], sl[i],
-                  r, join, limit, tol, pc[k], True)
+        j = k + 1 if k + 1 < m else 0
+        n = _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[i], -sy[i], sl[k] - bk[j],
+                  sl[i] - bk[i], r, join, limit, tol, pc[k], True)
     return n, nc
 
 
@@ -259,8 +276,8 @@ def stroke_polylines(verts, corner, begin, end, closed, r, join, cap, limit, tol
     longest = 1
     for i in range(begin.shape[0]):
         longest = max(longest, end[i] - begin[i])
-    work = np.empty((5, longest))  # one allocation: thousands of tiny strokes
-    px, py, sx, sy, sl = work[0], work[1], work[2], work[3], work[4]
+    work = np.empty((6, longest))  # one allocation: thousands of tiny strokes
+    px, py, sx, sy, sl, bk = work[0], work[1], work[2], work[3], work[4], work[5]
     pc = np.empty(longest, dtype=np.uint8)
     eps = tol * 1e-3
     n = 0
@@ -275,11 +292,12 @@ def stroke_polylines(verts, corner, begin, end, closed, r, join, cap, limit, tol
                 n, nc = _dot(out, n, starts, nc, px[0], py[0], r, cap, tol)
             continue
         _segments(px, py, m, is_closed, sx, sy, sl)
+        _inner_cuts(sx, sy, m, is_closed, r, bk)
         if is_closed:
-            n, nc = _stroke_closed(px, py, pc, m, sx, sy, sl, r, join, limit, tol,
+            n, nc = _stroke_closed(px, py, pc, m, sx, sy, sl, bk, r, join, limit, tol,
                                    out, n, starts, nc)
         else:
-            n, nc = _stroke_open(px, py, pc, m, sx, sy, sl, r, join, cap, limit, tol,
+            n, nc = _stroke_open(px, py, pc, m, sx, sy, sl, bk, r, join, cap, limit, tol,
                                  out, n, starts, nc)
     _begin(starts, nc, n)
     return n, nc
