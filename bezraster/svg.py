@@ -495,8 +495,8 @@ def _output_size(w, h, width, height, scale, name):
     """((viewport width, height) in px, (canvas width, height)): the canvas is
     the viewport rounded up to whole pixels."""
     for what, value in (("width", width), ("height", height)):
-        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, np.integer))
-                                  or value <= 0):
+        if value is not None and (isinstance(value, bool) or value <= 0
+                                  or not isinstance(value, (int, np.integer))):
             raise ValueError(f"render_svg: {what} must be a positive integer, got {value!r}")
     if width is not None and height is None:
         height = width * h / w if w > 0 else width
@@ -510,7 +510,8 @@ def _output_size(w, h, width, height, scale, name):
             raise ValueError(f"render_svg: scale must be a finite number > 0, got {scale!r}")
         width, height = width * scale, height * scale
     if not (width <= MAX_SIDE and height <= MAX_SIDE and width * height <= MAX_PIXELS):
-        raise ValueError(f"{name}: refused: the image would be {width:.6g} x {height:.6g} px, over the "
+        raise ValueError(f"{name}: refused: the image would be {width:.6g} x {height:.6g} px, "
+                         "over the "
                          f"limit ({MAX_SIDE} px a side, {MAX_PIXELS} px in all); pass a smaller "
                          "width/height or scale")
     return (width, height), (max(1, math.ceil(width - 1e-9)), max(1, math.ceil(height - 1e-9)))

@@ -112,7 +112,8 @@ def test_document_size_from_width_height_units_and_viewbox(attrs, size):
 def test_requested_size_replaces_the_viewport_and_keeps_the_aspect():
     doc = f'<svg {NS} viewBox="0 0 10 5"><rect width="10" height="5" fill="black"/></svg>'
     for kw, size in [({"width": 40}, (40, 20)), ({"height": 40}, (80, 40)),
-                     ({"scale": 3}, (30, 15)), ({"width": 40, "height": 20, "scale": 0.5}, (20, 10))]:
+                     ({"scale": 3}, (30, 15)),
+                     ({"width": 40, "height": 20, "scale": 0.5}, (20, 10))]:
         a = render(doc, **kw)
         assert a.shape[:2] == size[::-1]
         assert (a[..., 3] == 255).all(), kw  # the viewBox fills the viewport exactly
@@ -379,7 +380,7 @@ def test_agrees_with_skia_svgdom_away_from_edges():
     skia = pytest.importorskip("skia")
     from bezraster.compare import premultiplied, skia_svg
     ours = premultiplied(render(TOUR))
-    theirs = premultiplied(skia_svg(TOUR.encode(), 64, 40))
+    theirs = premultiplied(skia_svg(TOUR.encode()))
 
     def flat(p):  # constant over the pixel's 3x3 neighbourhood
         h, w, _ = p.shape
