@@ -26,7 +26,7 @@ import math
 import random
 import sys
 
-from make_cases import (CASES_DIR, circle_cubics, circle_svg, glyph_path, pts, r4,
+from make_cases import (CASES_DIR, circle_cubics, circle_svg, glyph_path, pts,
                         polygon_svg, scene, to_json)
 
 SEED = 20261213

@@ -280,6 +280,93 @@ WRONG = {
 }
 
 
+# --- deliberately wrong strokes -----------------------------------------------------------
+
+def has_strokes(scene: dict) -> bool:
+    return any(shape.get("stroke") is not None for shape in scene["shapes"])
+
+
+def _restroked(scene: dict, change) -> dict | None:
+    """The scene with change(shape) applied to every stroked shape (change returns
+    whether it changed anything); None when nothing changed."""
+    out = copy.deepcopy(scene)
+    changed = [change(s) for s in out["shapes"] if s.get("stroke") is not None]
+    return out if any(changed) else None
+
+
+def _device_scale(shape: dict) -> float:
+    a, b, c, d, _, _ = shape.get("transform", [1, 0, 0, 1, 0, 0])
+    return abs(a * d - b * c) ** 0.5
+
+
+def wider_stroke(scene: dict, factor: float = 1.1) -> dict | None:
+    def change(shape):
+        w = shape.get("stroke_width", 1.0)
+        shape["stroke_width"] = w * factor
+        return w > 0
+    return _restroked(scene, change)
+
+
+OTHER_JOIN = {"miter": "round", "round": "bevel", "bevel": "miter"}
+
+
+def other_join(scene: dict) -> dict:
+    def change(shape):
+        shape["line_join"] = OTHER_JOIN[shape.get("line_join", "miter")]
+        return True
+    return _restroked(scene, change)
+
+
+def without_caps(scene: dict) -> dict | None:
+    """Round and square caps dropped (butt): the missing cap."""
+    def change(shape):
+        capped = shape.get("line_cap", "butt") != "butt"
+        shape["line_cap"] = "butt"
+        return capped
+    return _restroked(scene, change)
+
+
+def dash_shifted(scene: dict, pixels: float = 1.0) -> dict | None:
+    """Every dash pattern moved along its path by `pixels` device pixels."""
+    def change(shape):
+        if not shape.get("dash"):
+            return False
+        shape["dash_offset"] = shape.get("dash_offset", 0) + pixels / _device_scale(shape)
+        return True
+    return _restroked(scene, change)
+
+
+def miter_unlimited(scene: dict) -> dict | None:
+    """Miter joins that ignore the miter limit (never bevelled)."""
+    def change(shape):
+        if shape.get("line_join", "miter") != "miter":
+            return False
+        shape["miter_limit"] = 1e6
+        return True
+    return _restroked(scene, change)
+
+
+WRONG_STROKE = {
+    "width x1.1": wider_stroke,
+    "shift x 0.5": lambda s: shifted(s, 0.5, 0.0),
+    "shift y 0.5": lambda s: shifted(s, 0.0, 0.5),
+    "other join": other_join,
+    "no caps": without_caps,
+    "dash +1px": dash_shifted,
+    "miter limit ignored": miter_unlimited,
+}
+
+
+def render_skia(scene: dict) -> np.ndarray:
+    """Skia's straight RGBA8 render of a scene, by goldens/generate.py (which never
+    imports bezraster): how wrong strokes look when Skia itself draws them."""
+    goldens = str(REPO / "goldens")
+    if goldens not in sys.path:
+        sys.path.append(goldens)
+    from generate import render_scene
+    return render_scene(scene)
+
+
 # --- failure images ---------------------------------------------------------------------
 
 def heat_map(diff: np.ndarray) -> np.ndarray:

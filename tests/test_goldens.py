@@ -9,8 +9,15 @@ Regenerate the references first with BEZRASTER_REGEN_GOLDENS=1 (or
 --regen-goldens, where a conftest registers it: golden_support.add_options).
 
 The second half renders deliberately wrong pictures (outline shifted half a
-pixel, the other fill rule, a contour dropped, alpha x 0.9) and asserts that
-the same comparison rejects each of them: the golden check can fail.
+pixel, the other fill rule, a contour dropped, alpha x 0.9; for strokes the
+width x 1.1, the other join, caps dropped, the dash moved by a pixel, the
+miter limit ignored) and asserts that the same comparison rejects each of
+them: the golden check can fail. Wrong strokes are drawn by Skia itself as
+well as by bezraster, so the stroke goldens are shown to have teeth
+independently of the stroker.
+
+Stroke cases (stroke_*) are skipped only while bezraster.Canvas has no
+`stroke` method.
 """
 
 from __future__ import annotations
@@ -21,6 +28,7 @@ import pytest
 import golden_support as gs
 
 CASES = gs.case_names()
+STROKE_CASES = [n for n in CASES if n.startswith("stroke_")]
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -29,8 +37,15 @@ def regenerated(request):
         gs.regenerate()
 
 
+def skip_strokes_until_the_stroker_lands(scene: dict) -> None:
+    import bezraster as br
+    if gs.has_strokes(scene) and not hasattr(br.Canvas, "stroke"):
+        pytest.skip("bezraster.Canvas.stroke has not landed yet")
+
+
 def compare_or_explain(name: str, scene: dict, model_allowance: bool = True):
     """(metrics, failed checks, references, bezraster's image) for a scene against name's references."""
+    skip_strokes_until_the_stroker_lands(scene)
     refs = gs.load_references(name)
     actual = gs.render_actual(scene)
     m = gs.measure(refs, actual, model_allowance)
@@ -39,6 +54,26 @@ def compare_or_explain(name: str, scene: dict, model_allowance: bool = True):
 
 def test_there_are_enough_cases():
     assert len(CASES) >= 45
+    assert len(STROKE_CASES) >= 40
+
+
+def test_stroke_cases_cover_every_rule():
+    """Every join, cap and dash rule, and each hard regime, has a golden."""
+    shapes = [s for n in STROKE_CASES for s in gs.load_scene(n)["shapes"] if s.get("stroke")]
+    assert {s.get("line_join", "miter") for s in shapes} == {"miter", "round", "bevel"}
+    assert {s.get("line_cap", "butt") for s in shapes} == {"butt", "round", "square"}
+    dashed = [s for s in shapes if s.get("dash")]
+    assert any(len(s["dash"]) % 2 for s in dashed)                       # odd arrays repeat
+    assert any(s.get("dash_offset", 0) < 0 for s in dashed)              # negative offsets wrap
+    assert any(s.get("dash_offset", 0) > sum(s["dash"]) * (1 + len(s["dash"]) % 2) for s in dashed)
+    assert any(0 in s["dash"] for s in dashed)                           # zero-length dashes
+    widths = [s.get("stroke_width", 1.0) for s in shapes]
+    assert 0 in widths and any(0 < w < 1 for w in widths) and any(w >= 20 for w in widths)
+    transforms = [s["transform"] for s in shapes if "transform" in s]
+    assert any(abs(abs(t[0]) - abs(t[3])) > 0.1 or t[1] or t[2] for t in transforms)  # non-uniform
+    assert any(not s["stroke"].startswith("#") or len(s["stroke"]) in (5, 9) for s in shapes)
+    limits = {s["miter_limit"] for s in shapes if "miter_limit" in s}
+    assert len(limits) >= 3
 
 
 @pytest.mark.parametrize("name", CASES)
@@ -86,17 +121,37 @@ def test_golden_without_model_allowance(name):
     assert not bad, f"{name}: {'; '.join(bad)}"
 
 
+# Where the stroke reference deliberately covers what Skia's stroke leaves out
+# (goldens/stroke_oracle.py: the reference is Skia's outline united with the
+# SVG-definition stroke): a disk (cx, cy, radius) per case, and why.
+REFERENCE_BEYOND_SKIA = {
+    "stroke_thick_small_circle_and_loop": ((48, 60, 9.0), "a circle of radius 6 stroked 28 "
+                                           "wide covers its centre; Skia leaves a hole of radius 8"),
+}
+
+
 @pytest.mark.parametrize("name", CASES)
 def test_exact_reference_agrees_with_skia_where_both_are_flat(name):
     """Guards the exact references the metric leans on: a blank, shifted or stale
     exact image would hand out large allowances. Away from edges (both images
     constant over 3x3) Skia and the exact image must show the same color, and
-    most of Skia's flat pixels must be flat in the exact image too."""
+    most of Skia's flat pixels must be flat in the exact image too. Inside a
+    REFERENCE_BEYOND_SKIA disk, Skia must show the background and the
+    reference the stroke: the departure is the documented one and no other."""
     refs = gs.load_references(name)
     skia, exact = gs.premultiply(refs.skia), gs.premultiply(refs.exact)
     flat_skia, flat_exact = ~gs.edge_mask(skia), ~gs.edge_mask(exact)
     both = flat_skia & flat_exact
     assert both.sum() >= 0.5 * flat_skia.sum(), "exact reference has few flat pixels"
+    if name in REFERENCE_BEYOND_SKIA:
+        (cx, cy, r), why = REFERENCE_BEYOND_SKIA[name]
+        yy, xx = np.mgrid[0:skia.shape[0], 0:skia.shape[1]]
+        disk = (xx + 0.5 - cx) ** 2 + (yy + 0.5 - cy) ** 2 <= r * r
+        inner = disk & both
+        assert inner.sum() > 50, why
+        assert (skia[inner] == skia[0, 0]).all(), f"Skia is not background inside the disk: {why}"
+        assert (np.abs(exact[inner] - exact[int(cy), int(cx + r + 3)]) <= 1).all(), why
+        both &= ~disk
     worst = np.abs(skia - exact).max(axis=-1)[both].max(initial=0)
     assert worst <= 1, f"exact reference and Skia disagree by {worst}/255 away from edges"
 
@@ -134,6 +189,51 @@ def test_wrong_render_is_rejected(name, wrong):
     assert bad, f"{wrong} render of {name} passed the golden comparison: {m}"
 
 
+# Wrong strokes: (case, kind of wrong render), a spread over joins, caps, dashes,
+# thin and thick pens, curves and lines.
+WRONG_STROKES = [
+    ("stroke_join_miter_polyline", "width x1.1"),
+    ("stroke_cap_all_on_curves", "width x1.1"),
+    ("stroke_thin_below_1px", "width x1.1"),           # a hairline's alpha, 10% up
+    ("stroke_closed_circles", "shift x 0.5"),
+    ("stroke_glyph_thin_outline", "shift y 0.5"),
+    ("stroke_dash_across_curves", "shift y 0.5"),
+    ("stroke_join_miter_polyline", "other join"),
+    ("stroke_join_round_curves", "other join"),
+    ("stroke_join_closed_polygon_miter", "other join"),
+    ("stroke_cap_round_lines", "no caps"),
+    ("stroke_cap_square_lines", "no caps"),
+    ("stroke_zero_length_subpaths", "no caps"),         # the dots vanish
+    ("stroke_thin_caps", "no caps"),                    # hairline caps
+    ("stroke_dash_even", "dash +1px"),
+    ("stroke_dash_odd_repeats", "dash +1px"),
+    ("stroke_dash_across_curves", "dash +1px"),
+    ("stroke_dash_under_transform", "dash +1px"),
+    ("stroke_miter_limit_4_boundary", "miter limit ignored"),
+    ("stroke_miter_limit_10_boundary", "miter limit ignored"),
+    ("stroke_miter_limit_2_closed", "miter limit ignored"),
+]
+
+
+def _wrong_stroke_scene(name: str, wrong: str) -> dict:
+    scene = gs.WRONG_STROKE[wrong](gs.load_scene(name))
+    assert scene is not None, f"{name} has nothing for {wrong!r} to change"
+    return scene
+
+
+@pytest.mark.parametrize("name,wrong", WRONG_STROKES, ids=[f"{n}-{w}" for n, w in WRONG_STROKES])
+def test_wrong_stroke_drawn_by_skia_is_rejected(name, wrong):
+    """Skia's own render of the wrong stroke fails the comparison with Skia's golden."""
+    m = gs.measure(gs.load_references(name), gs.render_skia(_wrong_stroke_scene(name, wrong)))
+    assert gs.violations(m), f"Skia's {wrong} render of {name} passed: {m}"
+
+
+@pytest.mark.parametrize("name,wrong", WRONG_STROKES, ids=[f"{n}-{w}" for n, w in WRONG_STROKES])
+def test_wrong_stroke_drawn_by_bezraster_is_rejected(name, wrong):
+    m, bad, _, _ = compare_or_explain(name, _wrong_stroke_scene(name, wrong))
+    assert bad, f"bezraster's {wrong} render of {name} passed: {m}"
+
+
 def test_wrong_render_of_a_model_limited_case_is_rejected():
     """Where the ideal-accumulator allowance applies (coincident edges), a shift
     must still fail: the allowance does not open the gate wide."""
@@ -169,7 +269,7 @@ def test_failure_sheet_heat_map_shows_the_difference():
     assert diff_panel(gs.render_actual(gs.shifted(gs.load_scene(name), 0.5, 0.5))).any()
 
 
-# --- br.render: the scene format (fills) --------------------------------------------------
+# --- br.render: the scene format --------------------------------------------------
 
 def _scene(**shape):
     return {"width": 8, "height": 8, "shapes": [{"path": "M 0 0 H 8 V 8 H 0 Z", "fill": "#f00", **shape}]}
@@ -200,38 +300,5 @@ def test_render_applies_transform_fill_rule_and_background():
     assert (img[1, 6] == [0, 0, 255, 255]).all()   # background
 
 
-@pytest.mark.parametrize("scene,message", [
-    ({"width": 0, "height": 8, "shapes": []}, r"^width: must be a positive integer"),
-    ({"width": 8, "height": 8.0, "shapes": []}, r"^height: must be a positive integer"),
-    ({"width": 8, "shapes": []}, r"missing required key 'height'"),
-    ({"width": 8, "height": 8, "shapes": {}}, r"^shapes: must be a list"),
-    ({"width": 8, "height": 8, "shapes": [], "fill": "red"}, r"^scene: unknown key 'fill'"),
-    ({"width": 8, "height": 8, "background": "blu", "shapes": []}, r"^background: 'blu' is not a color"),
-    (_scene(fill="blu"), r"^shapes\[0\]\.fill: 'blu' is not a color$"),
-    (_scene(fill=[1, 2, 3]), r"^shapes\[0\]\.fill: \[1, 2, 3\] is not a color$"),
-    (_scene(fill_rule="winding"), r"^shapes\[0\]\.fill_rule: must be 'nonzero' or 'evenodd'"),
-    (_scene(transform=[1, 0, 0, 1, 0]), r"^shapes\[0\]\.transform: must be 6 finite numbers"),
-    (_scene(transform=[1, 0, 0, 1, 0, float("inf")]), r"^shapes\[0\]\.transform: must be 6 finite"),
-    (_scene(curves=[[[0, 0], [1, 1]]]), r"^shapes\[0\]: needs exactly one of 'curves' or 'path'"),
-    (_scene(path="M 0 0 L 1 X"), r"^shapes\[0\]\.path: .*'X'"),
-    (_scene(stroke="#000"), r"^shapes\[0\]\.stroke: strokes are not supported"),
-    (_scene(colour="#000"), r"^shapes\[0\]: unknown key 'colour'"),
-])
-def test_render_refuses_bad_scenes_naming_the_place(scene, message):
-    import bezraster as br
-    with pytest.raises(ValueError, match=message):
-        br.render(scene)
-
-
-@pytest.mark.parametrize("curves,message", [
-    ([[[0, 0]]], r"^shapes\[1\]\.curves\[0\]: a curve is a list of at least 2 points"),
-    ([[[0, 0], [1, "a"]]], r"^shapes\[1\]\.curves\[0\]\[1\]: a point is \[x, y\]"),
-    ([[[0, 0], [1, 2]], [[1, 2], [float("nan"), 0]]], r"^shapes\[1\]\.curves\[1\]\[1\]"),
-    ([], r"^shapes\[1\]\.curves: must be a non-empty list"),
-])
-def test_render_refuses_bad_curves_before_drawing(curves, message):
-    import bezraster as br
-    scene = _scene()
-    scene["shapes"].append({"curves": curves, "fill": "#000"})
-    with pytest.raises(ValueError, match=message):
-        br.render(scene)
+# The refusals of bad scenes (messages naming the place) are tested in tests/test_scene.py,
+# which owns the scene format since the JSON Schema landed.
