@@ -191,6 +191,17 @@ def test_2x_is_the_same_figure_with_twice_the_pixels(rendered, name):
     assert np.abs(small - one.to_array()).mean() < 1.5
 
 
+@pytest.mark.parametrize("name", ["anatomy", "anatomy-casteljau"])
+def test_anatomy_labels_keep_off_the_curve(rendered, name):
+    canvas = rendered[name]
+    curve = canvas.figure_data["curve"]  # 257 samples, logical px
+    dense = np.concatenate([np.linspace(p, q, 8) for p, q in zip(curve[:-1], curve[1:])])
+    for text, (x0, y0, x1, y1) in canvas.figure_labels:
+        inside = (dense[:, 0] > x0 - 1) & (dense[:, 0] < x1 + 1) & \
+                 (dense[:, 1] > y0 - 1) & (dense[:, 1] < y1 + 1)
+        assert not inside.any(), f"label {text!r} covers the curve"
+
+
 def _texts(canvas) -> list[str]:
     return [t for t, _ in canvas.figure_labels]
 

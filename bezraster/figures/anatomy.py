@@ -178,15 +178,17 @@ def anatomy(points=DEFAULT_POINTS, t: float | None = None, ticks: int = 0,
     d.text(title, style.MARGIN, style.MARGIN + cap_height(style.TITLE), style.TITLE, style.INK)
 
     plot = (style.MARGIN, style.MARGIN + 36, side_x0 - 16, height - style.MARGIN)
-    _draw_plot(d, curve, t, ticks, plot)
+    samples = _draw_plot(d, curve, t, ticks, plot)
 
     top = style.MARGIN + 36
     bottom = _coefficient_panel(d, curve, side_x0, top, side)
     legend_panel(d, items, side_x0, bottom + 14, side)
+    d.canvas.figure_data = {"curve": samples}  # the curve in logical px, for tests
     return d.canvas
 
 
-def _draw_plot(d: Drawing, curve: Bezier, t, ticks: int, plot) -> None:
+def _draw_plot(d: Drawing, curve: Bezier, t, ticks: int, plot) -> np.ndarray:
+    """Everything left of the side column; returns the curve's samples."""
     ctrl = curve.control_points
     n = curve.degree
     box = curve.bounds()
@@ -265,6 +267,7 @@ def _draw_plot(d: Drawing, curve: Bezier, t, ticks: int, plot) -> None:
         d.text_block(lines, box, align_for(box, p))
     for p, normal, text in tick_labels:
         _place_tick_label(d, lay, p, normal, centre, text)
+    return samples
 
 
 def _draw_ticks(d, curve, view, ticks, lay) -> list:
@@ -288,7 +291,8 @@ def _draw_ticks(d, curve, view, ticks, lay) -> list:
 
 
 def _place_tick_label(d, lay, p, normal, centre, text) -> None:
-    """A tick's t value just beyond the tick, outside the curve if free."""
+    """A tick's t value just beyond the tick, outside the curve if free;
+    left out where every candidate spot would overlap another label."""
     out = normal if np.dot(normal, p - centre) >= 0 else -normal
     ext = measure(text, style.TINY)
     w, h = ext.ink[2] - ext.ink[0], ext.ink[3] - ext.ink[1]
@@ -297,8 +301,9 @@ def _place_tick_label(d, lay, p, normal, centre, text) -> None:
         for dist in (9, 13, 18):
             c = p + side * (dist + abs(side[0]) * w / 2 + abs(side[1]) * h / 2)
             cands.append((c[0] - w / 2, c[1] - h / 2, c[0] + w / 2, c[1] + h / 2))
-    box = lay.place_among(cands)
-    d.text(text, box[0] - ext.ink[0], box[3] - ext.ink[3], style.TINY, style.MUTED)
+    box = lay.place_among(cands, optional=True)
+    if box is not None:  # no room (a label already there): the tick speaks for itself
+        d.text(text, box[0] - ext.ink[0], box[3] - ext.ink[3], style.TINY, style.MUTED)
 
 
 def _draw_casteljau(d, curve, view, t, lay):

@@ -217,23 +217,32 @@ class Drawing:
 
     # ---------------------------------------------------------------- text
     def text(self, markup: str, x: float, y: float, size: float = style.LABEL,
-             color=style.INK, anchor: str = "start") -> tuple[float, float, float, float]:
+             color=style.INK, anchor: str = "start",
+             vertical: bool = False) -> tuple[float, float, float, float]:
         """Draw one line of markup with its baseline at y; returns its ink box.
 
         ``anchor``: which end (or the middle) of the line is at x.
+        ``vertical``: turned 90 degrees counter-clockwise about (x, y), read
+        bottom to top (an axis title beside a vertical axis).
         """
         ext = measure(markup, size)
-        x0 = x - {"start": 0.0, "middle": ext.advance / 2, "end": ext.advance}[anchor]
+        x0 = -{"start": 0.0, "middle": ext.advance / 2, "end": ext.advance}[anchor]
         s = self.scale
         path = Path()
         pen = x0
-        for run in runs(markup, size):
+        for run in runs(markup, size):  # laid out at the origin, then placed
             if run.text.strip():
-                path.extend(text_path(run.text, run.size * s, pen * s, (y + run.rise) * s))
+                path.extend(text_path(run.text, run.size * s, pen * s, run.rise * s))
             pen += measure_text(run.text, run.size).advance
+        ix0, iy0, ix1, iy1 = x0 + ext.ink[0], ext.ink[1], x0 + ext.ink[2], ext.ink[3]
+        if vertical:  # (u, v) -> (x + v, y - u)
+            matrix = (0.0, -1.0, 1.0, 0.0, x * s, y * s)
+            box = (x + iy0, y - ix1, x + iy1, y - ix0)
+        else:
+            matrix = (1.0, 0.0, 0.0, 1.0, x * s, y * s)
+            box = (x + ix0, y + iy0, x + ix1, y + iy1)
         if not path.is_empty():
-            self.canvas.fill(path, color)
-        box = (x0 + ext.ink[0], y + ext.ink[1], x0 + ext.ink[2], y + ext.ink[3])
+            self.canvas.fill(path.transformed(matrix), color)
         self.labels.append((plain(markup), box))
         return box
 

@@ -117,7 +117,7 @@ class _Scene:
         self.width, self.height = width, height
         top = style.MARGIN + 44
         side = min(height - top - style.MARGIN - 90, 320.0)
-        px0 = style.MARGIN + 44
+        px0 = style.MARGIN + 52
         # Corners on pixel centres, so the box outline is crisp and the data
         # (mapped through the same corners) meets it exactly.
         self.plot = tuple(snap(v) for v in (px0, top + 14, px0 + side, top + 14 + side))
@@ -157,7 +157,8 @@ class _Scene:
             y = self.to_plot(0, v)[1]
             d.text(number(v), px0 - 8, y + 4, style.SMALL, style.MUTED, anchor="end")
         d.text("time", (px0 + px1) / 2, py1 + 36, style.SMALL, style.INK, anchor="middle")
-        d.text("progress", px0, py0 - 12, style.SMALL, style.INK, anchor="end")
+        d.text("progress", px0 - 34, (py0 + py1) / 2, style.SMALL, style.INK, anchor="middle",
+               vertical=True)
         d.line(self.to_plot(0, 0), self.to_plot(1, 1), style.FAINT, style.THIN,
                dash=style.DASHED, cap="butt")
         ctrl = np.array([self.to_plot(*p) for p in self.curve.control_points])

@@ -149,11 +149,18 @@ class Layout:
         self.boxes.append(best)
         return best
 
-    def place_among(self, boxes: Sequence[Box]) -> Box:
-        """The cheapest of explicitly given candidate boxes (recorded)."""
+    def place_among(self, boxes: Sequence[Box], optional: bool = False) -> Box | None:
+        """The cheapest of explicitly given candidate boxes (recorded).
+        ``optional``: return None (place nothing) rather than overlap a
+        placed label or leave the region; for labels a figure can do without."""
         best = min(boxes, key=self.cost)
+        if optional and (self._overlaps_label(best) or _overlap(best, self.region) < _area(best)):
+            return None
         self.boxes.append(tuple(best))
         return tuple(best)
+
+    def _overlaps_label(self, box: Box) -> bool:
+        return any(_overlap(box, b) > 0 for b in self.boxes)
 
 
 def align_for(box: Box, anchor) -> str:

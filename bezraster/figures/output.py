@@ -59,19 +59,51 @@ def _atomic_write(filename, write) -> None:
         raise
 
 
-def _shared_palette(images):
-    """All frames quantised to one palette (made from a first, middle and
-    last frame side by side): pixels that do not change between frames keep
-    their index, so the GIF encoder stores only the changed rectangle."""
+def _shared_palette(images, exact: int = 64):
+    """All frames quantised to one palette: pixels that do not change
+    between frames keep their index, so the GIF encoder stores only the
+    changed rectangle of each frame.
+
+    The palette holds the ``exact`` most frequent colors exactly (white,
+    panel grey, text and curve colors: the flat areas, which would
+    otherwise shift, e.g. white to 252) and median-cut colors for the rest
+    (anti-aliased edges), taken from a first, middle and last frame."""
+    import numpy as np
     from PIL import Image
     picks = [images[0], images[len(images) // 2], images[-1]]
     w, h = images[0].size
     sheet = Image.new("RGB", (w * len(picks), h), (255, 255, 255))
     for i, im in enumerate(picks):
         sheet.paste(im, (i * w, 0))
-    palette = sheet.quantize(colors=256, method=Image.Quantize.MEDIANCUT,
-                             dither=Image.Dither.NONE)
-    return [im.quantize(palette=palette, dither=Image.Dither.NONE) for im in images]
+    pixels = np.asarray(sheet).reshape(-1, 3)
+    packed = (pixels[:, 0].astype(np.int64) << 16) | (pixels[:, 1].astype(np.int64) << 8) \
+        | pixels[:, 2]
+    values, counts = np.unique(packed, return_counts=True)
+    top = values[np.argsort(-counts, kind="stable")[:exact]]
+    frequent = [((v >> 16) & 255, (v >> 8) & 255, v & 255) for v in top]
+    rest = sheet.quantize(colors=256 - len(frequent), method=Image.Quantize.MEDIANCUT,
+                          dither=Image.Dither.NONE).getpalette()[:3 * (256 - len(frequent))]
+    palette = [c for rgb in frequent for c in rgb] + rest
+    palette += [0] * (768 - len(palette))
+    table = np.array(palette, dtype=np.int64).reshape(256, 3)
+    return [_map_to_palette(im, table, palette) for im in images]
+
+
+def _map_to_palette(image, table, palette):
+    """Each pixel to its nearest palette entry (exact colors to themselves).
+    Done here rather than by Pillow's quantize(palette=), whose lookup is
+    approximate (it mapped pure white to 252 grey with white in the palette)."""
+    import numpy as np
+    from PIL import Image
+    rgb = np.asarray(image).reshape(-1, 3).astype(np.int64)
+    packed = (rgb[:, 0] << 16) | (rgb[:, 1] << 8) | rgb[:, 2]
+    colors, inverse = np.unique(packed, return_inverse=True)
+    cols = np.stack([(colors >> 16) & 255, (colors >> 8) & 255, colors & 255], axis=1)
+    dist = ((cols[:, None, :] - table[None, :, :]) ** 2).sum(axis=2)
+    index = np.argmin(dist, axis=1).astype(np.uint8)
+    out = Image.fromarray(index[inverse.reshape(-1)].reshape(image.size[1], image.size[0]), "P")
+    out.putpalette(palette)
+    return out
 
 
 def save(figure, filename, duration: float = 3.0) -> None:
