@@ -104,13 +104,40 @@ def _arc(out, n, vx, vy, ux, uy, mx, my, angle, r, tol):
 
 
 @kernel(inline=True)
-def _join(out, n, vx, vy, dix, diy, dox, doy, len_in, len_out, r, join, limit, tol,
-          corner, backward):
+def _inner_join(out, n, vx, vy, nax, nay, nbx, nby, eix, eiy, eox, eoy, len_in, len_out,
+                r, tol, corner):
+    """The inner side of a join: the intersection of the offset lines of the
+    segments ei and eo (the chords either side; at a corner, past the
+    tangent stubs) when both can hold the cut, else through the vertex."""
+    dot = min(1.0, max(-1.0, eix * eox + eiy * eoy))
+    if eix * eoy - eiy * eox >= 0.0 and dot > -1.0 + 1e-9:
+        back = r * math.sqrt((1.0 - dot) / (1.0 + dot))
+        if back <= min(len_in, len_out):
+            k = r / (1.0 + dot)
+            return _put(out, n, vx + (-eiy - eoy) * k, vy + (eix + eox) * k)
+    # A tangent stub (kernels/flatten.py _insert_tangent_vertices) next to a
+    # chord: the boundary runs from the stub's offset point along the
+    # chord's offset line, which it meets within r (1/cos - 1).
+    stub = 1.5 * TANGENT_STEP * tol
+    if not corner and len_in <= stub < len_out:
+        return _put(out, n, vx + r * nax, vy + r * nay)
+    if not corner and len_out <= stub < len_in:
+        return _put(out, n, vx + r * nbx, vy + r * nby)
+    n = _put(out, n, vx + r * nax, vy + r * nay)
+    n = _put(out, n, vx, vy)
+    return _put(out, n, vx + r * nbx, vy + r * nby)
+
+
+@kernel(inline=True)
+def _join(out, n, vx, vy, dix, diy, dox, doy, eix, eiy, eox, eoy, len_in, len_out, r, join,
+          limit, tol, corner, backward):
     """The outline at vertex V between travel directions di and do (unit),
-    on the left of travel; see the module notes.  ``backward``: this is the
-    return pass; at an exact 180-degree turn (no side is inner) the join is
-    built on the outward pass only, since both passes building it would
-    wind its area twice, which area accumulation cannot clamp at the edge."""
+    on the left of travel; see the module notes.  ei, eo and the lengths
+    are the segments the inner side is cut from (see _inner_join).
+    ``backward``: this is the return pass; at an exact 180-degree turn (no
+    side is inner) the join is built on the outward pass only, since both
+    passes building it would wind its area twice, which area accumulation
+    cannot clamp at the edge."""
     nax, nay = -diy, dix
     nbx, nby = -doy, dox
     cross = dix * doy - diy * dox
@@ -118,21 +145,8 @@ def _join(out, n, vx, vy, dix, diy, dox, doy, len_in, len_out, r, join, limit, t
     if dot >= 1.0 - 1e-12:  # straight on: both offsets are the same point
         return _put(out, n, vx + r * nax, vy + r * nay)
     if cross > 0.0 or (cross == 0.0 and backward):  # turning left: the inner side
-        back = r * math.sqrt((1.0 - dot) / (1.0 + dot)) if dot > -1.0 + 1e-9 else math.inf
-        if back <= min(len_in, len_out):
-            k = r / (1.0 + dot)
-            return _put(out, n, vx + (nax + nbx) * k, vy + (nay + nby) * k)
-        # A tangent stub (kernels/flatten.py _insert_tangent_vertices) next
-        # to a chord: the boundary runs from the stub's offset point along
-        # the chord's offset line, which it meets within r (1/cos - 1).
-        stub = 1.5 * TANGENT_STEP * tol
-        if not corner and len_in <= stub < len_out:
-            return _put(out, n, vx + r * nax, vy + r * nay)
-        if not corner and len_out <= stub < len_in:
-            return _put(out, n, vx + r * nbx, vy + r * nby)
-        n = _put(out, n, vx + r * nax, vy + r * nay)
-        n = _put(out, n, vx, vy)
-        return _put(out, n, vx + r * nbx, vy + r * nby)
+        return _inner_join(out, n, vx, vy, nax, nay, nbx, nby, eix, eiy, eox, eoy,
+                           len_in, len_out, r, tol, corner)
     cos_half = math.sqrt(0.5 * (1.0 + dot))
     if corner:
         round_join = join == JOIN_ROUND
@@ -209,20 +223,135 @@ def _inner_cuts(sx, sy, m, closed, r, bk):
         bk[k] = r * math.sqrt((1.0 - dot) / (1.0 + dot)) if dot > -1.0 + 1e-9 else math.inf
 
 
+@kernel(inline=True)
+def _before(k, m, closed, sl, pc, stub):
+    """The segment the inner side at vertex k is cut from on the way in:
+    the one ending at k, or at a corner the chord before its tangent stub."""
+    i = k - 1 if k > 0 else m - 1
+    if pc[k] and sl[i] <= stub and (closed or i > 0):
+        i = i - 1 if i > 0 else m - 1
+    return i
+
+
+@kernel(inline=True)
+def _after(k, m, closed, sl, pc, stub):
+    """The segment the inner side at vertex k is cut from on the way out."""
+    last = m - 1 if closed else m - 2
+    i = k
+    if pc[k] and sl[i] <= stub and (closed or i < last):
+        i = i + 1 if i < m - 1 else 0
+    return i
+
+
+@kernel(inline=True)
+def _vertex_join(px, py, pc, sx, sy, sl, bk, m, closed, k, backward, r, join, limit, tol,
+                 out, n):
+    """The join at vertex k, on the outward pass or the return pass."""
+    i = k - 1 if k > 0 else m - 1
+    stub = 1.5 * TANGENT_STEP * tol
+    a = _before(k, m, closed, sl, pc, stub)
+    b = _after(k, m, closed, sl, pc, stub)
+    cut_a = sl[a] - bk[a]
+    cut_b = sl[b] - bk[b + 1 if b + 1 < m else 0]
+    if backward:
+        return _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[i], -sy[i], -sx[b], -sy[b],
+                     -sx[a], -sy[a], cut_b, cut_a, r, join, limit, tol, pc[k], True)
+    return _join(out, n, px[k], py[k], sx[i], sy[i], sx[k], sy[k], sx[a], sy[a], sx[b], sy[b],
+                 cut_a, cut_b, r, join, limit, tol, pc[k], False)
+
+
+#: How many outline vertices either side of an inner pivot are searched
+#: for the fold's crossing (see _cut_fold).
+FOLD_WINDOW = 96
+
+
+@kernel
+def _crossing(ax, ay, bx, by, cx, cy, dx, dy):
+    """Parameter t on AB where segments AB and CD cross, or -1."""
+    rx, ry = bx - ax, by - ay
+    sx, sy = dx - cx, dy - cy
+    den = rx * sy - ry * sx
+    if den == 0.0:
+        return -1.0
+    qx, qy = cx - ax, cy - ay
+    t = (qx * sy - qy * sx) / den
+    u = (qx * ry - qy * rx) / den
+    if 0.0 < t <= 1.0 and 0.0 <= u < 1.0:
+        return t
+    return -1.0
+
+
+@kernel
+def _cut_fold(out, lo, a, j_from, n):
+    """Remove the fold an inner pivot leaves (see the module notes).
+
+    out[a], out[a + 1], out[a + 2] are the pivot's A, V, B.  The outline
+    before A (edges ending at out[lo + 1 .. a]) and after B (edges from
+    out[j_from ..], j_from >= a + 2) run along the two inner offsets, which
+    cross where the stroke's true inner boundary turns.  At the first
+    crossing, the loop between is cut out and replaced by the crossing
+    point: that loop winds the region the two segments' rectangles share a
+    second time, which nonzero filling does not need and area accumulation
+    would count twice at the boundary.  Returns (n, cut)."""
+    if n > out.shape[0]:
+        return n, False
+    for j in range(j_from, n - 1):
+        cx, cy, dx, dy = out[j, 0], out[j, 1], out[j + 1, 0], out[j + 1, 1]
+        for i in range(a, lo, -1):
+            t = _crossing(out[i - 1, 0], out[i - 1, 1], out[i, 0], out[i, 1], cx, cy, dx, dy)
+            if t < 0.0:
+                continue
+            x = out[i - 1, 0] + t * (out[i, 0] - out[i - 1, 0])
+            y = out[i - 1, 1] + t * (out[i, 1] - out[i - 1, 1])
+            out[i, 0] = x
+            out[i, 1] = y
+            for v in range(j + 1, n):
+                out[i + 1 + v - (j + 1), 0] = out[v, 0]
+                out[i + 1 + v - (j + 1), 1] = out[v, 1]
+            return i + 1 + n - (j + 1), True
+    return n, False
+
+
+@kernel(inline=True)
+def _pass_join(px, py, pc, sx, sy, sl, bk, m, closed, k, backward, r, join, limit, tol,
+               out, n, pass_start, fold):
+    """_vertex_join, then fold removal: ``fold`` holds (A's index, first
+    after-edge not yet searched) of the pending inner pivot, or (-1, 0)."""
+    n0 = n
+    n = _vertex_join(px, py, pc, sx, sy, sl, bk, m, closed, k, backward, r, join, limit,
+                     tol, out, n)
+    if fold[0] >= 0:
+        a = fold[0]
+        n, cut = _cut_fold(out, max(pass_start, a - FOLD_WINDOW), a, fold[1], n)
+        if cut or n - a > FOLD_WINDOW:
+            fold[0] = -1
+        else:
+            fold[1] = max(n - 1, a + 2)
+    if (n - n0 >= 3 and n <= out.shape[0] and out[n - 2, 0] == px[k]
+            and out[n - 2, 1] == py[k]):  # an inner pivot A, V, B
+        fold[0] = n - 3
+        fold[1] = n - 1
+    return n
+
+
 @kernel
 def _stroke_open(px, py, pc, m, sx, sy, sl, bk, r, join, cap, limit, tol, out, n, starts, nc):
     nc = _begin(starts, nc, n)
+    fold = np.array([-1, 0])
+    start = n
     n = _put(out, n, px[0] - r * sy[0], py[0] + r * sx[0])
     for k in range(1, m - 1):
-        n = _join(out, n, px[k], py[k], sx[k - 1], sy[k - 1], sx[k], sy[k],
-                  sl[k - 1] - bk[k - 1], sl[k] - bk[k + 1], r, join, limit, tol, pc[k], False)
+        n = _pass_join(px, py, pc, sx, sy, sl, bk, m, False, k, False, r, join, limit, tol,
+                       out, n, start, fold)
     e = m - 1
     n = _put(out, n, px[e] - r * sy[e - 1], py[e] + r * sx[e - 1])
     n = _cap(out, n, px[e], py[e], sx[e - 1], sy[e - 1], r, cap, tol)
     n = _put(out, n, px[e] + r * sy[e - 1], py[e] - r * sx[e - 1])
+    fold[0] = -1
+    start = n - 1
     for k in range(m - 2, 0, -1):
-        n = _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[k - 1], -sy[k - 1],
-                  sl[k] - bk[k + 1], sl[k - 1] - bk[k - 1], r, join, limit, tol, pc[k], True)
+        n = _pass_join(px, py, pc, sx, sy, sl, bk, m, False, k, True, r, join, limit, tol,
+                       out, n, start, fold)
     n = _put(out, n, px[0] + r * sy[0], py[0] - r * sx[0])
     n = _cap(out, n, px[0], py[0], -sx[0], -sy[0], r, cap, tol)
     return n, nc
@@ -232,18 +361,18 @@ def _stroke_open(px, py, pc, m, sx, sy, sl, bk, r, join, cap, limit, tol, out, n
 def _stroke_closed(px, py, pc, m, sx, sy, sl, bk, r, join, limit, tol, out, n, starts, nc):
     """Two loops: the left offset forward and the right offset backward."""
     pc[0] = 1  # where the contour closes is always a corner
+    fold = np.array([-1, 0])
     nc = _begin(starts, nc, n)
+    start = n
     for k in range(m):
-        i = k - 1 if k > 0 else m - 1
-        j = k + 1 if k + 1 < m else 0
-        n = _join(out, n, px[k], py[k], sx[i], sy[i], sx[k], sy[k], sl[i] - bk[i],
-                  sl[k] - bk[j], r, join, limit, tol, pc[k], False)
+        n = _pass_join(px, py, pc, sx, sy, sl, bk, m, True, k, False, r, join, limit, tol,
+                       out, n, start, fold)
     nc = _begin(starts, nc, n)
+    fold[0] = -1
+    start = n
     for k in range(m - 1, -1, -1):
-        i = k - 1 if k > 0 else m - 1
-        j = k + 1 if k + 1 < m else 0
-        n = _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[i], -sy[i], sl[k] - bk[j],
-                  sl[i] - bk[i], r, join, limit, tol, pc[k], True)
+        n = _pass_join(px, py, pc, sx, sy, sl, bk, m, True, k, True, r, join, limit, tol,
+                       out, n, start, fold)
     return n, nc
 
 
