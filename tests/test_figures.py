@@ -279,7 +279,7 @@ def test_shapes_explain_the_kind_with_its_parameters():
     loop = ((0, 0), (130, 100), (-30, 100), (100, 0))
     t1, t2 = br.shapes.self_intersection(loop)
     assert f"B(t) crosses itself: t = {t1:.2f} and {t2:.2f}" in texts
-    assert f"B\u2032(t) = 0 at t = 0.5" in texts
+    assert "B\u2032(t) = 0 at t = 0.5" in texts
 
 
 # -------------------------------------------------------------------- motion

@@ -102,7 +102,8 @@ def _coefficient_panel(d: Drawing, curve: Bezier, x0: float, y0: float, width: f
     y += line * 0.2
     d.text("x", col_x, y, style.SMALL, style.MUTED, anchor="end")
     d.text("y", col_y, y, style.SMALL, style.MUTED, anchor="end")
-    d.line((x0 + PAD, y + 5), (x0 + width - PAD, y + 5), style.PANEL_EDGE, style.HAIR, cap="butt", crisp=True)
+    d.line((x0 + PAD, y + 5), (x0 + width - PAD, y + 5), style.PANEL_EDGE, style.HAIR,
+           cap="butt", crisp=True)
     y += line
     for name, (vx, vy) in zip(names, rows):
         label = name if name != "start" else "x_0, y_0"
@@ -121,7 +122,7 @@ def _legend_items(curve: Bezier, t, ticks) -> list[tuple[str, str]]:
     n = curve.degree
     last = f"P_{n}"
     controls = ", ".join(f"P_{i}" for i in range(1, n)) if n <= 4 else f"P_1 \u2026 P_{n - 1}"
-    items = [("curve", f"curve B(t), 0 \u2264 t \u2264 1"),
+    items = [("curve", "curve B(t), 0 \u2264 t \u2264 1"),
              ("endpoint", f"end points P_0 and {last}")]
     if n >= 2:
         items.append(("control", f"control point{'s' if n > 2 else ''} {controls}"))
@@ -132,7 +133,7 @@ def _legend_items(curve: Bezier, t, ticks) -> list[tuple[str, str]]:
     if ticks:
         items.append(("ticks", f"equal steps of t (\u0394t = {number(1 / ticks, 3)})"))
     if t is not None:
-        items.append(("casteljau", f"de Casteljau construction"))
+        items.append(("casteljau", "de Casteljau construction"))
         items.append(("point", f"B({number(t, 3)}), the point at t = {number(t, 3)}"))
     return items
 

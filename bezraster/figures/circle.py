@@ -33,7 +33,7 @@ from numpy.polynomial import polynomial as poly
 from ..bezier import Bezier
 from ..path import CIRCLE_K
 from . import style
-from .draw import Drawing, View, block_extent, cap_height, check_canvas, number, snap
+from .draw import Drawing, View, block_extent, cap_height, check_canvas, snap
 from .layout import Layout, align_for
 from .legend import draw_legend, legend_extent
 

@@ -192,7 +192,7 @@ class _Scene:
     def draw_legend(self, d: Drawing, still: bool) -> None:
         items = [("curve", "progress against time"), ("control", "control points"),
                  ("dashed_reference", "linear timing")]
-        items.append(("timed", f"equal steps of time") if still else ("timed", "now"))
+        items.append(("timed", "equal steps of time") if still else ("timed", "now"))
         legend_row(d, items, self.height - style.MARGIN - 12)
 
     def draw_rows(self, d: Drawing, shown: float | None, snapshots: int) -> None:

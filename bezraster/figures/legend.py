@@ -18,8 +18,6 @@ def swatch(d: Drawing, kind: str, x: float, y: float) -> None:
     if kind == "curve":
         d.curve([(x, y + 4), (x + 9, y - 6), (x + 17, y - 6), (x1, y + 4)], style.CURVE,
                 style.BOLD)
-    elif kind == "curve_alt":
-        d.line((x, y), (x1, y), style.CURVE_ALT, style.BOLD)
     elif kind == "reference":
         d.line((x, y), (x1, y), style.FAINT, style.MEDIUM)
     elif kind == "dashed_reference":
@@ -31,8 +29,6 @@ def swatch(d: Drawing, kind: str, x: float, y: float) -> None:
                  edge_width=style.REGULAR)
     elif kind == "handle":
         d.line((x + 2, y), (x1 - 2, y), style.HANDLE, style.REGULAR)
-    elif kind == "polygon":
-        d.line((x + 2, y), (x1 - 2, y), style.HANDLE, style.THIN, dash=style.DASHED)
     elif kind == "hull":
         d.rect(x + 2, y - 7, x1 - 2, y + 7, fill=style.HULL, edge=style.HULL_EDGE)
     elif kind == "bounds":
@@ -56,8 +52,6 @@ def swatch(d: Drawing, kind: str, x: float, y: float) -> None:
             d.line((tx, y - 5), (tx, y + 5), style.INK, style.THIN, cap="butt")
     elif kind == "timed":
         d.dot(xm, y, style.DOT_MEDIUM, style.CURVE_ALT, edge="white", edge_width=1.25)
-    elif kind == "marker":
-        d.dot(xm, y, style.DOT_LARGE, style.CURVE, edge="white", edge_width=1.5)
     elif kind == "error":
         d.line((x, y), (x1, y), style.ERROR, style.MEDIUM)
     else:
@@ -100,7 +94,8 @@ def legend_panel(d: Drawing, items, x0: float, y0: float, width: float,
     return y1
 
 
-def legend_row(d: Drawing, items, y: float, x0: float | None = None, x1: float | None = None) -> None:
+def legend_row(d: Drawing, items, y: float, x0: float | None = None,
+               x1: float | None = None) -> None:
     """The legend as one row, centred between x0 and x1 (default: the figure)."""
     x0 = 0.0 if x0 is None else x0
     x1 = d.width if x1 is None else x1

@@ -21,7 +21,7 @@ import numpy as np
 from ..bezier import Bezier
 from ..color import parse_color
 from . import style
-from .draw import Drawing, View, cap_height, check_canvas, number
+from .draw import Drawing, View, cap_height, check_canvas
 
 #: An arch with a long first handle and a short last one: the speed drops
 #: about threefold from the start to the end.
@@ -112,11 +112,11 @@ class _Scene:
 
 
 def _step_lengths(curve: Bezier, ts: np.ndarray) -> np.ndarray:
-    """Arc length of each step between consecutive parameters."""
-    out = []
-    for a, b in zip(ts[:-1], ts[1:]):
-        out.append(curve._arc_length(float(a), float(b), 1e-12))
-    return np.array(out)
+    """Arc length of each step between consecutive parameters: differences
+    of the length from the start, s(t) = length of split(t)[0]."""
+    s = [0.0 if t <= 0 else curve.length() if t >= 1 else curve.split(float(t))[0].length()
+         for t in ts]
+    return np.diff(np.array(s))
 
 
 def _marker(d: Drawing, p, color) -> None:

@@ -122,7 +122,6 @@ def save(figure, filename, duration: float = 3.0) -> None:
     ms = 1000.0 * duration / len(frames)
     images = [f.to_image() for f in frames]
     if ext == ".gif":
-        from PIL import Image
         ms = max(20, int(round(ms / 10.0)) * 10)  # GIF: 10 ms units; < 20 ms is slowed by browsers
         pal = _shared_palette([_flatten_on_white(im) for im in images])
 
