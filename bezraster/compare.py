@@ -118,6 +118,7 @@ class Drawing:
     background: tuple | None
     ops: list
     prepare: object = None   # bezraster's own fast path: a callable returning a Canvas
+    kind: str = "scene"
 
     def fill_only(self) -> bool:
         return all(isinstance(op, Fill) or (isinstance(op, Layer) and
@@ -162,7 +163,7 @@ def drawing(source: Source, scale: float | None = None, tolerance: float | None 
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             return render_svg(source.data, scale=scale, tolerance=tolerance)
-    return Drawing(doc.width, doc.height, None, convert(doc.items), prepare)
+    return Drawing(doc.width, doc.height, None, convert(doc.items), prepare, "svg")
 
 
 def _scene_op(call):
@@ -186,6 +187,7 @@ class Rendering:
     seconds: float | None = None
     runs: int = 0
     notes: list = field(default_factory=list)
+    timed: str = "drawing"   # what the time covers: "drawing" or "parse + render"
 
 
 def _timed(render, repeats: int):
@@ -202,7 +204,8 @@ def _timed(render, repeats: int):
 
 def render_bezraster(d: Drawing, repeats: int = 5) -> Rendering:
     canvas, seconds = _timed(d.prepare, repeats)
-    return Rendering("bezraster", canvas.to_array(), seconds, repeats)
+    return Rendering("bezraster", canvas.to_array(), seconds, repeats,
+                     timed="parse + render" if d.kind == "svg" else "drawing")
 
 
 def available_references() -> list[str]:
@@ -233,7 +236,8 @@ def render_reference(name: str, source: Source, d: Drawing, scale: float | None 
     else:
         raise ValueError(f"unknown reference renderer {name!r} (known: skia, cairo, aggdraw)")
     image, seconds = _timed(render, repeats)
-    return Rendering(name, image, seconds, repeats, notes)
+    timed = "parse + render" if name == "skia" and source.kind == "svg" else "drawing"
+    return Rendering(name, image, seconds, repeats, notes, timed)
 
 
 def _cairo():
@@ -556,7 +560,7 @@ def render_oracle(d: Drawing) -> Rendering:
     image = straight_rgba8(out * 255.0)
     notes = ["exact area of every shape in every pixel (tests/oracle.py, shapely), "
              "composited in floating point"]
-    return Rendering("exact", image, time.perf_counter() - t0, 1, notes)
+    return Rendering("exact", image, time.perf_counter() - t0, 1, notes, "exact area")
 
 
 def _oracle_ops(oracle, d: Drawing, ops, out: np.ndarray) -> np.ndarray:
@@ -630,7 +634,8 @@ class Comparison:
     def to_json(self) -> dict:
         return {"input": self.source, "kind": self.kind, "width": self.width,
                 "height": self.height,
-                "renderers": {n: {"seconds": r.seconds, "runs": r.runs, "notes": r.notes}
+                "renderers": {n: {"seconds": r.seconds, "timed": r.timed, "runs": r.runs,
+                                  "notes": r.notes}
                               for n, r in self.renderings.items()},
                 "comparisons": [{"a": a, "b": b, **{k: (None if v == math.inf else v)
                                                    for k, v in m.items()}}
@@ -785,7 +790,7 @@ def sheet(c: Comparison, reference: str) -> Canvas:
             if content.ndim == 3:
                 rgb = on_checkerboard(_enlarge(content, k), max(4, 2 * k))
                 name = title.split(" ")[0]
-                caption = (f"{_ms(r[name].seconds)}  (median of {r[name].runs})"
+                caption = (f"{_ms(r[name].seconds)}  {r[name].timed}, median of {r[name].runs}"
                            if name in r and name != "exact" else
                            ("exact area per pixel" if name == "exact" else ""))
             else:
@@ -841,6 +846,5 @@ def _table(s: _Sheet, c: Comparison, reference: str, x: float, y: float) -> None
         closer = "bezraster" if mb < mr else reference if mr < mb else "neither"
         s.text(f"closer to the exact image (mean difference): {closer}", x, below, 13)
         below += 20
-    timed = ("document to pixels (parse and render)" if c.kind == "svg" else
-             "drawing the parsed scene")
-    s.text(f"times: median of warm runs, {timed}", x, below, 12, GREY)
+    s.text("times: median of warm runs; drawing = from parsed paths to pixels, parse + render "
+           "= from the document's bytes", x, below, 12, GREY)
