@@ -334,26 +334,42 @@ def _pass_join(px, py, pc, sx, sy, sl, bk, m, closed, k, backward, r, join, limi
     return n
 
 
+@kernel(inline=True)
+def _end_fold(out, start, n, fold):
+    """Search a pending fold against the edges written since, then close it."""
+    if fold[0] >= 0:
+        a = fold[0]
+        n, _ = _cut_fold(out, max(start, a - FOLD_WINDOW), a, fold[1], n)
+    fold[0] = -1
+    return n
+
+
 @kernel
 def _stroke_open(px, py, pc, m, sx, sy, sl, bk, r, join, cap, limit, tol, out, n, starts, nc):
+    """One polygon: the start cap, the left offset forward, the end cap, the
+    right offset back.  A fold is searched over its own side and the cap
+    before it (a short dash's cap can cut it), never the other side."""
     nc = _begin(starts, nc, n)
     fold = np.array([-1, 0])
     start = n
+    n = _put(out, n, px[0] + r * sy[0], py[0] - r * sx[0])
+    n = _cap(out, n, px[0], py[0], -sx[0], -sy[0], r, cap, tol)
     n = _put(out, n, px[0] - r * sy[0], py[0] + r * sx[0])
     for k in range(1, m - 1):
         n = _pass_join(px, py, pc, sx, sy, sl, bk, m, False, k, False, r, join, limit, tol,
                        out, n, start, fold)
     e = m - 1
+    end_cap = n
     n = _put(out, n, px[e] - r * sy[e - 1], py[e] + r * sx[e - 1])
     n = _cap(out, n, px[e], py[e], sx[e - 1], sy[e - 1], r, cap, tol)
     n = _put(out, n, px[e] + r * sy[e - 1], py[e] - r * sx[e - 1])
-    fold[0] = -1
-    start = n - 1
+    n = _end_fold(out, start, n, fold)
     for k in range(m - 2, 0, -1):
         n = _pass_join(px, py, pc, sx, sy, sl, bk, m, False, k, True, r, join, limit, tol,
-                       out, n, start, fold)
-    n = _put(out, n, px[0] + r * sy[0], py[0] - r * sx[0])
-    n = _cap(out, n, px[0], py[0], -sx[0], -sy[0], r, cap, tol)
+                       out, n, end_cap, fold)
+    if n < out.shape[0]:  # the closing edge, present while the last fold is searched
+        n = _put(out, n, out[start, 0], out[start, 1])
+        n = _end_fold(out, end_cap, n, fold) - 1
     return n, nc
 
 
