@@ -85,7 +85,7 @@ def case_check(name: str) -> dict:
     sc = json.loads((CASES_DIR / f"{name}.json").read_text())
     W, H = sc["width"], sc["height"]
     row = {"svg max": None, "svg mean": None, "skia only": 0.0, "svg only": 0.0,
-           "4x max": 0.0, "union max": 0.0}
+           "4x max": 0.0, "union max": 0.0, "not rebuilt": set()}
     for shape in sc["shapes"]:
         if shape.get("stroke") is None:
             continue
@@ -102,6 +102,9 @@ def case_check(name: str) -> dict:
         skia_region, _ = so.stroke_region(shape, W, H, "skia")
         svg_region = so.svg_region(shape, W, H)
         if svg_region is None:
+            hair = so.hairline_factor(float(shape.get("stroke_width", 1.0)),
+                                      shape.get("transform", so.IDENTITY)) is not None
+            row["not rebuilt"].add("hairline" if hair else "dashed")
             continue
         m, a = compare(skia_cov, so.stroke_coverage(shape, W, H, "svg"))
         row["svg max"], row["svg mean"] = max(row["svg max"] or 0, m), max(row["svg mean"] or 0, a)
@@ -125,14 +128,19 @@ def main(argv=None) -> int:
     print("\n### Every stroke case\n")
     print("Skia's outline (resScale 1024) against the SVG-definition rebuild: max / mean (1/255) and")
     print("the area (px^2) only one of them covers; Skia's outline against 4 x resScale; and how far")
-    print("the reference (the union) is from Skia's outline alone.\n")
+    print("the reference (the union) is from Skia's outline alone. Hairlines have no Skia outline:")
+    print("their reference is the hairline model, and the 4x column checks its dashing only.\n")
     print("| case | Skia vs SVG max / mean | Skia-only area | SVG-only area | Skia vs 4x resScale "
           "| reference vs Skia |")
     print("|---|---|---:|---:|---:|---:|")
     for name in names:
         r = case_check(name)
-        svg = "dashed (not rebuilt) | - | -" if r["svg max"] is None else \
-            f"{r['svg max']:.2f} / {r['svg mean']:.4f} | {r['skia only']:.2f} | {r['svg only']:.2f}"
+        skipped = " and ".join(sorted(r["not rebuilt"]))
+        if r["svg max"] is None:
+            svg = f"{skipped}: not rebuilt | - | -"
+        else:
+            svg = (f"{r['svg max']:.2f} / {r['svg mean']:.4f}{' (' + skipped + ' shapes not rebuilt)' if skipped else ''}"
+                   f" | {r['skia only']:.2f} | {r['svg only']:.2f}")
         print(f"| {name} | {svg} | {r['4x max']:.3f} | {r['union max']:.2f} |", flush=True)
     return 0
 

@@ -197,12 +197,13 @@ def nonzero_region(outline: skia.Path, width: int, height: int):
 
 def svg_region(shape: dict, width: int, height: int):
     """The shape's stroke by the SVG definition (svg_stroke.py), in device space
-    within the canvas; None for a dashed stroke (not rebuilt)."""
-    if shape.get("dash"):
-        return None
+    within the canvas; None for a dashed stroke (not rebuilt) or a hairline
+    (whose region is hairline_region)."""
     transform = shape.get("transform", IDENTITY)
     matrix = skia_matrix(transform)
     w = float(shape.get("stroke_width", 1.0))
+    if shape.get("dash") or hairline_factor(w, transform) is not None:
+        return None
     keys = (shape.get("line_join", "miter"), shape.get("line_cap", "butt"),
             float(shape.get("miter_limit", 4.0)))
     a, b, c, d, e, f = (float(v) for v in transform)

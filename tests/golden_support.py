@@ -58,6 +58,13 @@ Checks (bounds in `Tolerance`, derived in goldens/README.md):
 - excess_mean over all pixels: catches a widespread small error that stays
   under excess_max everywhere. Measured legit means are at most 0.25
   (many_random_spline_300_evenodd); bound 0.5.
+
+Strokes (stroke_* cases, goldens/measure_strokes.py) use the same metric and
+bounds, without the accumulator allowance (their `accumulated` is `exact`:
+the outline is bezraster's own). Measured: an ideal outline through the fill
+rasterizer scores excess max <= 2; bezraster's stroker where its outline is
+right and free of overlaps at the edge, <= 10; the 244 wrong stroke renders
+(WRONG_STROKE, each drawn by Skia and by bezraster) score >= 12.
 """
 
 from __future__ import annotations
