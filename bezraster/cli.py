@@ -124,6 +124,10 @@ def bench(repeats, scenes, no_cold, as_json) -> None:
     sys.exit(bench_main(argv))
 
 
+from .figures.cli import figure  # noqa: E402  (after main: the commands attach to it)
+
+main.add_command(figure)
+
 # ``compare`` lives in its own module (another task's); registered when present.
 if importlib.util.find_spec(f"{__package__}.compare_cli") is not None:
     from .compare_cli import compare
