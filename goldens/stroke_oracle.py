@@ -272,7 +272,7 @@ def _key(sc: dict) -> str:
 
 
 #: Bump when the construction of the reference changes (invalidates the cache).
-VERSION = 3
+VERSION = 4
 
 
 def render_exact_cached(name: str, sc: dict) -> tuple[np.ndarray, np.ndarray]:

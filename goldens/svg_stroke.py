@@ -35,8 +35,6 @@ import numpy as np
 import shapely
 import skia
 
-import oracle
-
 ARC_STEPS = 4096          # points per full circle for round joins, caps and dots
 OFFSET_TOL = 2e-4         # device px: sag of the sampled centre line and offset lines
 
@@ -105,6 +103,19 @@ def sector(center, r: float, a0: float, a1: float) -> shapely.Polygon:
     return shapely.Polygon(np.vstack([center, arc]))
 
 
+def chord_pieces(ctrl: np.ndarray) -> int:
+    """Uniform pieces keeping the chords of a Bezier within OFFSET_TOL of it (Wang:
+    the error of a piece of parameter length h is <= h^2 / 8 max|B''|), for
+    device-space control points. (Conics go through the same bound on their
+    control polygon, times 4 for the weight.) This module imports nothing of
+    the repository, so that tests can load it beside their own oracle.py."""
+    if len(ctrl) < 3:
+        return 1
+    d = len(ctrl) - 1
+    second = np.abs(ctrl[2:] - 2 * ctrl[1:-1] + ctrl[:-2]).max()
+    return max(1, math.ceil(math.sqrt(4 * d * (d - 1) * second / (8 * OFFSET_TOL))))
+
+
 def refine(ctrl: np.ndarray, weight: float, t: np.ndarray, max_turn: float,
            rounds: int = 40) -> np.ndarray:
     """Insert parameters until the tangent turns by at most max_turn between samples.
@@ -137,7 +148,7 @@ def segment_sweep(ctrl: np.ndarray, weight: float, r: float, scale: float):
     # Pieces for a chord sag below OFFSET_TOL on the centre line and on the offsets
     # (sag ~ radius x angle^2 / 8 per piece), plus a floor for curvature peaks.
     by_angle = turning * math.sqrt(r * scale / (8 * OFFSET_TOL))
-    n = int(min(60000, max(64, 4 * oracle._pieces(ctrl * scale, weight), by_angle, length * scale)))
+    n = int(min(60000, max(64, 4 * chord_pieces(ctrl * scale), by_angle, length * scale)))
     t = refine(ctrl, weight, np.linspace(0, 1, n + 1), max_turn=math.sqrt(8 * OFFSET_TOL / (r * scale)))
     p, dp = evaluate(ctrl, weight, t)
     speed = np.hypot(dp[:, 0], dp[:, 1])
