@@ -30,6 +30,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .kernels import stroke as _k
+from .kernels.hairline import HAIRLINE_CAP_EXTENSION
 
 JOINS = {"miter": _k.JOIN_MITER, "round": _k.JOIN_ROUND, "bevel": _k.JOIN_BEVEL}
 CAPS = {"butt": _k.CAP_BUTT, "round": _k.CAP_ROUND, "square": _k.CAP_SQUARE}
@@ -139,7 +140,7 @@ class StrokePlan(NamedTuple):
     radius: float         # half the width, user units
     hairline: bool
     coverage: float       # alpha scale of a hairline (1 for true strokes)
-    extend: float         # hairline cap extension, device pixels
+    extend: float         # hairline cap extension, device pixels (kernels/hairline.py)
     matrix: np.ndarray    # user to device
 
 
@@ -170,7 +171,7 @@ def plan_stroke(style: StrokeStyle, matrix, tolerance: float, width: int, height
         len_y = _fast_len(c * w, d * w)
         if len_x <= 1.0 and len_y <= 1.0:
             hairline, coverage = True, 0.5 * (len_x + len_y)
-    extend = 0.5 if hairline and style.cap != _k.CAP_BUTT else 0.0
+    extend = float(HAIRLINE_CAP_EXTENSION[style.cap]) if hairline else 0.0
     reach = 1.0 if hairline else 0.5 * w * s * max(style.miter_limit, math.sqrt(2.0))
     clip = _user_clip(a, b, c, d, e, f, det, width, height, reach + CULL_MARGIN,
                       dashed=style.dash.size > 0)

@@ -16,7 +16,8 @@ from .composite import composite_spans
 from .dash import dash_count, dash_polylines
 from .flatten import flatten_path_sized
 from .scan import cells_to_spans, polylines_to_cells
-from .stroke import hairline_polylines_sized, stroke_polylines_sized
+from .hairline import hairline_polylines_sized
+from .stroke import stroke_polylines_sized
 
 #: How far outside the canvas curves are still subdivided finely (pixels).
 #: Zero would do for exactness (see flatten.py); a margin keeps pieces that
