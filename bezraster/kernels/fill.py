@@ -89,7 +89,9 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
     the dash pattern would make more than ``max_dashes`` dashes nothing is
     built and ``dashes`` is that count, else it is 0.
     """
-    verts, starts, corner, closed = flatten_path_sized(verbs, points, tol, clip, True)
+    # Tangent stubs orient caps and joins; a hairline has neither (Skia draws
+    # its segments, chords included, as they come).
+    verts, starts, corner, closed = flatten_path_sized(verbs, points, tol, clip, not hairline)
     begin = starts[:-1]
     end = starts[1:]
     if pattern.shape[0] > 0:
