@@ -257,7 +257,7 @@ def test_dense_and_sorted_sweeps_agree(path, evenodd, antialias):
     from bezraster.kernels import scan
     verts, starts = flatten_path(path.verbs, path.points, 0.01, (-1, -1, 41, 33))
     cells = scan.polylines_to_cells(verts, starts, 40.0, 32.0, antialias)
-    sorted_spans = scan.sweep(cells, *scan.cells_by_row(cells), 40.0, evenodd)
+    sorted_spans = scan.sweep(cells, *scan.cells_by_row(cells), 40.0, evenodd)[:2]
     dense_spans = scan.sweep_dense(cells, 40.0, evenodd, np.zeros(0))[:2]
     # Both sum the same cells in another order, so values agree to rounding
     # (1e-12 here); both drop coverage below MIN_COVERAGE, and rounding may

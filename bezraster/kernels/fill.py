@@ -14,10 +14,15 @@ import numpy as np
 from ._jit import kernel
 from .composite import composite_spans
 from .dash import dash_count, dash_polylines
+from .exact import exact_cells
 from .flatten import flatten_path_sized
 from .scan import cells_to_spans, polylines_to_cells
 from .hairline import hairline_polylines_sized
 from .stroke import stroke_polylines_sized
+
+#: An accumulated winding above 1 + OVERLAP_EPS somewhere means the outline
+#: overlaps itself (closed contours sum to whole numbers up to rounding).
+OVERLAP_EPS = 1e-6
 
 #: How far outside the canvas curves are still subdivided finely (pixels).
 #: Zero would do for exactness (see flatten.py); a margin keeps pieces that
@@ -47,7 +52,8 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
     verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip, False)
     cells = polylines_to_cells(verts, starts, width, height, antialias)
-    return cells_to_spans(cells, width, evenodd, scratch)
+    pos, cov, scratch, _ = cells_to_spans(cells, width, evenodd, scratch)
+    return pos, cov, scratch
 
 
 @kernel
@@ -127,8 +133,15 @@ def stroke_path(pixels, verbs, points, limit, tol, clip, r, join, cap, miter_lim
                                              hairline, extend, matrix)
     if dashes > 0.0:
         return -1, dashes, scratch
-    cells = polylines_to_cells(outline, starts, float(pixels.shape[1]),
-                               float(pixels.shape[0]), antialias)
-    pos, cov, scratch = cells_to_spans(cells, float(pixels.shape[1]), False, scratch)
+    width = float(pixels.shape[1])
+    height = float(pixels.shape[0])
+    cells = polylines_to_cells(outline, starts, width, height, antialias)
+    pos, cov, scratch, peak = cells_to_spans(cells, width, False, scratch)
+    if antialias and peak > 1.0 + OVERLAP_EPS:
+        # Parts of the outline overlap (subpaths, dashes, loops): where they
+        # do inside a pixel accumulation adds their areas; cut the region
+        # exactly instead (kernels/exact.py).
+        cells = exact_cells(outline, starts, width, height, False)
+        pos, cov, scratch, _ = cells_to_spans(cells, width, False, scratch)
     composite_spans(pixels, pos, cov, color)
     return -1, 0.0, scratch

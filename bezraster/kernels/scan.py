@@ -332,7 +332,9 @@ def apply_fill_rule(value, evenodd):
 
 @kernel
 def sweep(cells, order, row_start, first_row, width, evenodd):
-    """Spans of constant coverage: (rows_x0_x1 int64 (m, 3), coverage (m,)).
+    """Spans of constant coverage: (rows_x0_x1 int64 (m, 3), coverage (m,),
+    peak): peak is the largest |accumulated value| met, which is over 1 only
+    where parts of the path overlap (see fill.stroke_path).
 
     Zero-coverage runs are left out.  Each group of cells in one column
     gives a one-pixel span; the run up to the next group gets the running
@@ -343,6 +345,7 @@ def sweep(cells, order, row_start, first_row, width, evenodd):
     span_pos = np.empty((2 * n + rows + 1, 3), dtype=np.int64)
     span_cov = np.empty(2 * n + rows + 1)
     m = 0
+    peak = 0.0
     for r in range(rows):
         lo = row_start[r]
         hi = row_start[r + 1]
@@ -358,12 +361,14 @@ def sweep(cells, order, row_start, first_row, width, evenodd):
                 i += 1
             m = _put_span(span_pos, span_cov, m, first_row + r, int(col), int(col) + 1,
                           apply_fill_rule(acc + area, evenodd))
+            peak = max(peak, abs(acc + area))
             acc += cover
+            peak = max(peak, abs(acc))
             nxt = cells[order[i], 0] if i < hi else width
             if nxt > col + 1.0:
                 m = _put_span(span_pos, span_cov, m, first_row + r, int(col) + 1, int(nxt),
                               apply_fill_rule(acc, evenodd))
-    return span_pos[:m], span_cov[:m]
+    return span_pos[:m], span_cov[:m], peak
 
 
 #: Dense accumulation is used when the cells' bounding box has at most this
@@ -392,7 +397,7 @@ def cell_extent(cells):
 def sweep_dense(cells, width, evenodd, scratch):
     """Dense sweep of any cells (see _sweep_dense)."""
     if cells.shape[0] == 0:
-        return np.empty((0, 3), dtype=np.int64), np.empty(0), scratch
+        return np.empty((0, 3), dtype=np.int64), np.empty(0), scratch, 0.0
     return _sweep_dense(cells, cell_extent(cells), width, evenodd, scratch)
 
 
@@ -409,8 +414,8 @@ def _sweep_dense(cells, extent, width, evenodd, scratch):
     ``scratch``: an all-zero float64 buffer to accumulate in, used when big
     enough (fresh memory costs a page fault per 4 KiB on first touch, as
     much as the whole sweep); it is left all zero again.  Returns (spans
-    positions, coverage, the buffer used), so the caller can keep a larger
-    one for next time.
+    positions, coverage, the buffer used, peak as in sweep), so the caller
+    can keep a larger buffer for next time.
     """
     n = cells.shape[0]
     span_pos = np.empty((2 * n + 1, 3), dtype=np.int64)
@@ -425,6 +430,7 @@ def _sweep_dense(cells, extent, width, evenodd, scratch):
         scratch[k] += cells[i, 3]
         scratch[k + 1] += cells[i, 2] - cells[i, 3]
     m = 0
+    peak = 0.0
     right = int(width)
     for r in range(rows):
         acc = scratch[r * w:(r + 1) * w]
@@ -440,17 +446,18 @@ def _sweep_dense(cells, extent, width, evenodd, scratch):
                               apply_fill_rule(value, evenodd))
             start = c
             value += delta
+            peak = max(peak, abs(value))
         if c0 + start < right:
             m = _put_span(span_pos, span_cov, m, r0 + r, c0 + start, right,
                           apply_fill_rule(value, evenodd))
-    return span_pos[:m], span_cov[:m], scratch
+    return span_pos[:m], span_cov[:m], scratch, peak
 
 
 @kernel
 def cells_to_spans(cells, width, evenodd, scratch):
     """Spans from unsorted cells, densely or by sorting, whichever is cheaper.
 
-    Returns (positions, coverage, scratch) as sweep_dense does.
+    Returns (positions, coverage, scratch, peak) as sweep_dense does.
     """
     n = cells.shape[0]
     if n > 0:
@@ -459,5 +466,5 @@ def cells_to_spans(cells, width, evenodd, scratch):
         if (c1 - c0 + 2.0) * (r1 - r0 + 1.0) <= DENSE_PIXELS_PER_CELL * n:
             return _sweep_dense(cells, extent, width, evenodd, scratch)
     order, row_start, first_row = cells_by_row(cells)
-    pos, cov = sweep(cells, order, row_start, first_row, width, evenodd)
-    return pos, cov, scratch
+    pos, cov, peak = sweep(cells, order, row_start, first_row, width, evenodd)
+    return pos, cov, scratch, peak
