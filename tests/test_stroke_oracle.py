@@ -183,7 +183,7 @@ def cases() -> list[StrokeCase]:
     for join in ("miter", "bevel", "round"):
         out.append(StrokeCase(f"corner {join}", polyline(chevron), {"width": 8.0, "join": join},
                               corner(chevron, 8.0, join)))
-    sharp = [(14.2, 54.3), (48.3, 8.7), (50.9, 55.6)]  # about 32 degrees: bevelled at limit 4
+    sharp = [(14.2, 54.3), (48.3, 8.7), (50.9, 55.6)]  # 40 degrees: miter ratio 2.9, bevelled at limit 2
     out.append(StrokeCase("corner beyond the miter limit", polyline(sharp),
                           {"width": 5.0, "join": "miter", "miter_limit": 2.0},
                           corner(sharp, 5.0, "miter", 2.0)))
