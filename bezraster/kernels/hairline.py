@@ -40,6 +40,18 @@ def _offset(dx, dy):
 
 
 @kernel(inline=True)
+def _check_fold(out, n, fold, lo):
+    """Search the pending fold against the edges written since it."""
+    if fold[0] >= 0:
+        n, cut = _cut_fold(out, max(lo, fold[0] - FOLD_WINDOW), fold[0], fold[1], n)
+        if cut or n - fold[0] > FOLD_WINDOW:
+            fold[0] = -1
+        else:
+            fold[1] = max(n - 1, fold[0] + 2)
+    return n
+
+
+@kernel(inline=True)
 def _vertex(out, n, vx, vy, ax, ay, bx, by, fold, lo):
     """Corner of the segment before, the vertex, corner of the one after;
     a pending fold is searched, and this detour becomes the pending one."""
@@ -49,12 +61,7 @@ def _vertex(out, n, vx, vy, ax, ay, bx, by, fold, lo):
         n = _put(out, n, vx + ax, vy + ay)
         n = _put(out, n, vx, vy)
         n = _put(out, n, vx + bx, vy + by)
-    if fold[0] >= 0:
-        n, cut = _cut_fold(out, max(lo, fold[0] - FOLD_WINDOW), fold[0], fold[1], n)
-        if cut or n - fold[0] > FOLD_WINDOW:
-            fold[0] = -1
-        else:
-            fold[1] = max(n - 1, fold[0] + 2)
+    n = _check_fold(out, n, fold, lo)
     if not (ax == bx and ay == by) and n <= out.shape[0]:
         fold[0] = n - 3
         fold[1] = n - 1
@@ -72,12 +79,14 @@ def _chain(px, py, m, closed, extend, out, n, starts, nc):
         d[k, 0] = (px[j] - px[k]) / length
         d[k, 1] = (py[j] - py[k]) / length
     fold = np.array([-1, 0])
+    start = n
     for side in (1.0, -1.0):  # closed: two loops; open: one polygon, both sides
         if closed or side > 0.0:
             nc = _begin(starts, nc, n)
         lo = n
-        fold[0] = -1
-        if not closed:
+        if closed:
+            fold[0] = -1
+        else:  # the end edge: it may cut the fold pending from the other side
             e = 0 if side > 0.0 else m - 1
             s = 0 if side > 0.0 else count - 1
             ux, uy = d[s, 0] * side, d[s, 1] * side
@@ -85,6 +94,8 @@ def _chain(px, py, m, closed, extend, out, n, starts, nc):
             x, y = px[e] - extend * ux, py[e] - extend * uy
             n = _put(out, n, x - ox, y - oy)
             n = _put(out, n, x + ox, y + oy)
+            n = _check_fold(out, n, fold, start)
+            fold[0] = -1
         first = 0 if closed else 1
         last = m if closed else m - 1
         for t in range(first, last):
@@ -98,6 +109,9 @@ def _chain(px, py, m, closed, extend, out, n, starts, nc):
                 ax, ay = _offset(-d[k % count, 0], -d[k % count, 1])
                 bx, by = _offset(-d[i, 0], -d[i, 1])
             n = _vertex(out, n, px[k], py[k], ax, ay, bx, by, fold, lo)
+    if not closed and n < out.shape[0]:  # the closing edge, for the last fold
+        n = _put(out, n, out[start, 0], out[start, 1])
+        n = _check_fold(out, n, fold, lo - 2) - 1
     return n, nc
 
 
