@@ -156,151 +156,15 @@ def measure(name: str, size: int, data: bytes | None = None, model_allowance: bo
 
 # --------------------------------------------------------------- known differences
 
-# Outline icons whose strokes fail the golden tolerance, measured (excess max / mean).
-# Cause: bezraster fills a stroke's outline in one nonzero pass with the accumulation
-# model (winding x area summed per pixel, then the rule applied to the sum), and the
-# outline pieces of one path overlap: subpaths drawn over each other or meeting at a
-# point (heroicons draw arrow heads and corners as separate subpaths from one point,
-# film.svg retraces its frame), caps of subpaths that meet, round joins.  Inside a
-# pixel that two pieces cover, their areas add up instead of uniting, so edge pixels
-# come out too dark (up to 158/255 over the truth; strokes look bolder).  Stroking each
-# subpath apart and taking the per-pixel maximum drops film.svg at 48 px from max 132 /
-# mean 11.5 to 16 / 0.24 against the exact image.  A rasterizer fix, not an SVG one:
-# strict xfails, so that a fix shows up here.
+# Outline icons whose strokes fail the golden tolerance, measured (excess max / mean),
+# as strict xfails so that a change shows up here.  The list was 131 cases long while
+# overlapping outline pieces (heroicons draw arrow heads and corners as separate
+# subpaths from one point, film.svg retraces its frame) were accumulated: inside a pixel
+# two pieces covered, their areas added instead of uniting (up to 158/255 too dark).
+# Since strokes that overlap are cut exactly (bezraster/kernels/exact.py) it is empty.
 STROKE_OVERLAP: dict[tuple[str, int], str] = {}   # filled below from KNOWN_FAILURES
 # Lines "size icon excess-max / excess-mean" (python tests/test_svg_icons.py --known).
 KNOWN_FAILURES = """
-48 outline/academic-cap.svg 54 / 0.178
-48 outline/archive-box-arrow-down.svg 118 / 0.286
-48 outline/arrow-down-circle.svg 75 / 0.139
-48 outline/arrow-down-on-square.svg 152 / 0.242
-48 outline/arrow-down.svg 152 / 0.231
-48 outline/arrow-left-on-rectangle.svg 158 / 0.255
-48 outline/arrow-long-down.svg 152 / 0.231
-48 outline/arrow-long-up.svg 158 / 0.245
-48 outline/arrow-right-circle.svg 75 / 0.148
-48 outline/arrow-right-start-on-rectangle.svg 75 / 0.122
-48 outline/arrow-small-left.svg 158 / 0.252
-48 outline/arrow-top-right-on-square.svg 158 / 0.274
-48 outline/arrow-turn-down-left.svg 102 / 0.092
-48 outline/arrow-turn-left-up.svg 111 / 0.103
-48 outline/arrow-turn-up-left.svg 101 / 0.092
-48 outline/arrow-up-left.svg 158 / 0.271
-48 outline/arrow-up-right.svg 158 / 0.272
-48 outline/arrow-uturn-down.svg 152 / 0.240
-48 outline/arrow-uturn-up.svg 158 / 0.252
-48 outline/arrows-right-left.svg 158 / 0.484
-48 outline/backspace.svg 23 / 0.079
-48 outline/bars-arrow-down.svg 135 / 0.139
-48 outline/battery-100.svg 95 / 0.250
-48 outline/bell-alert.svg 134 / 0.253
-48 outline/bell.svg 134 / 0.248
-48 outline/bug-ant.svg 108 / 0.526
-48 outline/building-office.svg 118 / 0.646
-48 outline/calendar.svg 128 / 3.821
-48 outline/circle-stack.svg 37 / 0.090
-48 outline/clipboard-document.svg 127 / 0.623
-48 outline/cloud-arrow-down.svg 152 / 0.248
-48 outline/computer-desktop.svg 128 / 3.484
-48 outline/cube-transparent.svg 158 / 0.602
-48 outline/currency-dollar.svg 52 / 0.247
-48 outline/cursor-arrow-ripple.svg 65 / 0.103
-48 outline/divide.svg 18 / 0.066
-48 outline/document-chart-bar.svg 127 / 0.869
-48 outline/document-currency-dollar.svg 127 / 1.020
-48 outline/document-currency-rupee.svg 127 / 0.925
-48 outline/document-magnifying-glass.svg 127 / 0.924
-48 outline/document-text.svg 127 / 0.865
-48 outline/envelope.svg 23 / 0.062
-48 outline/eye.svg 35 / 0.112
-48 outline/film.svg 132 / 11.143
-48 outline/flag.svg 127 / 0.272
-48 outline/folder-open.svg 13 / 0.029
-48 outline/gift-top.svg 78 / 0.355
-48 outline/globe-americas.svg 89 / 0.218
-48 outline/h1.svg 123 / 0.168
-48 outline/hand-raised.svg 150 / 0.729
-48 outline/home.svg 127 / 1.048
-48 outline/inbox-stack.svg 105 / 0.196
-48 outline/lifebuoy.svg 145 / 1.286
-48 outline/lock-open.svg 95 / 0.151
-48 outline/magnifying-glass-plus.svg 62 / 0.188
-48 outline/map.svg 38 / 0.062
-48 outline/no-symbol.svg 46 / 0.240
-48 outline/paper-airplane.svg 70 / 0.095
-48 outline/plus-circle.svg 62 / 0.151
-48 outline/printer.svg 108 / 0.488
-48 outline/rectangle-stack.svg 55 / 0.138
-48 outline/scale.svg 109 / 0.347
-48 outline/server.svg 80 / 0.179
-48 outline/signal-slash.svg 98 / 0.375
-48 outline/sparkles.svg 52 / 0.215
-48 outline/squares-plus.svg 46 / 0.086
-48 outline/swatch.svg 143 / 0.849
-48 outline/truck.svg 92 / 0.141
-48 outline/user-circle.svg 53 / 0.164
-48 outline/user-plus.svg 73 / 0.237
-48 outline/variable.svg 58 / 0.120
-48 outline/view-columns.svg 95 / 0.555
-96 outline/academic-cap.svg 118 / 0.083
-96 outline/archive-box-arrow-down.svg 80 / 0.044
-96 outline/arrow-down-circle.svg 80 / 0.051
-96 outline/arrow-down-on-square.svg 82 / 0.046
-96 outline/arrow-down.svg 80 / 0.039
-96 outline/arrow-left-on-rectangle.svg 73 / 0.037
-96 outline/arrow-long-down.svg 80 / 0.039
-96 outline/arrow-long-up.svg 74 / 0.035
-96 outline/arrow-right-circle.svg 73 / 0.044
-96 outline/arrow-right-start-on-rectangle.svg 73 / 0.038
-96 outline/arrow-small-left.svg 73 / 0.032
-96 outline/arrow-top-right-on-square.svg 74 / 0.023
-96 outline/arrow-turn-down-left.svg 66 / 0.027
-96 outline/arrow-turn-left-up.svg 82 / 0.036
-96 outline/arrow-turn-up-left.svg 67 / 0.023
-96 outline/arrow-up-left.svg 70 / 0.018
-96 outline/arrow-up-right.svg 74 / 0.018
-96 outline/arrow-uturn-down.svg 80 / 0.042
-96 outline/arrow-uturn-up.svg 74 / 0.036
-96 outline/arrows-right-left.svg 73 / 0.064
-96 outline/backspace.svg 104 / 0.037
-96 outline/bars-arrow-down.svg 80 / 0.045
-96 outline/bell-alert.svg 46 / 0.030
-96 outline/bell.svg 46 / 0.024
-96 outline/bug-ant.svg 125 / 0.258
-96 outline/calendar.svg 25 / 0.015
-96 outline/circle-stack.svg 46 / 0.038
-96 outline/clipboard-document.svg 80 / 0.065
-96 outline/cloud-arrow-down.svg 80 / 0.061
-96 outline/computer-desktop.svg 11 / 0.008
-96 outline/cube-transparent.svg 68 / 0.071
-96 outline/cursor-arrow-ripple.svg 82 / 0.066
-96 outline/document-chart-bar.svg 40 / 0.027
-96 outline/document-currency-dollar.svg 40 / 0.032
-96 outline/document-currency-rupee.svg 50 / 0.038
-96 outline/document-magnifying-glass.svg 40 / 0.025
-96 outline/document-text.svg 40 / 0.025
-96 outline/envelope.svg 11 / 0.008
-96 outline/eye.svg 100 / 0.021
-96 outline/film.svg 71 / 0.080
-96 outline/folder-open.svg 26 / 0.015
-96 outline/globe-americas.svg 114 / 0.089
-96 outline/hand-raised.svg 165 / 0.329
-96 outline/home.svg 73 / 0.036
-96 outline/inbox-stack.svg 150 / 0.089
-96 outline/lifebuoy.svg 114 / 0.367
-96 outline/magnifying-glass-plus.svg 27 / 0.017
-96 outline/map.svg 67 / 0.021
-96 outline/no-symbol.svg 100 / 0.073
-96 outline/printer.svg 153 / 0.163
-96 outline/rectangle-stack.svg 114 / 0.088
-96 outline/scale.svg 34 / 0.042
-96 outline/server.svg 77 / 0.061
-96 outline/signal-slash.svg 73 / 0.136
-96 outline/sparkles.svg 108 / 0.045
-96 outline/squares-plus.svg 62 / 0.042
-96 outline/swatch.svg 122 / 0.242
-96 outline/user-circle.svg 102 / 0.081
-96 outline/variable.svg 45 / 0.033
 """
 
 
