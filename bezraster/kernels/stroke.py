@@ -282,6 +282,20 @@ def _crossing(ax, ay, bx, by, cx, cy, dx, dy):
 
 
 @kernel
+def _loop_area(out, i, j, x, y):
+    """Signed area (shoelace) of the loop X, out[i], ..., out[j], X.  The
+    outline keeps the stroke's body on the right of travel (perp_left is
+    (-dy, dx)), so the body and a fold over it have negative area."""
+    area = 0.0
+    px, py = x, y
+    for v in range(i, j + 1):
+        area += px * out[v, 1] - out[v, 0] * py
+        px, py = out[v, 0], out[v, 1]
+    area += px * y - x * py
+    return 0.5 * area
+
+
+@kernel
 def _cut_fold(out, lo, a, j_from, n):
     """Remove the fold an inner pivot leaves (see the module notes).
 
@@ -303,6 +317,8 @@ def _cut_fold(out, lo, a, j_from, n):
                 continue
             x = out[i - 1, 0] + t * (out[i, 0] - out[i - 1, 0])
             y = out[i - 1, 1] + t * (out[i, 1] - out[i - 1, 1])
+            if _loop_area(out, i, j, x, y) >= 0.0:
+                continue  # wound against the body: not a fold, keep it
             out[i, 0] = x
             out[i, 1] = y
             for v in range(j + 1, n):
