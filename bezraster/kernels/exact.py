@@ -15,9 +15,10 @@ verdict changes across it, and only those pieces are emitted, as cells of
 unit winding (+1 entering the region, -1 leaving it).  The usual sweep of
 those cells is then the exact area of the region in each pixel.
 
-It costs O(k^2) per row of k pieces (the crossing search), so the stroke
-pipeline uses it only for paths found to overlap (fill.stroke_path).
-Rows with more than MAX_ROW_PIECES pieces keep plain accumulation.
+It costs O(k^2) per row of k pieces (the crossing search), so the
+pipelines use it only for paths found to overlap (fill.resolved_spans),
+and a path with a row of more than MAX_ROW_PIECES pieces keeps plain
+accumulation.
 """
 
 from __future__ import annotations
@@ -29,8 +30,8 @@ import numpy as np
 from ._jit import kernel
 from .scan import _row_piece
 
-#: Rows with more pieces than this are accumulated as usual (their crossing
-#: search would cost k^2).
+#: A path with a row of more pieces than this is accumulated as usual (the
+#: crossing search would cost k^2).
 MAX_ROW_PIECES = 400
 
 
@@ -193,7 +194,9 @@ def _row_cells(pieces, idx, row, width, evenodd, cells, n):
 @kernel
 def exact_cells(verts, starts, width, height, evenodd):
     """Cells (col, row, cover, area) of the region closed polylines fill
-    under the rule, exact where pieces overlap (module notes)."""
+    under the rule, exact where pieces overlap (module notes), and True;
+    or no cells and False when a row holds more than MAX_ROW_PIECES pieces
+    (the caller keeps plain accumulation then)."""
     size = 64
     for c in range(starts.shape[0] - 1):
         for i in range(starts[c], starts[c + 1]):
@@ -214,7 +217,7 @@ def exact_cells(verts, starts, width, height, evenodd):
     n = min(n, size)
     # Pieces by row (a counting sort), then each row on its own.
     if n == 0:
-        return np.empty((0, 4))
+        return np.empty((0, 4)), True
     r0 = rows[:n].min()
     r1 = rows[:n].max()
     count = np.zeros(r1 - r0 + 2, dtype=np.int64)
@@ -228,25 +231,14 @@ def exact_cells(verts, starts, width, height, evenodd):
         r = rows[i] - r0
         order[fill[r]] = i
         fill[r] += 1
+    for r in range(r1 - r0 + 1):
+        if count[r + 1] - count[r] > MAX_ROW_PIECES:
+            return np.empty((0, 4)), False
     cells = np.empty((4 * n + 64, 4))
     m = 0
     for r in range(r1 - r0 + 1):
         idx = order[count[r]:count[r + 1]]
-        k = idx.shape[0]
-        if k == 0:
+        if idx.shape[0] == 0:
             continue
-        row = float(r0 + r)
-        if k > MAX_ROW_PIECES:
-            need = m + 16
-            for t in range(k):
-                need += int(abs(pieces[idx[t], 2] - pieces[idx[t], 0])) + 2
-            if need > cells.shape[0]:
-                grown = np.empty((max(need, 2 * cells.shape[0]), 4))
-                grown[:m] = cells[:m]
-                cells = grown
-            for t in range(k):
-                p = pieces[idx[t]]
-                m = _row_piece(p[0], p[1], p[2], p[3], row, p[4], width, cells, m)
-        else:
-            cells, m = _row_cells(pieces, idx, row, width, evenodd, cells, m)
-    return cells[:m]
+        cells, m = _row_cells(pieces, idx, float(r0 + r), width, evenodd, cells, m)
+    return cells[:m], True

@@ -24,6 +24,11 @@ from .stroke import stroke_polylines_sized
 #: overlaps itself (closed contours sum to whole numbers up to rounding).
 OVERLAP_EPS = 1e-6
 
+#: Paths with more cells than this keep plain accumulation even where they
+#: overlap: the exact cut costs O(k^2) in the pieces k of a row, and paths
+#: this large are mostly many crossings (one 10000-cubic scribble, say).
+EXACT_MAX_CELLS = 200_000
+
 #: How far outside the canvas curves are still subdivided finely (pixels).
 #: Zero would do for exactness (see flatten.py); a margin keeps pieces that
 #: graze an edge from being reduced to chords by rounding.
@@ -52,7 +57,19 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
     verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip, False)
     cells = polylines_to_cells(verts, starts, width, height, antialias)
-    pos, cov, scratch, _ = cells_to_spans(cells, width, evenodd, scratch)
+    return resolved_spans(verts, starts, cells, width, height, evenodd, antialias, scratch)
+
+
+@kernel
+def resolved_spans(verts, starts, cells, width, height, evenodd, antialias, scratch):
+    """Spans of accumulated cells, or, where that finds parts of the path
+    overlapping (a winding above 1), of the exactly cut region
+    (kernels/exact.py), for paths of at most EXACT_MAX_CELLS cells."""
+    pos, cov, scratch, peak = cells_to_spans(cells, width, evenodd, scratch)
+    if antialias and peak > 1.0 + OVERLAP_EPS and cells.shape[0] <= EXACT_MAX_CELLS:
+        exact, ok = exact_cells(verts, starts, width, height, evenodd)
+        if ok:
+            pos, cov, scratch, _ = cells_to_spans(exact, width, False, scratch)
     return pos, cov, scratch
 
 
@@ -136,12 +153,9 @@ def stroke_path(pixels, verbs, points, limit, tol, clip, r, join, cap, miter_lim
     width = float(pixels.shape[1])
     height = float(pixels.shape[0])
     cells = polylines_to_cells(outline, starts, width, height, antialias)
-    pos, cov, scratch, peak = cells_to_spans(cells, width, False, scratch)
-    if antialias and peak > 1.0 + OVERLAP_EPS:
-        # Parts of the outline overlap (subpaths, dashes, loops): where they
-        # do inside a pixel accumulation adds their areas; cut the region
-        # exactly instead (kernels/exact.py).
-        cells = exact_cells(outline, starts, width, height, False)
-        pos, cov, scratch, _ = cells_to_spans(cells, width, False, scratch)
+    # Parts of an outline often overlap (subpaths, dashes, loops): where they
+    # do inside a pixel, accumulation would add their areas.
+    pos, cov, scratch = resolved_spans(outline, starts, cells, width, height, False,
+                                       antialias, scratch)
     composite_spans(pixels, pos, cov, color)
     return -1, 0.0, scratch
