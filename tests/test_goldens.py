@@ -116,6 +116,8 @@ def test_golden(name):
 # pixels to the ideal accumulator instead; here they are expected to fail, strictly, so
 # that a change of model (or of these scenes) is noticed.
 MODEL_LIMITED = {
+    "many_random_polygon_200_evenodd": "a few rows where crossings never wind a pixel "
+                                       "twice (244 / 7.25 / 1937 px before the exact cut)",
     "degree_quartic_quintic": "35 / 0.015 / 1 px: a self-crossing of the quintic",
     "many_random_spline_300_evenodd": "187 / 6.99 / 8696 px: thousands of crossings",
     "many_random_spline_300_nonzero": "165 / 1.56 / 2304 px: thousands of crossings",

@@ -106,15 +106,19 @@ def test_opposite_contour_is_a_hole_under_nonzero():
     assert nz[16, 16] == 0.0 and nz[3, 16] == 1.0
 
 
-def test_half_covered_pixel_under_evenodd_of_double_winding():
-    # Two identical squares: winding 2 inside, which even-odd leaves empty;
-    # a pixel half inside has value 2 * 0.5 = 1, the peak of the triangle
-    # wave, so it is fully covered (as Skia and FreeType have it).
+def test_half_covered_pixel_of_double_winding_is_exact():
+    # Two identical squares: winding 2 inside.  Area accumulation would give
+    # a half-covered edge pixel the value 2 * 0.5 = 1: fully covered under
+    # nonzero (too dark), and the peak of the even-odd triangle wave (a
+    # visible ring where even-odd leaves nothing; Skia and FreeType draw
+    # that).  The overlap is found (a winding above 1) and the region cut
+    # exactly (kernels/exact.py): half covered, and empty.
     square = [(4.5, 4), (12.5, 4), (12.5, 12), (4.5, 12)]
     path = polygon_path(square).extend(polygon_path(square))
+    nz = br.coverage_mask(path, 16, 16, "nonzero")
+    assert nz[8, 4] == pytest.approx(0.5) and nz[8, 8] == pytest.approx(1.0)
     eo = br.coverage_mask(path, 16, 16, "evenodd")
-    assert eo[8, 4] == pytest.approx(1.0)
-    assert eo[8, 8] == 0.0
+    assert np.abs(eo).max() <= 1e-9
 
 
 def test_aliased_fill_samples_pixel_centres():

@@ -20,10 +20,6 @@ from .scan import cells_to_spans, polylines_to_cells
 from .hairline import hairline_polylines_sized
 from .stroke import stroke_polylines_sized
 
-#: An accumulated winding above 1 + OVERLAP_EPS somewhere means the outline
-#: overlaps itself (closed contours sum to whole numbers up to rounding).
-OVERLAP_EPS = 1e-6
-
 #: Paths with more cells than this keep plain accumulation even where they
 #: overlap: the exact cut costs O(k^2) in the pieces k of a row, and paths
 #: this large are mostly many crossings (one 10000-cubic scribble, say).
@@ -62,15 +58,28 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
 
 @kernel
 def resolved_spans(verts, starts, cells, width, height, evenodd, antialias, scratch):
-    """Spans of accumulated cells, or, where that finds parts of the path
-    overlapping (a winding above 1), of the exactly cut region
-    (kernels/exact.py), for paths of at most EXACT_MAX_CELLS cells."""
-    pos, cov, scratch, peak = cells_to_spans(cells, width, evenodd, scratch)
-    if antialias and peak > 1.0 + OVERLAP_EPS and cells.shape[0] <= EXACT_MAX_CELLS:
-        exact, ok = exact_cells(verts, starts, width, height, evenodd)
-        if ok:
-            pos, cov, scratch, _ = cells_to_spans(exact, width, False, scratch)
-    return pos, cov, scratch
+    """Spans of accumulated cells; in the rows where that finds parts of the
+    path overlapping (a winding above 1) and the rows either side, spans of
+    the exactly cut region instead (kernels/exact.py), for paths of at most
+    EXACT_MAX_CELLS cells."""
+    pos, cov, scratch, hot = cells_to_spans(cells, width, evenodd, scratch)
+    if not antialias or hot.shape[0] == 0 or cells.shape[0] > EXACT_MAX_CELLS:
+        return pos, cov, scratch
+    first = hot.min() - 1
+    wanted = np.zeros(hot.max() + 2 - first, dtype=np.bool_)
+    for h in hot:
+        wanted[h - first - 1] = True
+        wanted[h - first] = True
+        wanted[h - first + 1] = True
+    exact, ok = exact_cells(verts, starts, width, height, evenodd, first, wanted)
+    if not ok:
+        return pos, cov, scratch
+    epos, ecov, scratch, _ = cells_to_spans(exact, width, False, scratch)
+    keep = np.empty(pos.shape[0], dtype=np.bool_)
+    for i in range(pos.shape[0]):
+        r = pos[i, 0] - first
+        keep[i] = not (0 <= r < wanted.shape[0] and wanted[r])
+    return np.concatenate((pos[keep], epos)), np.concatenate((cov[keep], ecov)), scratch
 
 
 @kernel

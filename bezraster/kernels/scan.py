@@ -300,6 +300,10 @@ def cells_by_row(cells):
     return order, row_start, r0
 
 
+#: An accumulated winding above 1 + OVERLAP_EPS means parts of the path
+#: overlap there (closed contours sum to whole numbers up to rounding).
+OVERLAP_EPS = 1e-6
+
 #: Coverage below this is no coverage: it is rounding left by cells that
 #: cancel (a closed contour's cover sums to zero only up to rounding), and
 #: at 8 bits it would round to 0 anyway.
@@ -333,8 +337,9 @@ def apply_fill_rule(value, evenodd):
 @kernel
 def sweep(cells, order, row_start, first_row, width, evenodd):
     """Spans of constant coverage: (rows_x0_x1 int64 (m, 3), coverage (m,),
-    peak): peak is the largest |accumulated value| met, which is over 1 only
-    where parts of the path overlap (see fill.stroke_path).
+    hot): hot lists the rows where some |accumulated value| exceeds
+    1 + OVERLAP_EPS, which happens only where parts of the path overlap
+    (see fill.resolved_spans).
 
     Zero-coverage runs are left out.  Each group of cells in one column
     gives a one-pixel span; the run up to the next group gets the running
@@ -345,8 +350,10 @@ def sweep(cells, order, row_start, first_row, width, evenodd):
     span_pos = np.empty((2 * n + rows + 1, 3), dtype=np.int64)
     span_cov = np.empty(2 * n + rows + 1)
     m = 0
-    peak = 0.0
+    hot = np.empty(rows, dtype=np.int64)
+    n_hot = 0
     for r in range(rows):
+        peak = 0.0
         lo = row_start[r]
         hi = row_start[r + 1]
         acc = 0.0
@@ -368,7 +375,10 @@ def sweep(cells, order, row_start, first_row, width, evenodd):
             if nxt > col + 1.0:
                 m = _put_span(span_pos, span_cov, m, first_row + r, int(col) + 1, int(nxt),
                               apply_fill_rule(acc, evenodd))
-    return span_pos[:m], span_cov[:m], peak
+        if peak > 1.0 + OVERLAP_EPS:
+            hot[n_hot] = first_row + r
+            n_hot += 1
+    return span_pos[:m], span_cov[:m], hot[:n_hot]
 
 
 #: Dense accumulation is used when the cells' bounding box has at most this
@@ -397,7 +407,7 @@ def cell_extent(cells):
 def sweep_dense(cells, width, evenodd, scratch):
     """Dense sweep of any cells (see _sweep_dense)."""
     if cells.shape[0] == 0:
-        return np.empty((0, 3), dtype=np.int64), np.empty(0), scratch, 0.0
+        return np.empty((0, 3), dtype=np.int64), np.empty(0), scratch, np.empty(0, dtype=np.int64)
     return _sweep_dense(cells, cell_extent(cells), width, evenodd, scratch)
 
 
@@ -414,7 +424,7 @@ def _sweep_dense(cells, extent, width, evenodd, scratch):
     ``scratch``: an all-zero float64 buffer to accumulate in, used when big
     enough (fresh memory costs a page fault per 4 KiB on first touch, as
     much as the whole sweep); it is left all zero again.  Returns (spans
-    positions, coverage, the buffer used, peak as in sweep), so the caller
+    positions, coverage, the buffer used, hot rows as in sweep), so the caller
     can keep a larger buffer for next time.
     """
     n = cells.shape[0]
@@ -430,11 +440,13 @@ def _sweep_dense(cells, extent, width, evenodd, scratch):
         scratch[k] += cells[i, 3]
         scratch[k + 1] += cells[i, 2] - cells[i, 3]
     m = 0
-    peak = 0.0
+    hot = np.empty(rows, dtype=np.int64)
+    n_hot = 0
     right = int(width)
     for r in range(rows):
         acc = scratch[r * w:(r + 1) * w]
         value = 0.0
+        peak = 0.0
         start = 0
         for c in range(w):
             delta = acc[c]
@@ -450,14 +462,17 @@ def _sweep_dense(cells, extent, width, evenodd, scratch):
         if c0 + start < right:
             m = _put_span(span_pos, span_cov, m, r0 + r, c0 + start, right,
                           apply_fill_rule(value, evenodd))
-    return span_pos[:m], span_cov[:m], scratch, peak
+        if peak > 1.0 + OVERLAP_EPS:
+            hot[n_hot] = r0 + r
+            n_hot += 1
+    return span_pos[:m], span_cov[:m], scratch, hot[:n_hot]
 
 
 @kernel
 def cells_to_spans(cells, width, evenodd, scratch):
     """Spans from unsorted cells, densely or by sorting, whichever is cheaper.
 
-    Returns (positions, coverage, scratch, peak) as sweep_dense does.
+    Returns (positions, coverage, scratch, hot rows) as sweep_dense does.
     """
     n = cells.shape[0]
     if n > 0:
@@ -466,5 +481,5 @@ def cells_to_spans(cells, width, evenodd, scratch):
         if (c1 - c0 + 2.0) * (r1 - r0 + 1.0) <= DENSE_PIXELS_PER_CELL * n:
             return _sweep_dense(cells, extent, width, evenodd, scratch)
     order, row_start, first_row = cells_by_row(cells)
-    pos, cov, peak = sweep(cells, order, row_start, first_row, width, evenodd)
-    return pos, cov, scratch, peak
+    pos, cov, hot = sweep(cells, order, row_start, first_row, width, evenodd)
+    return pos, cov, scratch, hot

@@ -391,18 +391,29 @@ def _stroke_open(px, py, pc, m, sx, sy, sl, bk, r, join, cap, limit, tol, out, n
 
 @kernel
 def _stroke_closed(px, py, pc, m, sx, sy, sl, bk, r, join, limit, tol, out, n, starts, nc):
-    """Two loops: the left offset forward and the right offset backward."""
+    """Two loops: the left offset forward and the right offset backward.
+
+    Each loop starts at a vertex inside a flattened curve where it can
+    (a join there is one point), so that the corner where the contour
+    closes has edges on both sides for its fold to be cut against."""
     pc[0] = 1  # where the contour closes is always a corner
+    first = 0
+    for k in range(m):
+        if not pc[k]:
+            first = k
+            break
     fold = np.array([-1, 0])
     nc = _begin(starts, nc, n)
     start = n
-    for k in range(m):
+    for t in range(m):
+        k = (first + t) % m
         n = _pass_join(px, py, pc, sx, sy, sl, bk, m, True, k, False, r, join, limit, tol,
                        out, n, start, fold)
     nc = _begin(starts, nc, n)
     fold[0] = -1
     start = n
-    for k in range(m - 1, -1, -1):
+    for t in range(m):
+        k = (first - t) % m
         n = _pass_join(px, py, pc, sx, sy, sl, bk, m, True, k, True, r, join, limit, tol,
                        out, n, start, fold)
     return n, nc
