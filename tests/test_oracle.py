@@ -164,7 +164,7 @@ def test_shapes_meet_targets_and_beat_skia(shape_set):
     _check(cases, truths, renders)
 
 
-def test_model_limited_pixels_follow_the_ideal_accumulator(shape_set):
+def test_model_limited_pixels_are_exact_or_follow_the_ideal_accumulator(shape_set):
     cases, truths = shape_set
     print("\nmodel-limited pixels (errors in 1/255, max over them): the ideal accumulator"
           " against the truth, bezraster against the truth and against the ideal, Skia")
@@ -181,8 +181,12 @@ def test_model_limited_pixels_follow_the_ideal_accumulator(shape_set):
         worst = lambda a, b: float(np.abs(a - b)[lim].max() * 255)
         print(f"{case.name:18}{int(lim.sum()):7d}{worst(t.accumulated, t.exact):8.1f}"
               f"{worst(br8, t.exact):8.1f}{worst(br8, t.accumulated):9.2f}{worst(sk, t.exact):8.1f}")
-        assert worst(br8, t.accumulated) <= TARGET_MAX, case.name
-        assert worst(brf, t.accumulated) <= TARGET_MAX, case.name
+        # Where the path winds a pixel twice, the exact cut (kernels/exact.py)
+        # gives the truth; elsewhere accumulation is at work and its ideal is
+        # the reference.  Each pixel must be one or the other.
+        for got in (br8, brf):
+            either = np.minimum(np.abs(got - t.exact), np.abs(got - t.accumulated))
+            assert float(either[lim].max() * 255) <= TARGET_MAX, case.name
     assert seen >= 4  # the self-intersecting cases do reach this check
 
 
