@@ -19,13 +19,13 @@ from .color import parse_color
 from .flatten import DEFAULT_TOLERANCE
 from .raster import coverage_mask
 from .scene import render
-
-__all__ = [
-    "Bezier", "Canvas", "DEFAULT_TOLERANCE", "Path", "PathPen", "classify_cubic",
-    "coverage_mask", "measure_text", "parse_color", "render", "text_path", "text_width",
-    "timing",
-]
+from .svg import UnsupportedSVGWarning, render_svg
 
 # Explanatory figures (br.figures.anatomy(...), ...).
-from . import figures  # noqa: E402
-from .svg import UnsupportedSVGWarning, render_svg  # noqa: E402  (SVG documents)
+from . import figures
+
+__all__ = [
+    "Bezier", "Canvas", "DEFAULT_TOLERANCE", "Path", "PathPen", "UnsupportedSVGWarning",
+    "classify_cubic", "coverage_mask", "figures", "measure_text", "parse_color", "render",
+    "render_svg", "text_path", "text_width", "timing",
+]

@@ -28,13 +28,13 @@ import io
 import os
 import signal
 import sys
-import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 
 from . import __version__
+from .atomic import write_atomically
 
 INPUT_TYPES = {".json": "scene", ".svg": "svg"}
 #: zlib level for PNGs. Measured on 512-1280 px renders: level 9 is 3 to 9
@@ -211,23 +211,9 @@ def encode_png(canvas, text: dict[str, str]) -> bytes:
 
 
 def write_atomic(filename: str, data: bytes) -> None:
-    """Write ``data`` to a temporary file beside ``filename``, then rename it
-    into place; on any failure (Ctrl-C included) the temporary file goes."""
-    folder = os.path.dirname(os.path.abspath(filename))
-    fd, tmp = tempfile.mkstemp(prefix=".bezraster-", suffix=".png.part", dir=folder)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        umask = os.umask(0)  # mkstemp's 0600 -> what open() would give
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, filename)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
+    """Write ``data`` to ``filename`` atomically (bezraster.atomic): on any
+    failure (Ctrl-C included) the temporary file goes."""
+    write_atomically(filename, lambda fh: fh.write(data), suffix=".png.part")
 
 
 # -------------------------------------------------------------- the batch run

@@ -7,15 +7,14 @@ so that blending matches Skia's; ``to_array`` converts to straight RGBA.
 
 from __future__ import annotations
 
-import os
 import sys
-import tempfile
 import threading
 from functools import lru_cache
 
 import numpy as np
 
 from . import __version__
+from .atomic import write_atomically
 from .color import parse_color
 from .flatten import check_tolerance
 from .kernels.composite import premultiplied_color
@@ -147,21 +146,8 @@ class Canvas:
         info.add_text("Software", f"bezraster {__version__}")
         if tolerance is not None:
             info.add_text("bezraster:tolerance", repr(check_tolerance(tolerance)))
-        filename = os.fspath(filename)
-        folder = os.path.dirname(os.path.abspath(filename))
-        fd, tmp = tempfile.mkstemp(prefix=".bezraster-", suffix=".png", dir=folder)
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                self.to_image().save(fh, format="PNG", pnginfo=info, compress_level=6)
-            # mkstemp makes the file private (0600); give it the permissions
-            # an ordinary open() would have (0666 less the umask).
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-            os.replace(tmp, filename)
-        except BaseException:
-            os.unlink(tmp)
-            raise
+        write_atomically(filename, lambda fh: self.to_image().save(
+            fh, format="PNG", pnginfo=info, compress_level=6), suffix=".png")
 
 
 def _check_device_reach(points, plan, where: str) -> None:

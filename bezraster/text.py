@@ -18,7 +18,6 @@ The bundled font is a subset of DejaVu Sans (see ``data/``).
 from __future__ import annotations
 
 import functools
-import math
 import os
 from typing import NamedTuple
 

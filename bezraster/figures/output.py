@@ -14,7 +14,7 @@ noise), and the frame time is rounded to 10 ms.  APNG keeps full RGBA.
 from __future__ import annotations
 
 import os
-import tempfile
+from ..atomic import write_atomically
 from typing import Sequence
 
 STILL_EXTENSIONS = (".png",)
@@ -41,22 +41,6 @@ def _flatten_on_white(image):
     rgb = Image.new("RGB", image.size, (255, 255, 255))
     rgb.paste(image, mask=image.getchannel("A"))
     return rgb
-
-
-def _atomic_write(filename, write) -> None:
-    filename = os.fspath(filename)
-    folder = os.path.dirname(os.path.abspath(filename))
-    fd, tmp = tempfile.mkstemp(prefix=".bezraster-", suffix=extension(filename), dir=folder)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            write(fh)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, filename)
-    except BaseException:
-        os.unlink(tmp)
-        raise
 
 
 def _shared_palette(images, exact: int = 64):
@@ -132,4 +116,4 @@ def save(figure, filename, duration: float = 3.0) -> None:
         def write(fh):
             images[0].save(fh, format="PNG", save_all=True, append_images=images[1:],
                            duration=int(round(ms)), loop=0, disposal=0, blend=0)
-    _atomic_write(filename, write)
+    write_atomically(filename, write, suffix=extension(filename))
