@@ -24,7 +24,7 @@ import math
 import numpy as np
 
 from ._jit import kernel
-from .stroke import FOLD_WINDOW, _begin, _cut_fold, _put
+from .stroke import _begin, _put, search_fold
 
 #: Cap extension of an open hairline end, device px, by cap code (butt,
 #: round, square; see stroke.CAP_*).
@@ -40,18 +40,6 @@ def _offset(dx, dy):
 
 
 @kernel(inline=True)
-def _check_fold(out, n, fold, lo):
-    """Search the pending fold against the edges written since it."""
-    if fold[0] >= 0:
-        n, cut = _cut_fold(out, max(lo, fold[0] - FOLD_WINDOW), fold[0], fold[1], n)
-        if cut or n - fold[0] > FOLD_WINDOW:
-            fold[0] = -1
-        else:
-            fold[1] = max(n - 1, fold[0] + 2)
-    return n
-
-
-@kernel(inline=True)
 def _vertex(out, n, vx, vy, ax, ay, bx, by, fold, lo):
     """Corner of the segment before, the vertex, corner of the one after;
     a pending fold is searched, and this detour becomes the pending one."""
@@ -61,7 +49,7 @@ def _vertex(out, n, vx, vy, ax, ay, bx, by, fold, lo):
         n = _put(out, n, vx + ax, vy + ay)
         n = _put(out, n, vx, vy)
         n = _put(out, n, vx + bx, vy + by)
-    n = _check_fold(out, n, fold, lo)
+    n = search_fold(out, n, fold, lo)
     if not (ax == bx and ay == by) and n <= out.shape[0]:
         fold[0] = n - 3
         fold[1] = n - 1
@@ -94,7 +82,7 @@ def _chain(px, py, m, closed, extend, out, n, starts, nc):
             x, y = px[e] - extend * ux, py[e] - extend * uy
             n = _put(out, n, x - ox, y - oy)
             n = _put(out, n, x + ox, y + oy)
-            n = _check_fold(out, n, fold, start)
+            n = search_fold(out, n, fold, start)
             fold[0] = -1
         first = 0 if closed else 1
         last = m if closed else m - 1
@@ -111,7 +99,7 @@ def _chain(px, py, m, closed, extend, out, n, starts, nc):
             n = _vertex(out, n, px[k], py[k], ax, ay, bx, by, fold, lo)
     if not closed and n < out.shape[0]:  # the closing edge, for the last fold
         n = _put(out, n, out[start, 0], out[start, 1])
-        n = _check_fold(out, n, fold, lo - 2) - 1
+        n = search_fold(out, n, fold, lo - 2) - 1
     return n, nc
 
 

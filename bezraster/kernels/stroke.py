@@ -25,8 +25,12 @@ winding, never holes.
 On the inner side the A -> V -> B detour overlaps the two rectangles near
 the boundary, where signed-area accumulation would count that area twice
 (see scan.py).  Where the two inner offset lines meet within both segments
-(no further back than half of either), the outline goes through their
-intersection instead, which is the union's true boundary: overlap-free.
+(each segment less the cut its other end takes), the outline goes through
+their intersection instead, which is the union's true boundary:
+overlap-free.  Otherwise the detour stays, and the fold it leaves is cut
+out afterwards where the two inner offsets cross (_cut_fold); what still
+overlaps (subpaths, loops, a pen wider than the curve) is resolved by the
+exact cut of kernels/exact.py.
 
 Joins inside a flattened curve
 ------------------------------
@@ -336,13 +340,7 @@ def _pass_join(px, py, pc, sx, sy, sl, bk, m, closed, k, backward, r, join, limi
     n0 = n
     n = _vertex_join(px, py, pc, sx, sy, sl, bk, m, closed, k, backward, r, join, limit,
                      tol, out, n)
-    if fold[0] >= 0:
-        a = fold[0]
-        n, cut = _cut_fold(out, max(pass_start, a - FOLD_WINDOW), a, fold[1], n)
-        if cut or n - a > FOLD_WINDOW:
-            fold[0] = -1
-        else:
-            fold[1] = max(n - 1, a + 2)
+    n = search_fold(out, n, fold, pass_start)
     if (n - n0 >= 3 and n <= out.shape[0] and out[n - 2, 0] == px[k]
             and out[n - 2, 1] == py[k]):  # an inner pivot A, V, B
         fold[0] = n - 3
@@ -351,11 +349,24 @@ def _pass_join(px, py, pc, sx, sy, sl, bk, m, closed, k, backward, r, join, limi
 
 
 @kernel(inline=True)
-def _end_fold(out, start, n, fold):
-    """Search a pending fold against the edges written since, then close it."""
+def search_fold(out, n, fold, lo):
+    """Search the pending fold, ``fold`` = (A's index, first after-edge not
+    yet searched) or (-1, 0) for none, against the edges written since, no
+    further back than ``lo``; a cut, or a fold left too far behind, ends it."""
     if fold[0] >= 0:
         a = fold[0]
-        n, _ = _cut_fold(out, max(start, a - FOLD_WINDOW), a, fold[1], n)
+        n, cut = _cut_fold(out, max(lo, a - FOLD_WINDOW), a, fold[1], n)
+        if cut or n - a > FOLD_WINDOW:
+            fold[0] = -1
+        else:
+            fold[1] = max(n - 1, a + 2)
+    return n
+
+
+@kernel(inline=True)
+def _end_fold(out, start, n, fold):
+    """Search a pending fold against the edges written since, then close it."""
+    n = search_fold(out, n, fold, start)
     fold[0] = -1
     return n
 
