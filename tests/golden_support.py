@@ -289,10 +289,6 @@ WRONG = {
 
 # --- deliberately wrong strokes -----------------------------------------------------------
 
-def has_strokes(scene: dict) -> bool:
-    return any(shape.get("stroke") is not None for shape in scene["shapes"])
-
-
 def _restroked(scene: dict, change) -> dict | None:
     """The scene with change(shape) applied to every stroked shape (change returns
     whether it changed anything); None when nothing changed."""

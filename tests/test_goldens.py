@@ -37,15 +37,8 @@ def regenerated(request):
         gs.regenerate()
 
 
-def skip_strokes_until_the_stroker_lands(scene: dict) -> None:
-    import bezraster as br
-    if gs.has_strokes(scene) and not hasattr(br.Canvas, "stroke"):
-        pytest.skip("bezraster.Canvas.stroke has not landed yet")
-
-
 def compare_or_explain(name: str, scene: dict, model_allowance: bool = True):
     """(metrics, failed checks, references, bezraster's image) for a scene against name's references."""
-    skip_strokes_until_the_stroker_lands(scene)
     refs = gs.load_references(name)
     actual = gs.render_actual(scene)
     m = gs.measure(refs, actual, model_allowance)
