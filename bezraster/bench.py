@@ -57,6 +57,7 @@ class DrawOp:
     draw_bezraster: Callable  # (bezraster.Canvas) -> None
     draw_skia: Callable | None  # (skia.Canvas) -> None; None without skia-python
     segments: int = 0  # curve and line segments drawn (for the table)
+    draw_blend2d: Callable | None = None  # (blend2d.Context) -> None; see blend2d_path
 
 
 @dataclass
@@ -122,6 +123,36 @@ def skia_path(verbs: np.ndarray, points: np.ndarray, fill_rule: str = "nonzero")
     return path
 
 
+def _blend2d():
+    try:
+        import blend2d
+    except ImportError:
+        return None
+    return blend2d
+
+
+#: Blend2D's own default flattening tolerance (BLContext's approximation
+#: options), used to hand it curves as polylines.
+BLEND2D_TOLERANCE = 0.2
+
+
+def blend2d_path(verbs: np.ndarray, points: np.ndarray):
+    """A blend2d.Path of a bezraster path's contours, closed.  The blend2d-py
+    binding (2025.2) has lines only (no curves, strokes or fill rules: it fills
+    nonzero), so curves are flattened here, beforehand, to BLEND2D_TOLERANCE."""
+    from .flatten import flatten_path
+    verts, starts = flatten_path(verbs, np.asarray(points, dtype=np.float64), BLEND2D_TOLERANCE)
+    path = _blend2d().Path()
+    for a, b in zip(starts[:-1].tolist(), starts[1:].tolist()):
+        if b - a < 2:
+            continue
+        path.move_to(*verts[a])
+        for v in verts[a + 1:b]:
+            path.line_to(*v)
+        path.close()
+    return path
+
+
 def fill_op(verbs: np.ndarray, points: np.ndarray, color, fill_rule: str = "nonzero") -> DrawOp:
     """A fill of one path in ``color`` (r, g, b, a floats), anti-aliased."""
     path = Path.from_arrays(verbs, points)
@@ -138,8 +169,17 @@ def fill_op(verbs: np.ndarray, points: np.ndarray, color, fill_rule: str = "nonz
         def draw_skia(canvas):
             canvas.drawPath(sk_path, paint)
 
+    draw_blend2d = None
+    if _blend2d() is not None and fill_rule == "nonzero":
+        bl_path = blend2d_path(verbs, points)
+        rgba = tuple(int(round(255 * c)) for c in color)
+
+        def draw_blend2d(context):
+            context.set_fill_style_rgba(*rgba)
+            context.fill_path(bl_path)
+
     segments = int(np.count_nonzero((np.asarray(verbs) != MOVE) & (np.asarray(verbs) != CLOSE)))
-    return DrawOp(draw_bezraster, draw_skia, segments)
+    return DrawOp(draw_bezraster, draw_skia, segments, draw_blend2d)
 
 
 _SKIA_JOINS = {"miter": "kMiter_Join", "round": "kRound_Join", "bevel": "kBevel_Join"}
@@ -311,6 +351,21 @@ def scene_blobs_dashed() -> BenchScene:
                       _random_blobs(None, width=6.0, join="round", dash=(12.0, 6.0)))
 
 
+@scene("h")
+def scene_tangled_splines() -> BenchScene:
+    """300 closed splines whose 8 knots scatter normally around their centre,
+    so that each crosses itself many times (+1, -1 and 2 regions)."""
+    rng = np.random.default_rng(8)
+    ops = []
+    for _ in range(300):
+        center = rng.uniform((0, 0), (1280, 960))
+        knots = center + rng.normal(0.0, rng.uniform(20, 120), (8, 2))
+        color = (*rng.uniform(0, 1, 3).tolist(), 0.6)
+        ops.append(fill_op(*closed_spline(knots), color, "nonzero"))
+    return BenchScene("h", "300 self-overlapping closed splines (8 knots scattered normally "
+                      "around a centre), alpha 0.6, nonzero", 1280, 960, WHITE, ops)
+
+
 # ----------------------------------------------------------------- timing
 
 def _timed(fn, repeats: int) -> list[float]:
@@ -355,6 +410,25 @@ def _skia_runner(sc: BenchScene):
     return run
 
 
+def _blend2d_runner(sc: BenchScene):
+    """Blend2D drawing the scene, or None when it cannot draw every op."""
+    blend2d = _blend2d()
+    if blend2d is None or any(op.draw_blend2d is None for op in sc.ops):
+        return None
+    rgba = tuple(int(round(255 * c)) for c in sc.background)
+
+    def run():
+        image = blend2d.Image(sc.width, sc.height)
+        context = blend2d.Context(image)
+        context.set_fill_style_rgba(*rgba)
+        context.fill_all()
+        for op in sc.ops:
+            op.draw_blend2d(context)
+        context.end()
+        return image
+    return run
+
+
 def machine_info() -> dict:
     """Where the figures come from: load, cores, versions."""
     import numba
@@ -362,6 +436,8 @@ def machine_info() -> dict:
             "numpy": np.__version__, "cpus": os.cpu_count(), "platform": platform.platform()}
     skia = _skia()
     info["skia"] = getattr(skia, "__version__", None) if skia else None
+    blend2d = _blend2d()
+    info["blend2d"] = blend2d.version() if blend2d else None
     try:
         info["load_average"] = [round(v, 2) for v in os.getloadavg()]
     except OSError:
@@ -377,7 +453,9 @@ def run_bench(scenes=None, repeats: int = 7, out=sys.stdout) -> list[dict]:
     description, notes, width, height, paths, segments, bezraster_ms and
     skia_ms (medians; skia_ms None without skia-python), ratio
     (bezraster / skia), and the individual runs (bezraster_runs_ms,
-    skia_runs_ms).
+    skia_runs_ms); blend2d_ms and blend2d_ratio (Blend2D / skia) where
+    blend2d-py is importable and can draw the scene (see blend2d_path), else
+    None.
     """
     names = select_scenes(scenes)
     if repeats < 1:
@@ -388,8 +466,12 @@ def run_bench(scenes=None, repeats: int = 7, out=sys.stdout) -> list[dict]:
         print(f"bezraster bench: median of {repeats} warm runs after one untimed run; load "
               f"average {info['load_average']} on {info['cpus']} CPUs; skia-python "
               f"{info['skia']}, numba {info['numba']}; ratio = bezraster ms / skia ms", file=out)
-        print(f"{'scene':6}{'bezraster ms':>13}{'skia ms':>10}{'ratio':>8}  description",
-              file=out)
+        if info["blend2d"]:
+            print(f"Blend2D {info['blend2d']} (blend2d-py: lines and nonzero fills only, curves "
+                  f"flattened to {BLEND2D_TOLERANCE} px beforehand; '-' where it cannot draw "
+                  f"the scene); b2d ratio = Blend2D ms / skia ms", file=out)
+        print(f"{'scene':6}{'bezraster ms':>13}{'skia ms':>10}{'ratio':>8}"
+              f"{'blend2d ms':>12}{'b2d ratio':>10}  description", file=out)
     results = []
     for name in names:
         sc = SCENES[name]()
@@ -397,16 +479,22 @@ def run_bench(scenes=None, repeats: int = 7, out=sys.stdout) -> list[dict]:
         sk_runs = _timed(_skia_runner(sc), repeats) if have_skia else None
         br_ms = statistics.median(br_runs) * 1e3
         sk_ms = statistics.median(sk_runs) * 1e3 if sk_runs else None
+        bl_run = _blend2d_runner(sc)
+        bl_ms = statistics.median(_timed(bl_run, repeats)) * 1e3 if bl_run else None
         row = {"scene": name, "description": sc.description, "notes": sc.notes,
                "width": sc.width, "height": sc.height, "paths": len(sc.ops),
                "segments": sc.segments, "bezraster_ms": br_ms, "skia_ms": sk_ms,
                "ratio": br_ms / sk_ms if sk_ms else None,
                "bezraster_runs_ms": [t * 1e3 for t in br_runs],
-               "skia_runs_ms": [t * 1e3 for t in sk_runs] if sk_runs else None}
+               "skia_runs_ms": [t * 1e3 for t in sk_runs] if sk_runs else None,
+               "blend2d_ms": bl_ms,
+               "blend2d_ratio": bl_ms / sk_ms if bl_ms and sk_ms else None}
         results.append(row)
         if out is not None:
             sk = f"{sk_ms:10.2f}{row['ratio']:8.2f}" if sk_ms else f"{'-':>10}{'-':>8}"
-            print(f"{name:6}{br_ms:13.2f}{sk}  {sc.description}", file=out)
+            bl = (f"{bl_ms:12.2f}{row['blend2d_ratio']:10.2f}" if row["blend2d_ratio"]
+                  else f"{'-':>12}{'-':>10}")
+            print(f"{name:6}{br_ms:13.2f}{sk}{bl}  {sc.description}", file=out)
             if sc.notes:
                 print(f"{'':37}  note: {sc.notes}", file=out)
             out.flush()

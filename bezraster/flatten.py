@@ -81,5 +81,5 @@ def flatten_path(verbs: np.ndarray, points: np.ndarray, tolerance: float,
     Inputs must already be checked (finite points, valid verbs).
     """
     box = _NO_CLIP if clip is None else np.asarray(clip, dtype=np.float64)
-    verts, starts, _, _ = _k.flatten_path_sized(verbs, points, tolerance, box, False)
+    verts, starts, _, _ = _k.flatten_path_sized(verbs, points, tolerance, box)
     return verts, starts

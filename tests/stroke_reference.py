@@ -19,6 +19,11 @@ of its intersection with each pixel square (tests/oracle.polygon_areas).
     instead of joining there, so the ring is buffered with its first
     segment repeated at the end (the join at the closing vertex is then an
     ordinary one, and the repeated segment adds nothing to the union);
+  * a line running back over itself several times loses its caps in GEOS,
+    and GEOS rounds a bevel or miter where the line turns back by 180
+    degrees, so round joins come from buffers of two segments at a time
+    and the other joins are closed-form triangles on the segments'
+    rectangles (open_polyline_region);
   * dashes: cut by arc length along the polyline (shapely.ops.substring), SVG's
     rule that each subpath restarts the pattern at the offset, and on a closed
     polyline that starts and ends "on" the last dash runs on into the first.
@@ -100,8 +105,35 @@ def _distinct(points) -> np.ndarray:
     return pts[keep]
 
 
-def open_polyline_region(points, r: float, join: str, cap: str, limit: float):
-    """SVG stroke of an open polyline (see the module notes)."""
+def _buffer(points, r: float, cap: str, style: str = "round"):
+    return shapely.LineString(points).buffer(r, quad_segs=QUAD_SEGS, cap_style=CAP_STYLE[cap],
+                                             join_style=style)
+
+
+def bevel_triangle(v, d1, d2, r: float):
+    """The bevel at vertex v between unit directions d1 and d2 (outer side),
+    or None for a straight or reversed turn (a 180-degree bevel has no area)."""
+    cross = d1[0] * d2[1] - d1[1] * d2[0]
+    if abs(cross) < 1e-12:
+        return None
+    side = -1.0 if cross > 0 else 1.0
+    o1 = side * np.array([-d1[1], d1[0]])
+    o2 = side * np.array([-d2[1], d2[0]])
+    return shapely.Polygon([v, v + r * o1, v + r * o2])
+
+
+def open_polyline_region(points, r: float, join: str, cap: str, limit: float,
+                         closed: bool = False):
+    """SVG stroke of an open polyline (closed: every vertex joined, no caps).
+
+    Round joins are GEOS's (buffers of windows of two segments, each holding
+    one join: GEOS drops the caps of a line that runs back over itself
+    several times, measured on (8,8) (8,10) (8,8) (8,10) (8,8), whose round
+    capped buffer has the area of its rectangle alone). Miter and bevel
+    joins are built in closed form on segment rectangles, as GEOS puts a
+    round fillet where a bevelled or mitred line turns back by 180 degrees
+    (SVG: nothing); caps are svg_stroke's half-width rectangle or half disk
+    (a capped two-point buffer would cap both ends)."""
     pts = _distinct(points)
     if len(pts) == 1:
         p = pts[0]
@@ -110,14 +142,19 @@ def open_polyline_region(points, r: float, join: str, cap: str, limit: float):
         if cap == "square":
             return shapely.box(p[0] - r, p[1] - r, p[0] + r, p[1] + r)
         return shapely.Polygon()
-    style = "round" if join == "round" else "bevel"
-    region = shapely.LineString(pts).buffer(r, quad_segs=QUAD_SEGS, cap_style=CAP_STYLE[cap],
-                                           join_style=style)
-    if join != "miter":
-        return region
-    tips = [miter_tip(pts[i], _unit(pts[i] - pts[i - 1]), _unit(pts[i + 1] - pts[i]), r, limit)
-            for i in range(1, len(pts) - 1)]
-    return shapely.union_all([region] + [t for t in tips if t is not None])
+    inner = range(1, len(pts) - 1)
+    if join == "round":
+        parts = [_buffer(pts[i - 1:i + 2], r, "butt") for i in inner] or [_buffer(pts, r, "butt")]
+    else:
+        parts = [_buffer(pts[i:i + 2], r, "butt") for i in range(len(pts) - 1)]
+        turns = [(pts[i], _unit(pts[i] - pts[i - 1]), _unit(pts[i + 1] - pts[i])) for i in inner]
+        parts += [bevel_triangle(v, d1, d2, r) for v, d1, d2 in turns]
+        if join == "miter":
+            parts += [miter_tip(v, d1, d2, r, limit) for v, d1, d2 in turns]
+    if not closed:  # caps: a half-width rectangle or a half disk beyond each end
+        parts += [svg_stroke.cap(pts[0], _unit(pts[0] - pts[1]), r, cap),
+                  svg_stroke.cap(pts[-1], _unit(pts[-1] - pts[-2]), r, cap)]
+    return shapely.union_all([p for p in parts if p is not None])
 
 
 def closed_polyline_region(points, r: float, join: str, limit: float):
@@ -125,8 +162,9 @@ def closed_polyline_region(points, r: float, join: str, limit: float):
     pts = _distinct(points)
     if np.array_equal(pts[0], pts[-1]):
         pts = pts[:-1]
-    ring = np.vstack([pts, pts[:2]])
-    return open_polyline_region(ring, r, join, "butt", limit)
+    if len(pts) == 1:
+        return shapely.Polygon()
+    return open_polyline_region(np.vstack([pts, pts[:2]]), r, join, "butt", limit, closed=True)
 
 
 def dash_intervals(length: float, pattern, offset: float) -> list[tuple[float, float]]:
@@ -190,46 +228,66 @@ def skia_dashed(path, pattern, offset: float):
     return out
 
 
-def cusps(ctrl: np.ndarray) -> list[np.ndarray]:
-    """Points inside a Bezier where its derivative vanishes: the tangent reverses
-    there (a cusp, or a collinear curve turning back)."""
-    d = len(ctrl) - 1
-    if d < 2:
-        return []
-    diff = d * (ctrl[1:] - ctrl[:-1])           # the derivative's control points
-    t = np.linspace(0.0, 1.0, 2001)[:, None]
-    basis = [math.comb(d - 1, i) * t ** i * (1 - t) ** (d - 1 - i) for i in range(d)]
-    speed = np.hypot(*sum(b * c for b, c in zip(basis, diff)).T)
-    scale = max(1.0, float(np.abs(diff).max()))
+def _speed_minima(ctrl: np.ndarray):
+    """(t, point, derivative) at each local minimum of |B'(t)| inside (0, 1)."""
+    t = np.linspace(0.0, 1.0, 2001)
+    speed = np.hypot(*svg_stroke.evaluate(ctrl, 1.0, t)[1].T)
     out = []
     for i in np.nonzero((speed[1:-1] <= speed[:-2]) & (speed[1:-1] <= speed[2:]))[0] + 1:
-        lo, hi = float(t[i - 1, 0]), float(t[i + 1, 0])
+        lo, hi = float(t[i - 1]), float(t[i + 1])
         for _ in range(60):                      # golden-section search of the minimum
             a, b = lo + (hi - lo) * 0.382, lo + (hi - lo) * 0.618
             sa, sb = (np.hypot(*svg_stroke.evaluate(ctrl, 1.0, np.array([x]))[1][0])
                       for x in (a, b))
             lo, hi = (lo, b) if sa < sb else (a, hi)
         tm = 0.5 * (lo + hi)
-        p, dp = svg_stroke.evaluate(ctrl, 1.0, np.array([tm]))
-        if 1e-6 < tm < 1 - 1e-6 and np.hypot(*dp[0]) <= 1e-6 * scale:
-            out.append(p[0])
+        if 1e-6 < tm < 1 - 1e-6:
+            p, dp = svg_stroke.evaluate(ctrl, 1.0, np.array([tm]))
+            out.append((tm, p[0], dp[0]))
     return out
+
+
+def skia_turn_pieces(ctrl: np.ndarray, r: float) -> list:
+    """What Skia adds to a curve's swept normals where its tangent reverses
+    (the SVG definition sweeps nothing there), and bezraster follows:
+
+    - a collinear curve is stroked as lines through its turning points with
+      180-degree round joins: a half disk beyond each turning point;
+    - at a cusp of any other cubic (its derivative vanishes; SkFindCubicCusp),
+      a disk."""
+    if len(ctrl) < 3 or svg_stroke.is_degenerate(ctrl):
+        return []
+    ref_dir = next(p for p in ctrl[1:] if not np.array_equal(p, ctrl[0])) - ctrl[0]
+    u = ref_dir / np.hypot(*ref_dir)
+    off = (ctrl - ctrl[0]) @ np.array([-u[1], u[0]])
+    scale = float(np.abs(ctrl - ctrl[0]).max())
+    pieces = []
+    if np.all(np.abs(off) <= 1e-9 * max(1.0, scale)):   # collinear: lines and round joins
+        for tm, p, _ in _speed_minima(ctrl):
+            before = svg_stroke.evaluate(ctrl, 1.0, np.array([tm - 1e-4]))[1][0] @ u
+            after = svg_stroke.evaluate(ctrl, 1.0, np.array([tm + 1e-4]))[1][0] @ u
+            if before * after < 0:
+                a = math.atan2(*(np.sign(before) * u)[::-1])
+                pieces.append(svg_stroke.sector(p, r, a - math.pi / 2, a + math.pi / 2))
+        return pieces
+    legs = float(np.sum(np.diff(ctrl, axis=0) ** 2))     # Skia's precision: 1e-8 x this
+    for _, p, dp in _speed_minima(ctrl):                # on |B'/3|^2
+        if float(dp @ dp) / 9.0 <= 1e-8 * legs:
+            pieces.append(shapely.Point(p).buffer(r, quad_segs=QUAD_SEGS))
+    return pieces
 
 
 def curve_region(verbs, points, width: float, join: str = "round", cap: str = "round",
                  limit: float = 4.0, dash=None, offset: float = 0.0):
     """The SVG stroke region of a path of lines and curves (goldens/svg_stroke.py),
-    plus a disk of the pen's radius where a curve's tangent reverses: the SVG
-    definition sweeps nothing there (the normal flips), Skia draws a circle,
-    and bezraster follows Skia."""
+    with Skia's additions where a curve's tangent reverses (skia_turn_pieces)."""
     path = skia_path(verbs, points)
     if dash:
         path = skia_dashed(path, dash, offset)
     region = svg_stroke.svg_stroke_region(path, width / 2.0, join, cap, limit, scale=1.0)
-    disks = [shapely.Point(p).buffer(width / 2.0, quad_segs=QUAD_SEGS)
-             for segs, _, _ in svg_stroke.subpaths(path) for ctrl, _ in segs
-             for p in cusps(ctrl)]
-    return shapely.union_all([region] + disks) if disks else region
+    extra = [piece for segs, _, _ in svg_stroke.subpaths(path) for ctrl, _ in segs
+             for piece in skia_turn_pieces(ctrl, width / 2.0)]
+    return shapely.union_all([region] + extra) if extra else region
 
 
 # --- hairlines: Skia's model ---------------------------------------------------------------

@@ -55,6 +55,15 @@ def _emit(out, corner_out, n, x, y, flag):
     return n + 1
 
 
+@kernel(inline=True)
+def _carry(tangent, v, tangent_out, n):
+    """Vertex v's curve tangents (flatten.flatten_path) onto output vertex n - 1."""
+    if tangent.shape[0] > 0:
+        for c in range(4):
+            tangent_out[n - 1, c] = tangent[v, c]
+    return n
+
+
 @kernel
 def _start_state(pattern, phase):
     """(index, remaining length) of the interval the pattern is in at phase."""
@@ -70,8 +79,8 @@ def _start_state(pattern, phase):
 
 
 @kernel
-def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_out, n,
-                  begin, end, k):
+def _dash_contour(verts, corner, tangent, a, b, is_closed, pattern, phase, out, corner_out,
+                  tangent_out, n, begin, end, k):
     """Append one contour's dashes; returns (n, k) after them."""
     i, rem = _start_state(pattern, phase)
     on = i % 2 == 0
@@ -80,6 +89,7 @@ def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_ou
     if on:
         begin[k] = n
         n = _emit(out, corner_out, n, verts[a, 0], verts[a, 1], 1)
+        n = _carry(tangent, a, tangent_out, n)
     count = b - a + (1 if is_closed else 0)
     for s in range(1, count):
         j = a + s if a + s < b else a  # the closing segment ends at the start
@@ -103,13 +113,14 @@ def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_ou
             rem = pattern[i]
         rem -= seg - pos
         if on:
-            n = _emit(out, corner_out, n, x1, y1, corner[j])
+            n = _carry(tangent, j, tangent_out, _emit(out, corner_out, n, x1, y1, corner[j]))
     if on:
         if is_closed and starts_on and first < k:
             # Continue the last dash into the first: copy the first dash's
             # points (its start is this end) and drop the first dash.
             for v in range(begin[first] + 1, end[first]):
-                n = _emit(out, corner_out, n, out[v, 0], out[v, 1], corner_out[v])
+                n = _carry(tangent_out, v, tangent_out,
+                           _emit(out, corner_out, n, out[v, 0], out[v, 1], corner_out[v]))
             begin[first] = end[first]
         end[k] = n
         k += 1
@@ -117,17 +128,20 @@ def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_ou
 
 
 @kernel
-def dash_polylines(verts, starts, corner, closed, pattern, phase, max_dashes):
+def dash_polylines(verts, starts, corner, tangent, closed, pattern, phase, max_dashes):
     """The dashes of flattened contours as open polylines.
 
-    Returns (vertices, corner flags, begin, end): dash i is
-    vertices[begin[i]:end[i]].  ``max_dashes`` bounds the output (see
-    dash_count, which the caller checks first).
+    Returns (vertices, corner flags, tangents, begin, end): dash i is
+    vertices[begin[i]:end[i]]; ``tangent`` (flatten.flatten_path's, or
+    (0, 4)) is carried to the vertices kept, zero at the dash ends made
+    inside a chord.  ``max_dashes`` bounds the output (see dash_count,
+    which the caller checks first).
     """
     dashes = int(max_dashes) + 4
     size = verts.shape[0] + 2 * dashes + 2 * starts.shape[0] + 16
     out = np.empty((size, 2))
     corner_out = np.zeros(size, dtype=np.uint8)
+    tangent_out = np.zeros((size if tangent.shape[0] > 0 else 0, 4))
     begin = np.empty(dashes, dtype=np.int64)
     end = np.empty(dashes, dtype=np.int64)
     n = 0
@@ -137,6 +151,6 @@ def dash_polylines(verts, starts, corner, closed, pattern, phase, max_dashes):
         b = starts[c + 1]
         if b - a < 2 and not (b - a == 1 and closed[c] != 0):
             continue
-        n, k = _dash_contour(verts, corner, a, b, closed[c] != 0, pattern, phase,
-                             out, corner_out, n, begin, end, k)
-    return out[:n], corner_out[:n], begin[:k], end[:k]
+        n, k = _dash_contour(verts, corner, tangent, a, b, closed[c] != 0, pattern, phase,
+                             out, corner_out, tangent_out, n, begin, end, k)
+    return out[:n], corner_out[:n], tangent_out[:n], begin[:k], end[:k]

@@ -14,16 +14,11 @@ import numpy as np
 from ._jit import kernel
 from .composite import composite_spans
 from .dash import dash_count, dash_polylines
-from .exact import exact_cells
-from .flatten import flatten_path_sized
+from .exact import resolve_overlaps
+from .flatten import flatten_path_hairline, flatten_path_sized, flatten_path_tangents
 from .scan import cells_to_spans, polylines_to_cells
 from .hairline import hairline_polylines_sized
 from .stroke import stroke_polylines_sized
-
-#: Paths with more cells than this keep plain accumulation even where they
-#: overlap: the exact cut costs O(k^2) in the pieces k of a row, and paths
-#: this large are mostly many crossings (one 10000-cubic scribble, say).
-EXACT_MAX_CELLS = 200_000
 
 #: How far outside the canvas curves are still subdivided finely (pixels).
 #: Zero would do for exactness (see flatten.py); a margin keeps pieces that
@@ -51,35 +46,20 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
     scratch buffer.
     """
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
-    verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip, False)
+    verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip)
     cells = polylines_to_cells(verts, starts, width, height, antialias)
     return resolved_spans(verts, starts, cells, width, height, evenodd, antialias, scratch)
 
 
 @kernel
 def resolved_spans(verts, starts, cells, width, height, evenodd, antialias, scratch):
-    """Spans of accumulated cells; in the rows where that finds parts of the
-    path overlapping (a winding above 1) and the rows either side, spans of
-    the exactly cut region instead (kernels/exact.py), for paths of at most
-    EXACT_MAX_CELLS cells."""
-    pos, cov, scratch, hot = cells_to_spans(cells, width, evenodd, scratch)
-    if not antialias or hot.shape[0] == 0 or cells.shape[0] > EXACT_MAX_CELLS:
-        return pos, cov, scratch
-    first = hot.min() - 1
-    wanted = np.zeros(hot.max() + 2 - first, dtype=np.bool_)
-    for h in hot:
-        wanted[h - first - 1] = True
-        wanted[h - first] = True
-        wanted[h - first + 1] = True
-    exact, ok = exact_cells(verts, starts, width, height, evenodd, first, wanted)
-    if not ok:
-        return pos, cov, scratch
-    epos, ecov, scratch, _ = cells_to_spans(exact, width, False, scratch)
-    keep = np.empty(pos.shape[0], dtype=np.bool_)
-    for i in range(pos.shape[0]):
-        r = pos[i, 0] - first
-        keep[i] = not (0 <= r < wanted.shape[0] and wanted[r])
-    return np.concatenate((pos[keep], epos)), np.concatenate((cov[keep], ecov)), scratch
+    """Spans of the accumulated cells, corrected where parts of the path
+    overlap so that every pixel gets the exact area of the filled region
+    (kernels/exact.py)."""
+    if antialias:
+        cells = resolve_overlaps(verts, starts, cells, width, height, evenodd)
+    pos, cov, scratch, _ = cells_to_spans(cells, width, evenodd, scratch)
+    return pos, cov, scratch
 
 
 @kernel
@@ -121,24 +101,28 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
     the dash pattern would make more than ``max_dashes`` dashes nothing is
     built and ``dashes`` is that count, else it is 0.
     """
-    # Tangent stubs orient caps and joins; a hairline has neither (Skia draws
-    # its segments, chords included, as they come).
-    verts, starts, corner, closed = flatten_path_sized(verbs, points, tol, clip, not hairline)
+    # Caps and corner joins are built on the curves' true end tangents; a
+    # hairline has neither (Skia draws its segments, chords included, as they come).
+    if hairline:
+        verts, starts, corner, closed = flatten_path_hairline(verbs, points, tol, clip, matrix)
+        tangent = np.zeros((0, 4))
+    else:
+        verts, starts, corner, closed, tangent = flatten_path_tangents(verbs, points, tol, clip)
     begin = starts[:-1]
     end = starts[1:]
     if pattern.shape[0] > 0:
         dashes = dash_count(verts, starts, closed, pattern)
         if dashes > max_dashes:
             return np.empty((0, 2)), np.zeros(1, dtype=np.int64), dashes
-        verts, corner, begin, end = dash_polylines(verts, starts, corner, closed, pattern,
-                                                   phase, dashes)
+        verts, corner, tangent, begin, end = dash_polylines(verts, starts, corner, tangent,
+                                                            closed, pattern, phase, dashes)
         closed = np.zeros(begin.shape[0], dtype=np.uint8)
     if hairline:
         verts = _map_points(verts.copy(), matrix)
         outline, ostarts = hairline_polylines_sized(verts, begin, end, closed, extend)
         return outline, ostarts, 0.0
-    outline, ostarts = stroke_polylines_sized(verts, corner, begin, end, closed, r, join,
-                                              cap, miter_limit, tol)
+    outline, ostarts = stroke_polylines_sized(verts, corner, tangent, begin, end, closed, r,
+                                              join, cap, miter_limit, tol)
     return _map_points(outline, matrix), ostarts, 0.0
 
 

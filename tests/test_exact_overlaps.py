@@ -1,0 +1,100 @@
+"""Exact coverage where a path overlaps itself (kernels/exact.py), on generated paths.
+
+Self-crossing polygons, overlapping subpaths, contours nested within a pixel
+of each other, retraced edges and paths hanging off the canvas, under both
+fill rules, against tests/oracle.py's exact region (shapely faces and
+winding numbers). Polygons have no flattening error, so every pixel must be
+within the 8-bit rounding of the truth (0.5/255) plus float noise; curves
+within the flattening tolerance (chords within 0.01 px: 2.6/255 at most in a
+pixel). Plain accumulation misses these by up to 255/255 (a +1 and a -1 lobe
+cancelling, two coincident edges counted twice).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import bezraster as br
+from oracle import exact_coverage
+
+pytestmark = pytest.mark.kernels
+
+W, H = 40, 32
+POLYGON_MAX = 0.5 + 1e-6   # 1/255: 8-bit rounding
+CURVE_MAX = 3.1            # 1/255: chords within 0.01 px, and rounding
+
+coordinate = st.floats(-6.0, 46.0, allow_nan=False)
+point = st.tuples(coordinate, coordinate)
+
+
+def polygon_path(contours) -> br.Path:
+    path = br.Path()
+    for pts in contours:
+        path.move_to(*pts[0])
+        for p in pts[1:]:
+            path.line_to(*p)
+        path.close()
+    return path
+
+
+def error(path: br.Path, rule: str) -> float:
+    alpha = br.Canvas(W, H).fill(path, (0, 0, 0, 1), fill_rule=rule).to_premultiplied()[..., 3]
+    return float(np.abs(alpha / 255.0 - exact_coverage(path.verbs, path.points, W, H, rule)).max()
+                 * 255.0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(contours=st.lists(st.lists(point, min_size=3, max_size=9), min_size=1, max_size=3),
+       rule=st.sampled_from(["nonzero", "evenodd"]))
+def test_self_crossing_polygons_are_exact(contours, rule):
+    assert error(polygon_path(contours), rule) <= POLYGON_MAX
+
+
+@settings(max_examples=40, deadline=None)
+@given(start=point, controls=st.lists(point, min_size=6, max_size=12).filter(
+    lambda c: len(c) % 3 == 0), rule=st.sampled_from(["nonzero", "evenodd"]))
+def test_self_crossing_cubics_are_exact(start, controls, rule):
+    path = br.Path().move_to(*start)
+    for i in range(0, len(controls), 3):
+        path.cubic_to(*controls[i], *controls[i + 1], *controls[i + 2])
+    assert error(path.close(), rule) <= CURVE_MAX
+
+
+@settings(max_examples=40, deadline=None)
+@given(x=st.floats(2.0, 20.0), y=st.floats(2.0, 14.0), size=st.floats(3.0, 16.0),
+       shift=st.tuples(st.floats(-0.9, 0.9), st.floats(-0.9, 0.9)), same=st.booleans(),
+       rule=st.sampled_from(["nonzero", "evenodd"]))
+def test_nested_and_offset_contours_within_a_pixel_are_exact(x, y, size, shift, same, rule):
+    """Two squares less than a pixel apart, wound the same way or not: no edge
+    need cross another for a pixel to hold windings 0, 1 and 2."""
+    a = [(x, y), (x + size, y), (x + size, y + size), (x, y + size)]
+    b = [(px + shift[0], py + shift[1]) for px, py in a]
+    assert error(polygon_path([a, b if same else b[::-1]]), rule) <= POLYGON_MAX
+
+
+@pytest.mark.parametrize("rule", ["nonzero", "evenodd"])
+def test_known_overlaps_are_exact(rule):
+    figure_eight = [(5.3, 5.2), (35.1, 27.4), (35.1, 5.2), (5.3, 27.4)]  # +1 and -1 lobes
+    retraced = [(3.3, 4.1), (30.7, 20.2), (3.3, 4.1), (30.7, 20.2)]  # coincident edges
+    off_left = [(-10, 5), (25, 30), (25, 5), (-10, 30)]              # crossing beyond x = 0
+    for contours in ([figure_eight], [retraced, figure_eight], [off_left]):
+        assert error(polygon_path(contours), rule) <= POLYGON_MAX
+
+
+def test_plain_accumulation_would_fail_these():
+    """The cases above are not exact by accident: the cells alone (no
+    resolution) are far off on them."""
+    from bezraster.flatten import flatten_path
+    from bezraster.kernels.scan import cells_to_spans, polylines_to_cells
+    path = polygon_path([[(5.3, 5.2), (35.1, 27.4), (35.1, 5.2), (5.3, 27.4)]])  # crossing
+    verts, starts = flatten_path(path.verbs, path.points, 0.01)
+    cells = polylines_to_cells(verts, starts, float(W), float(H), True)
+    pos, cov, _, _ = cells_to_spans(cells, float(W), False, np.zeros(0))
+    mask = np.zeros((H, W))
+    for (row, x0, x1), c in zip(pos, cov):
+        mask[row, x0:x1] = c
+    truth = exact_coverage(path.verbs, path.points, W, H, "nonzero")
+    assert np.abs(mask - truth).max() * 255 > 50
