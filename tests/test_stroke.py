@@ -319,3 +319,13 @@ def test_off_canvas_and_huge_strokes_cost_little():
     canvas.stroke(huge, "black", width=5)
     canvas.stroke(br.Path.circle(32, 32, 1e9), "black", width=10)
     assert time.perf_counter() - t0 < 1.0
+
+
+@pytest.mark.parametrize("cap", ["round", "square"])
+def test_a_dot_inside_another_stroke_unites_with_it(cap):
+    """Every piece of an outline is wound the same way, dots (zero-length
+    subpaths, cusps) included: where one lies inside another subpath's stroke
+    the union is solid, with no hole where windings of opposite sign cancel."""
+    path = br.Path().move_to(5, 10).line_to(35, 10).move_to(20, 10.5).line_to(20, 10.5)
+    alpha = br.Canvas(40, 20).stroke(path, "black", width=6, cap=cap).to_premultiplied()[..., 3]
+    assert (alpha[8:13, 17:24] == 255).all()

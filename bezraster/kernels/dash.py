@@ -22,6 +22,7 @@ import math
 import numpy as np
 
 from ._jit import kernel
+from .flatten import polyline_tangent
 
 
 @kernel
@@ -64,6 +65,17 @@ def _carry(tangent, v, tangent_out, n):
     return n
 
 
+@kernel(inline=True)
+def _end_tangent(verts, corner, tangent, a, b, closed, i, j, t, tangent_out, n, c):
+    """A dash end made inside the chord i -> j: its tangent estimate
+    (flatten.polyline_tangent) into columns c, c + 1 of output vertex n - 1."""
+    if tangent.shape[0] > 0:
+        tx, ty = polyline_tangent(verts, corner, tangent, a, b, closed, i, j, t)
+        tangent_out[n - 1, c] = tx
+        tangent_out[n - 1, c + 1] = ty
+    return n
+
+
 @kernel
 def _start_state(pattern, phase):
     """(index, remaining length) of the interval the pattern is in at phase."""
@@ -103,11 +115,15 @@ def _dash_contour(verts, corner, tangent, a, b, is_closed, pattern, phase, out, 
             x, y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
             if on:
                 n = _emit(out, corner_out, n, x, y, 0)
+                n = _end_tangent(verts, corner, tangent, a, b, is_closed, a + s - 1, j, t,
+                                 tangent_out, n, 0)
                 end[k] = n
                 k += 1
             else:
                 begin[k] = n
                 n = _emit(out, corner_out, n, x, y, 0)
+                n = _end_tangent(verts, corner, tangent, a, b, is_closed, a + s - 1, j, t,
+                                 tangent_out, n, 2)
             on = not on
             i = (i + 1) % pattern.shape[0]
             rem = pattern[i]
@@ -133,9 +149,10 @@ def dash_polylines(verts, starts, corner, tangent, closed, pattern, phase, max_d
 
     Returns (vertices, corner flags, tangents, begin, end): dash i is
     vertices[begin[i]:end[i]]; ``tangent`` (flatten.flatten_path's, or
-    (0, 4)) is carried to the vertices kept, zero at the dash ends made
-    inside a chord.  ``max_dashes`` bounds the output (see dash_count,
-    which the caller checks first).
+    (0, 4)) is carried to the vertices kept, and the dash ends made inside a
+    chord get the curve's tangent there, estimated (flatten.polyline_tangent).
+    ``max_dashes`` bounds the output (see dash_count, which the caller
+    checks first).
     """
     dashes = int(max_dashes) + 4
     size = verts.shape[0] + 2 * dashes + 2 * starts.shape[0] + 16

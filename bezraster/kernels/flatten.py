@@ -539,6 +539,55 @@ def _end_tangent(x0, y0, points, first, count, reverse):
     return 0.0, 0.0
 
 
+@kernel(inline=True)
+def _vertex_tangent(verts, corner, tangent, a, b, closed, v, arriving):
+    """A unit tangent estimate at vertex v of the polyline verts[a:b]: the
+    curve's own (``tangent``) where known, the bisector of the two chords at
+    a vertex inside a flattened curve (within O(turn^2) of the curve's),
+    else the chord on the side asked for (a corner between lines)."""
+    c = 0 if arriving else 2
+    if tangent.shape[0] > 0 and (tangent[v, c] != 0.0 or tangent[v, c + 1] != 0.0):
+        return tangent[v, c], tangent[v, c + 1]
+    prev = v - 1 if v > a else (b - 1 if closed else -1)
+    nxt = v + 1 if v < b - 1 else (a if closed else -1)
+    ix = iy = ox = oy = 0.0
+    if prev >= 0:
+        ix, iy = verts[v, 0] - verts[prev, 0], verts[v, 1] - verts[prev, 1]
+        li = math.sqrt(ix * ix + iy * iy)
+        if li > 0.0:
+            ix, iy = ix / li, iy / li
+    if nxt >= 0:
+        ox, oy = verts[nxt, 0] - verts[v, 0], verts[nxt, 1] - verts[v, 1]
+        lo = math.sqrt(ox * ox + oy * oy)
+        if lo > 0.0:
+            ox, oy = ox / lo, oy / lo
+    if corner[v] == 0 and prev >= 0 and nxt >= 0:
+        ix, iy = ix + ox, iy + oy
+    elif not arriving and nxt >= 0:
+        ix, iy = ox, oy
+    length = math.sqrt(ix * ix + iy * iy)
+    if length == 0.0:
+        return 0.0, 0.0
+    return ix / length, iy / length
+
+
+@kernel
+def polyline_tangent(verts, corner, tangent, a, b, closed, i, j, t):
+    """A unit tangent estimate of the curve at the point a fraction t along
+    the chord from vertex i to vertex j of the polyline verts[a:b] (a dash
+    end): the estimates at both vertices (_vertex_tangent) interpolated,
+    which follows the curve's turn along the chord where the chord's own
+    direction is off by up to half of it.  (0, 0) if nothing is known."""
+    ux, uy = _vertex_tangent(verts, corner, tangent, a, b, closed, i, False)
+    wx, wy = _vertex_tangent(verts, corner, tangent, a, b, closed, j, True)
+    x = (1.0 - t) * ux + t * wx
+    y = (1.0 - t) * uy + t * wy
+    length = math.sqrt(x * x + y * y)
+    if length == 0.0:
+        return 0.0, 0.0
+    return x / length, y / length
+
+
 @kernel
 def estimate_vertices(verbs, points, tol):
     """A buffer size for flatten_path: Wang counts, each capped at 4096.

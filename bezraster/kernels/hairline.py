@@ -199,11 +199,11 @@ def hairline_polylines(verts, begin, end, closed, extend, out, starts):
         if is_closed and m > 1 and px[m - 1] == px[0] and py[m - 1] == py[0]:
             m -= 1
         if m == 1 and extend > 0.0 and (end[i] - begin[i] > 1 or is_closed):
-            nc = _begin(starts, nc, n)
+            nc = _begin(starts, nc, n)  # wound as the parallelograms are
             n = _put(out, n, px[0] - extend, py[0] - 0.5)
-            n = _put(out, n, px[0] + extend, py[0] - 0.5)
-            n = _put(out, n, px[0] + extend, py[0] + 0.5)
             n = _put(out, n, px[0] - extend, py[0] + 0.5)
+            n = _put(out, n, px[0] + extend, py[0] + 0.5)
+            n = _put(out, n, px[0] + extend, py[0] - 0.5)
         elif m >= 2:
             n, nc = _chain(px, py, m, is_closed, extend, piece, kite, out, n, starts, nc)
     _begin(starts, nc, n)

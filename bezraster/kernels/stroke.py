@@ -21,6 +21,9 @@ and all wound the same way:
   limit), round sector or bevel triangle;
 * at the ends of an open polyline the caps (square: a rectangle, round: a
   half disk), on the true tangents; a polyline of zero length is a dot;
+* at a vertex inside a curve whose two chords are too short to cover it,
+  the sector the inner half of the normal sweeps there too (the SVG
+  definition's region: a thick pen on a tight turn, a near-cusp);
 * at a cubic's cusp (flatten.cusp_parameter, Skia's test), a disk, which
   Skia adds there where the SVG definition sweeps nothing;
 * dashes are open polylines of their own.
@@ -148,17 +151,19 @@ def _cap(out, n, ex, ey, dx, dy, r, cap, tol):
 
 @kernel
 def _dot(out, n, starts, nc, x, y, r, cap, tol):
-    """A zero-length stroke: a disc (round cap) or an upright square."""
+    """A zero-length stroke: a disc (round cap) or an upright square, wound
+    as every piece of an outline is (negative shoelace area with y down), so
+    that it unites with the others."""
     if cap == CAP_BUTT:
         return n, nc
     nc = _begin(starts, nc, n)
     if cap == CAP_SQUARE:
         n = _put(out, n, x - r, y - r)
-        n = _put(out, n, x + r, y - r)
+        n = _put(out, n, x - r, y + r)
         n = _put(out, n, x + r, y + r)
-        return _put(out, n, x - r, y + r), nc
+        return _put(out, n, x + r, y - r), nc
     n = _put(out, n, x + r, y)
-    return _arc(out, n, x, y, r, 0.0, 0.0, 1.0, 2.0 * math.pi, r, tol), nc
+    return _arc(out, n, x, y, r, 0.0, 0.0, -1.0, 2.0 * math.pi, r, tol), nc
 
 
 # --- one polyline's geometry ---------------------------------------------------------------
@@ -487,6 +492,38 @@ def _interior_kite(k, m, px, py, seg, clips, r):
     return side, xx, xy
 
 
+@kernel
+def _inner_sector(out, n, starts, nc, vx, vy, ux, uy, lu, wx, wy, lw, r, tol):
+    """The sector the inner half of the pen's normal sweeps at a vertex inside
+    a curve, turning from chord u (length lu) to chord w (length lw), as a
+    contour of its own when the two chords' rectangles do not cover it
+    (chords shorter than r sin(turn / 2): a thick pen on a tight turn or a
+    near-cusp).  An arc point at angle a from u's normal is in u's rectangle
+    when r sin(a) <= lu and in w's when r sin(turn - a) <= lw."""
+    cross = ux * wy - uy * wx
+    dot = ux * wx + uy * wy
+    theta = math.atan2(abs(cross), dot)
+    covered = True
+    for i in range(9):
+        a = theta * i / 8.0
+        if r * math.sin(a) > lu and r * math.sin(theta - a) > lw:
+            covered = False
+    if covered:
+        return n, nc
+    side = 1.0 if cross > 0.0 else -1.0
+    ax, ay = -side * r * uy, side * r * ux  # A - V and B - V: the inner offset corners
+    bx, by = -side * r * wy, side * r * wx
+    nc = _begin(starts, nc, n)
+    n = _put(out, n, vx, vy)
+    if ax * by - ay * bx > 0.0:  # wound as the pieces are: V, B, arc back to A
+        n = _put(out, n, vx + bx, vy + by)
+        n = _arc(out, n, vx, vy, bx, by, ax / r, ay / r, theta, r, tol)
+        return _put(out, n, vx + ax, vy + ay), nc
+    n = _put(out, n, vx + ax, vy + ay)
+    n = _arc(out, n, vx, vy, ax, ay, bx / r, by / r, theta, r, tol)
+    return _put(out, n, vx + bx, vy + by), nc
+
+
 # --- whole polylines -----------------------------------------------------------------------
 
 @kernel
@@ -623,9 +660,15 @@ def stroke_polylines(verts, corner, tangent, begin, end, closed, r, join, cap, l
               kite, back_dirs, back_kinds, work)
         n, nc = _outline(px, py, seg, m, is_closed, q, dirs, kinds, kite, r, join, cap, limit,
                          tol, out, n, starts, nc, back_dirs, back_kinds)
-        for k in range(m):  # a cubic's cusp (flatten.cusp_parameter): a dot, as Skia draws
-            if pc[k] == 2:
+        for k in range(m):
+            if pc[k] == 2:  # a cubic's cusp (flatten.cusp_parameter): a dot, as Skia draws
                 n, nc = _dot(out, n, starts, nc, px[k], py[k], r, CAP_ROUND, tol)
+            if q[k] == 0 and kite[k, 0] == 0.0:
+                a = k - 1 if k > 0 else m - 1
+                if not _straight(seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1]):
+                    n, nc = _inner_sector(out, n, starts, nc, px[k], py[k], seg[a, 0],
+                                          seg[a, 1], seg[a, 2], seg[k, 0], seg[k, 1],
+                                          seg[k, 2], r, tol)
     _begin(starts, nc, n)
     return n, nc
 
