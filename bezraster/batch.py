@@ -18,8 +18,9 @@ where a death is the current job's, reported as its failure.
 
 Exit status (``run`` returns it): 0 every input rendered; 1 some input
 failed; 2 usage errors (bad options, missing inputs, unsupported file
-types, two inputs that would write the same PNG: all found before anything
-is rendered), or every input refused as invalid.
+types, two inputs that would write the same PNG, an output that is one of
+the inputs: all found before anything is rendered), or every input refused
+as invalid.
 """
 
 from __future__ import annotations
@@ -120,6 +121,7 @@ def plan_jobs(inputs, output: str, example: bool = False) -> list[Job]:
         raise UsageError(f"-o {output}: several inputs need a folder, not a .png name")
     jobs = [Job(name, kind, _target(name, output) if to_folder else output) for name, kind in named]
     _refuse_clashes(jobs)
+    _refuse_overwriting_inputs(jobs)
     return jobs
 
 
@@ -138,6 +140,27 @@ def _refuse_clashes(jobs: list[Job]) -> None:
         if key in seen:
             raise UsageError(f"{seen[key].name} and {job.name} would both write {job.target}")
         seen[key] = job
+
+
+def _refuse_overwriting_inputs(jobs: list[Job]) -> None:
+    """An output that is one of the inputs would destroy it.  Files are
+    compared by device and inode, so the same file reached by another name
+    (a symlink, "..", a hard link, another case) is caught too; a target
+    that does not exist yet cannot be an input."""
+    inputs: dict[tuple[int, int], Job] = {}
+    for job in jobs:
+        if job.kind != "example":
+            st = os.stat(job.name)
+            inputs[(st.st_dev, st.st_ino)] = job
+    for job in jobs:
+        try:
+            st = os.stat(job.target)
+        except OSError:
+            continue
+        source = inputs.get((st.st_dev, st.st_ino))
+        if source is not None:
+            raise UsageError(f"-o {job.target}: this is the input {source.name}; writing the PNG "
+                             "there would destroy it")
 
 
 # --------------------------------------------------------- rendering one job

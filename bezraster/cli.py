@@ -48,7 +48,8 @@ def render(inputs, output, example, scale, width, height, background, tolerance,
     """Render JSON scenes and SVG files (or folders of them) to PNG files.
 
     Exit status: 0 all rendered; 1 some input failed; 2 usage errors (bad
-    options, missing inputs, two inputs writing the same PNG) or every input
+    options, missing inputs, two inputs writing the same PNG, an output that
+    is an input) or every input
     refused as invalid.  A failed render leaves no file behind.
     """
     from . import batch

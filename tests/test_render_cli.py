@@ -136,6 +136,38 @@ def test_two_inputs_writing_one_name_are_refused(tmp_path):
     assert invoke("render", tmp_path / "a", "-o", out).exit_code == 2
 
 
+SVG_GOOD = '<svg xmlns="http://www.w3.org/2000/svg" width="8" height="8"><rect width="4" height="4"/></svg>'
+
+
+@pytest.mark.parametrize("ext", [".json", ".svg"])
+@pytest.mark.parametrize("how", ["same name", "dot-dot", "symlink", "hard link", "folder link"])
+def test_an_output_that_is_an_input_is_refused_and_the_input_kept(tmp_path, ext, how):
+    """-o a.json for the input a.json once replaced the scene by a PNG, exit 0."""
+    (tmp_path / "sub").mkdir()
+    src = write(tmp_path, "a" + ext, GOOD if ext == ".json" else SVG_GOOD)
+    before = src.read_bytes()
+    inputs = [src]
+    if how == "same name":
+        out = src
+    elif how == "dot-dot":
+        out = tmp_path / "sub" / ".." / src.name
+    elif how == "symlink":
+        out = tmp_path / "link.png"
+        out.symlink_to(src)
+    elif how == "hard link":
+        out = tmp_path / "other.png"
+        os.link(src, out)
+    else:  # a folder of inputs whose target a.png is a link to the input
+        (tmp_path / "a.png").symlink_to(src)
+        write(tmp_path, "b" + ext, GOOD if ext == ".json" else SVG_GOOD)
+        inputs, out = [tmp_path], tmp_path
+    result = invoke("render", *inputs, "-o", out)
+    assert result.exit_code == 2, result.output
+    assert "is the input" in result.output and "wrote" not in result.output, result.output
+    assert src.read_bytes() == before
+    assert leftovers(tmp_path) == [] and not (tmp_path / "b.png").exists()
+
+
 def test_several_inputs_need_a_folder(tmp_path):
     a, b = write(tmp_path, "a.json", GOOD), write(tmp_path, "b.json", GOOD)
     result = invoke("render", a, b, "-o", tmp_path / "x.png")
