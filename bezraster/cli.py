@@ -49,8 +49,8 @@ def render(inputs, output, example, scale, width, height, background, tolerance,
 
     Exit status: 0 all rendered; 1 some input failed; 2 usage errors (bad
     options, missing inputs, two inputs writing the same PNG, an output that
-    is an input) or every input
-    refused as invalid.  A failed render leaves no file behind.
+    is an input) or every input refused as invalid.  A failed render leaves
+    no file behind.
     """
     from . import batch
     options = batch.Options(scale=_positive(scale, "--scale"), width=width, height=height,
