@@ -1,0 +1,225 @@
+"""Nothing lost: the atomic writer and what it may replace.
+
+Every output of bezraster (Canvas.save, the batch renderer, figures) goes
+through bezraster.atomic.write_atomically; these tests hold it to what a
+user's file system needs: a symlink is written through (its target updated,
+the link kept), what is not a regular file is never replaced (a FIFO or a
+character device is written into, anything else refused), and an existing
+file keeps its permissions.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+import tempfile
+import threading
+
+import pytest
+
+import bezraster as br
+from bezraster import batch
+from bezraster.atomic import write_atomically
+
+PAYLOAD = b"\x89PNG not really, but bytes"
+
+
+def put(fh):
+    fh.write(PAYLOAD)
+
+
+def leftovers(*folders) -> list[str]:
+    return sorted(p for f in folders for p in os.listdir(f) if p.startswith(".bezraster-"))
+
+
+def remembering_temp_folders(monkeypatch) -> list[str]:
+    """Record the folder of every temporary file the writer makes."""
+    folders: list[str] = []
+    real = tempfile.mkstemp
+
+    def mkstemp(*args, **kwargs):
+        folders.append(os.path.realpath(kwargs["dir"]))
+        return real(*args, **kwargs)
+    monkeypatch.setattr(tempfile, "mkstemp", mkstemp)
+    return folders
+
+
+# ------------------------------------------------------------------ symlinks
+def test_a_symlink_is_written_through_with_the_temporary_file_beside_its_target(
+        tmp_path, monkeypatch):
+    (tmp_path / "real").mkdir()
+    (tmp_path / "links").mkdir()
+    target = tmp_path / "real" / "picture.png"
+    target.write_bytes(b"old")
+    link = tmp_path / "links" / "link.png"
+    link.symlink_to(os.path.join("..", "real", "picture.png"))  # relative, as ln -s makes them
+    folders = remembering_temp_folders(monkeypatch)
+    write_atomically(link, put)
+    assert link.is_symlink() and os.readlink(link) == os.path.join("..", "real", "picture.png")
+    assert target.read_bytes() == PAYLOAD
+    assert folders == [str((tmp_path / "real").resolve())]  # the rename stays on one file system
+    assert leftovers(tmp_path / "real", tmp_path / "links") == []
+
+
+def test_a_chain_of_symlinks_and_a_dangling_one(tmp_path):
+    target = tmp_path / "t.png"
+    (tmp_path / "one.png").symlink_to(target)
+    (tmp_path / "two.png").symlink_to(tmp_path / "one.png")
+    write_atomically(tmp_path / "two.png", put)  # dangling: the target is made, as open() would
+    assert target.read_bytes() == PAYLOAD
+    assert (tmp_path / "two.png").is_symlink() and (tmp_path / "one.png").is_symlink()
+
+
+def test_a_symlink_loop_is_an_error_and_leaves_nothing(tmp_path):
+    (tmp_path / "a.png").symlink_to(tmp_path / "b.png")
+    (tmp_path / "b.png").symlink_to(tmp_path / "a.png")
+    with pytest.raises(OSError):
+        write_atomically(tmp_path / "a.png", put)
+    assert (tmp_path / "a.png").is_symlink() and leftovers(tmp_path) == []
+
+
+# ---------------------------------------------------------- not regular files
+def _read_fifo_in_background(fifo, into: list):
+    def read():
+        with open(fifo, "rb") as fh:
+            into.append(fh.read())
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    return reader
+
+
+def _wait_for_reader(fifo, timeout=5.0):
+    """Until a reader has the FIFO open (a non-blocking open for writing
+    then succeeds)."""
+    import time
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        try:
+            os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))
+            return
+        except OSError:
+            time.sleep(0.01)
+    raise AssertionError("the reader never opened the FIFO")
+
+
+@pytest.mark.parametrize("through_link", [False, True])
+def test_a_fifo_is_written_into_not_replaced(tmp_path, through_link):
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    name = fifo
+    if through_link:
+        name = tmp_path / "pipe.png"
+        name.symlink_to(fifo)
+    got: list = []
+    reader = _read_fifo_in_background(fifo, got)
+    _wait_for_reader(fifo)
+    write_atomically(name, put)
+    reader.join(5)
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+    assert got and got[-1].endswith(PAYLOAD)
+    assert leftovers(tmp_path) == []
+
+
+def test_a_fifo_nobody_reads_is_refused_at_once_not_waited_on(tmp_path):
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    with pytest.raises(OSError, match="no reader"):
+        write_atomically(fifo, put)
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode) and leftovers(tmp_path) == []
+
+
+def test_a_character_device_is_written_into_not_replaced(tmp_path):
+    """As root, -o /dev/null once replaced the system's /dev/null by a PNG.
+    Tested on a private node of the null device (1, 3) under tmp, never on
+    /dev/null itself."""
+    node = tmp_path / "null"
+    try:
+        os.mknod(node, 0o666 | stat.S_IFCHR, os.makedev(1, 3))
+    except (PermissionError, OSError) as exc:
+        pytest.skip(f"cannot make a device node here: {exc}")
+    link = tmp_path / "out.png"
+    link.symlink_to(node)
+    for name in (node, link):
+        write_atomically(name, put)
+        assert stat.S_ISCHR(os.stat(node).st_mode)
+        assert os.stat(node).st_rdev == os.makedev(1, 3)
+    assert link.is_symlink() and leftovers(tmp_path) == []
+
+
+def test_a_folder_or_a_socket_is_refused(tmp_path):
+    import socket
+    (tmp_path / "folder.png").mkdir()
+    with pytest.raises(OSError):
+        write_atomically(tmp_path / "folder.png", put)
+    assert (tmp_path / "folder.png").is_dir()
+    path = str(tmp_path / "s.png")
+    with socket.socket(socket.AF_UNIX) as sock:
+        sock.bind(path)
+        with pytest.raises(OSError, match="not a regular file"):
+            write_atomically(path, put)
+        assert stat.S_ISSOCK(os.stat(path).st_mode)
+    assert leftovers(tmp_path) == []
+
+
+# ------------------------------------------------------------------ permissions
+@pytest.mark.parametrize("mode", [0o400, 0o640, 0o600, 0o755])
+def test_an_existing_file_keeps_its_mode(tmp_path, mode):
+    target = tmp_path / "a.png"
+    target.write_bytes(b"old")
+    os.chmod(target, mode)
+    write_atomically(target, put)
+    assert stat.S_IMODE(os.stat(target).st_mode) == mode
+    assert target.read_bytes() == PAYLOAD
+
+
+def test_a_new_file_gets_the_umask_mode(tmp_path):
+    old = os.umask(0o027)
+    try:
+        write_atomically(tmp_path / "new.png", put)
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE(os.stat(tmp_path / "new.png").st_mode) == 0o640
+
+
+# ------------------------------------------------- the three writers share it
+def _canvas_save(name):
+    br.Canvas(4, 4, background="red").save(name)
+
+
+def _batch_write(name):
+    batch.write_atomic(str(name), PAYLOAD)
+
+
+def _figure_write(name):  # an animation: the figure writer's own call of the atomic writer
+    from bezraster.figures.output import save
+    save([br.Canvas(4, 4, background=c) for c in ("red", "blue")], name, duration=0.1)
+
+
+@pytest.mark.parametrize("writer", [_canvas_save, _batch_write, _figure_write])
+def test_every_writer_goes_through_links_and_keeps_modes(tmp_path, writer):
+    target = tmp_path / "real.png"
+    target.write_bytes(b"old")
+    os.chmod(target, 0o444)
+    link = tmp_path / "link.png"
+    link.symlink_to(target)
+    writer(link)
+    assert link.is_symlink() and target.read_bytes() != b"old"
+    assert stat.S_IMODE(os.stat(target).st_mode) == 0o444
+    assert leftovers(tmp_path) == []
+
+
+def test_render_through_a_link_and_into_a_fifo_nobody_reads(tmp_path):
+    from click.testing import CliRunner
+    from bezraster.cli import main
+    src = tmp_path / "a.json"
+    src.write_text('{"width": 8, "height": 8, "shapes": []}')
+    (tmp_path / "real.png").write_bytes(b"old")
+    (tmp_path / "link.png").symlink_to(tmp_path / "real.png")
+    result = CliRunner().invoke(main, ["render", str(src), "-o", str(tmp_path / "link.png")])
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "link.png").is_symlink()
+    assert (tmp_path / "real.png").read_bytes().startswith(b"\x89PNG")
+    os.mkfifo(tmp_path / "pipe.png")
+    result = CliRunner().invoke(main, ["render", str(src), "-o", str(tmp_path / "pipe.png")])
+    assert result.exit_code == 1 and "no reader" in result.output, result.output
+    assert stat.S_ISFIFO(os.stat(tmp_path / "pipe.png").st_mode)
