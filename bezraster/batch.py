@@ -11,10 +11,12 @@ The work is split so that nothing half-done ever reaches the output folder:
   was never written: never a partial PNG, never a good one overwritten
   with garbage.
 
-A worker that dies (killed, out of memory, a crash) breaks the whole
-process pool, and the jobs in flight cannot tell whose fault it was; those
-jobs are therefore rendered again one at a time in a fresh single worker,
-where a death is the current job's, reported as its failure.
+Workers (bezraster/workers.py) take one job at a time, so a worker that
+dies (killed, out of memory, a crash) fails exactly the job it was
+rendering; it is replaced, and the rest of the batch keeps its
+parallelism.  Workers die with the parent, however it ends.  Ctrl-C,
+SIGTERM and SIGHUP (the CLI runs it under workers.stop_on_signals) end the
+workers at once and raise ``Interrupted`` with the summary so far.
 
 Exit status (``run`` returns it): 0 every input rendered; 1 some input
 failed; 2 usage errors (bad options, missing inputs, unsupported file
@@ -25,17 +27,17 @@ as invalid.
 
 from __future__ import annotations
 
+import functools
 import io
 import os
 import signal
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 
 from . import __version__
 from .atomic import write_atomically
+from .workers import Interrupted, map_unordered
 
 INPUT_TYPES = {".json": "scene", ".svg": "svg"}
 #: zlib level for PNGs. Measured on 512-1280 px renders: level 9 is 3 to 9
@@ -79,6 +81,7 @@ class Summary:
     rendered: int = 0
     refused: int = 0
     failed: int = 0
+    not_done: int = 0                # interrupted before these were finished
     seconds: float = 0.0
     messages: list[str] = field(default_factory=list)
 
@@ -90,7 +93,8 @@ class Summary:
 
     def line(self) -> str:
         bad = self.refused + self.failed
-        return f"{self.rendered} rendered, {bad} failed, {self.seconds:.2f} s"
+        left = f", {self.not_done} not rendered" if self.not_done else ""
+        return f"{self.rendered} rendered, {bad} failed{left}, {self.seconds:.2f} s"
 
 
 # ------------------------------------------------------------------- the jobs
@@ -242,7 +246,11 @@ def write_atomic(filename: str, data: bytes) -> None:
 # -------------------------------------------------------------- the batch run
 def run(jobs: list[Job], options: Options, workers: int | None = None,
         progress: bool | None = None, err=None) -> Summary:
-    """Render every job, write the PNGs, report on ``err`` (stderr)."""
+    """Render every job, write the PNGs, report on ``err`` (stderr).
+
+    Interrupted (Ctrl-C, or SIGTERM/SIGHUP under ``stop_on_signals``): the
+    workers are ended at once and ``Interrupted`` is raised with the summary
+    so far (``not_done``: the jobs that were not finished)."""
     err = err or sys.stderr
     workers = max(1, min(workers or default_workers(), len(jobs)))
     if progress is None:
@@ -255,7 +263,13 @@ def run(jobs: list[Job], options: Options, workers: int | None = None,
             for job in jobs:
                 report.outcome(_save(render_job(job, options)))
         else:
-            _run_in_workers(jobs, options, workers, lambda o: report.outcome(_save(o)))
+            map_unordered(functools.partial(render_job, options=options), jobs, workers,
+                          done=lambda o: report.outcome(_save(o)),
+                          died=lambda job: report.outcome(Outcome(job, error=DIED)))
+    except KeyboardInterrupt as exc:
+        summary.not_done = len(jobs) - summary.rendered - summary.refused - summary.failed
+        signum = exc.signum if isinstance(exc, Interrupted) else signal.SIGINT
+        raise Interrupted(signum, summary) from None
     finally:
         report.close()
         summary.seconds = time.perf_counter() - start
@@ -327,78 +341,4 @@ def _quiet_tqdm():
     return Bar
 
 
-def _ignore_sigint() -> None:
-    # Ctrl-C reaches the whole process group; only the parent acts on it
-    # (and ends the workers), so that no worker prints a traceback.
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _pool(workers: int) -> ProcessPoolExecutor:
-    import multiprocessing
-    # fork: the workers start with bezraster already imported (0.6 s each
-    # otherwise).  The parent has no threads of its own yet at this point.
-    context = multiprocessing.get_context("fork") \
-        if "fork" in multiprocessing.get_all_start_methods() else None
-    return ProcessPoolExecutor(workers, mp_context=context, initializer=_ignore_sigint)
-
-
 DIED = "the worker process died while rendering it (killed, out of memory, or a crash)"
-
-
-def _run_in_workers(jobs: list[Job], options: Options, workers: int, done) -> None:
-    lost = _run_pool(jobs, options, workers, done)
-    while lost:  # a worker died: one worker, one job at a time, finds whose job it was
-        lost = _run_one_by_one(lost, options, done)
-
-
-def _run_pool(jobs: list[Job], options: Options, workers: int, done) -> list[Job]:
-    """Render jobs in a pool; returns the jobs lost to a dead worker, in order."""
-    pool = _pool(workers)
-    lost = []
-    try:
-        futures = {pool.submit(render_job, job, options): i for i, job in enumerate(jobs)}
-        for future in as_completed(futures):
-            try:
-                outcome = future.result()
-            except BrokenProcessPool:
-                lost.append(futures[future])
-                continue
-            done(outcome)
-    except BaseException:
-        _end_workers(pool)
-        raise
-    pool.shutdown(wait=True)
-    return [jobs[i] for i in sorted(lost)]
-
-
-def _run_one_by_one(jobs: list[Job], options: Options, done) -> list[Job]:
-    """Render jobs in order in one worker until it dies; the dying job fails,
-    and the jobs after it are returned."""
-    pool = _pool(1)
-    try:
-        for i, job in enumerate(jobs):
-            try:
-                outcome = pool.submit(render_job, job, options).result()
-            except BrokenProcessPool:
-                done(Outcome(job, error=DIED))
-                return jobs[i + 1:]
-            done(outcome)
-    except BaseException:
-        _end_workers(pool)
-        raise
-    pool.shutdown(wait=True)
-    return []
-
-
-def _end_workers(pool: ProcessPoolExecutor) -> None:
-    """Stop at once (Ctrl-C): no new jobs, and the running ones killed; their
-    results would only be thrown away, and nothing of theirs is on disk."""
-    if hasattr(pool, "terminate_workers"):  # Python 3.14
-        pool.terminate_workers()
-        return
-    # Before 3.14 there is no public way; shutdown() forgets the processes,
-    # so take them first.
-    processes = list((getattr(pool, "_processes", None) or {}).values())
-    pool.shutdown(wait=False, cancel_futures=True)
-    for process in processes:
-        process.terminate()

@@ -49,8 +49,9 @@ def render(inputs, output, example, scale, width, height, background, tolerance,
 
     Exit status: 0 all rendered; 1 some input failed; 2 usage errors (bad
     options, missing inputs, two inputs writing the same PNG, an output that
-    is an input) or every input refused as invalid.  A failed render leaves
-    no file behind.
+    is an input) or every input refused as invalid; 128 + n when stopped by
+    signal n (Ctrl-C, SIGTERM, SIGHUP), after a summary line.  A failed or
+    interrupted render leaves no file behind.
     """
     from . import batch
     options = batch.Options(scale=_positive(scale, "--scale"), width=width, height=height,
@@ -62,11 +63,15 @@ def render(inputs, output, example, scale, width, height, background, tolerance,
     if (width or height) and any(job.kind != "svg" for job in work):
         click.echo("bezraster: --width/--height apply to SVG inputs only; scenes keep their "
                    "own size (use --scale)", err=True)
+    from .workers import Interrupted, stop_on_signals
     try:
-        summary = batch.run(work, options, workers=jobs)
-    except KeyboardInterrupt:
-        click.echo("bezraster: interrupted; no partial files were left", err=True)
-        sys.exit(130)
+        with stop_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C
+            summary = batch.run(work, options, workers=jobs)
+    except Interrupted as stop:
+        click.echo(f"bezraster: interrupted by {stop.signal_name}; no partial files were left",
+                   err=True)
+        click.echo(stop.summary.line(), err=True)
+        sys.exit(stop.exit_status)
     click.echo(summary.line(), err=True)
     sys.exit(summary.exit_status)
 

@@ -223,3 +223,157 @@ def test_render_through_a_link_and_into_a_fifo_nobody_reads(tmp_path):
     result = CliRunner().invoke(main, ["render", str(src), "-o", str(tmp_path / "pipe.png")])
     assert result.exit_code == 1 and "no reader" in result.output, result.output
     assert stat.S_ISFIFO(os.stat(tmp_path / "pipe.png").st_mode)
+
+
+# ------------------------------------------------- signals and worker processes
+import json  # noqa: E402
+import signal  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from PIL import Image  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+#: About 0.4 s a render on this machine: a batch of 12 takes a few seconds on 2 workers.
+SLOW = {"width": 2000, "height": 2000, "background": "white", "shapes": [
+    {"path": "M 0 0 " + " ".join(f"L {(i * 7919) % 2000} {(i * 104729) % 2000}"
+                                 for i in range(3000)) + " Z", "fill": "#1f77b480"}]}
+
+
+def session_processes(session: int) -> dict[int, int]:
+    """{pid: parent pid} of the live (not zombie) processes of a session, from /proc."""
+    found = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as fh:
+                fields = fh.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue  # gone meanwhile
+        state, ppid, _, sid = fields[0], int(fields[1]), fields[2], int(fields[3])
+        if sid == session and state != "Z":
+            found[int(entry)] = ppid
+    return found
+
+
+def wait_until(condition, timeout: float, step: float = 0.02) -> bool:
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if condition():
+            return True
+        time.sleep(step)
+    return condition()
+
+
+@pytest.fixture
+def slow_batch(tmp_path):
+    """Start ``render FOLDER -o OUT --jobs 2`` on 12 slow scenes in a session of
+    its own; yields (process, output folder) once the first PNG is written and
+    both workers are up; kills whatever of the session is left afterwards."""
+    if not os.path.isdir("/proc/self"):
+        pytest.skip("needs /proc to list a session's processes")
+    folder = tmp_path / "slow"
+    folder.mkdir()
+    for i in range(12):
+        (folder / f"s{i:02}.json").write_text(json.dumps(SLOW))
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "bezraster", "render", str(folder), "-o", str(out), "--jobs", "2"],
+        cwd=REPO, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        assert wait_until(lambda: out.exists() and any(p.suffix == ".png" for p in out.iterdir()),
+                          120), "the batch wrote nothing"
+        assert wait_until(lambda: len(workers_of(proc.pid)) == 2, 10)
+        yield proc, out
+    finally:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        if proc.poll() is None:
+            proc.kill()
+        proc.communicate()
+
+
+def workers_of(parent: int) -> list[int]:
+    return sorted(pid for pid, ppid in session_processes(parent).items() if ppid == parent)
+
+
+def complete_pngs(out: Path) -> list[str]:
+    """The PNGs in ``out``, each checked whole (a truncated file fails to load)."""
+    names = sorted(p.name for p in out.iterdir() if p.suffix == ".png")
+    for name in names:
+        with Image.open(out / name) as image:
+            image.load()
+            assert image.size == (2000, 2000)
+    assert not [p for p in os.listdir(out) if p.startswith(".bezraster-")]
+    return names
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGHUP])
+def test_sigterm_and_sighup_stop_the_batch_and_leave_no_process(slow_batch, signum):
+    """timeout, docker stop and CI cancellation send SIGTERM to the command,
+    closing a terminal SIGHUP: once, the workers were left orphaned for good."""
+    proc, out = slow_batch
+    os.kill(proc.pid, signum)  # the command only, as docker stop does: not its group
+    _, stderr = proc.communicate(timeout=30)
+    assert proc.returncode == 128 + signum, stderr
+    assert f"interrupted by {signal.Signals(signum).name}" in stderr, stderr
+    assert "Traceback" not in stderr
+    written = complete_pngs(out)
+    assert 1 <= len(written) < 12
+    assert f"{len(written)} rendered, 0 failed, {12 - len(written)} not rendered" in stderr, stderr
+    assert wait_until(lambda: not session_processes(proc.pid), 5), session_processes(proc.pid)
+
+
+def test_workers_exit_on_their_own_when_the_parent_is_killed(slow_batch):
+    proc, _ = slow_batch
+    assert len(workers_of(proc.pid)) == 2
+    os.kill(proc.pid, signal.SIGKILL)  # no handler runs: the workers must notice by themselves
+    proc.wait(10)
+    assert wait_until(lambda: not session_processes(proc.pid), 5), session_processes(proc.pid)
+
+
+def test_a_killed_worker_is_replaced_and_the_batch_keeps_two_workers(slow_batch):
+    proc, out = slow_batch
+    first = workers_of(proc.pid)
+    os.kill(first[0], signal.SIGKILL)  # the OOM killer, say
+    assert wait_until(lambda: first[0] not in workers_of(proc.pid)
+                      and len(workers_of(proc.pid)) == 2, 5), workers_of(proc.pid)
+    assert first[1] in workers_of(proc.pid)  # the other one carried on
+    _, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 1, stderr
+    assert stderr.count("the worker process died") == 1, stderr
+    assert len(complete_pngs(out)) == 11 and "11 rendered, 1 failed" in stderr, stderr
+
+
+def test_after_a_worker_dies_the_rest_of_the_batch_still_runs_in_parallel(tmp_path, monkeypatch):
+    """Each job notes the pid that rendered it; the jobs after the one that
+    kills its worker must not all land in one process."""
+    from click.testing import CliRunner
+    from bezraster.cli import main
+    folder, pids = tmp_path / "scenes", tmp_path / "pids"
+    folder.mkdir()
+    pids.mkdir()
+    names = ["a", "b_dies"] + [f"c{i}" for i in range(8)]
+    for name in names:
+        (folder / f"{name}.json").write_text('{"width": 8, "height": 8, "shapes": []}')
+    real = batch._render
+
+    def render(job, options):  # workers are forked: they run this
+        if "b_dies" in job.name:
+            os._exit(3)
+        (pids / Path(job.name).stem).write_text(str(os.getpid()))
+        time.sleep(0.3)
+        return real(job, options)
+    monkeypatch.setattr(batch, "_render", render)
+    result = CliRunner().invoke(main, ["render", str(folder), "-o", str(tmp_path / "out"),
+                                       "--jobs", "2"])
+    assert result.exit_code == 1, result.output
+    assert "b_dies.json: the worker process died" in result.output
+    assert "9 rendered, 1 failed" in result.output
+    after = {(pids / f"c{i}").read_text() for i in range(8)}
+    assert len(after) >= 2, f"the 8 jobs after the death all ran in {after}"
