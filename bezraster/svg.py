@@ -751,17 +751,35 @@ def _choice(values, key: str, allowed: tuple, default: str) -> str:
 
 def _paint(values, key: str):
     """(r, g, b, a) floats of the fill or stroke paint, None for none."""
-    import svgelements as se
     value = values.get(key)
     if value is None or str(value).strip() in ("none", ""):
         return None
-    color = se.Color(str(value).strip())
-    if color.value is None:
+    rgba = _css_color(str(value).strip())
+    if rgba is None:
         return None
-    alpha = color.alpha / 255.0 * _opacity(values.get(f"{key}-opacity"))
+    alpha = rgba[3] * _opacity(values.get(f"{key}-opacity"))
     if alpha <= 0.0:
         return None
-    return (color.red / 255.0, color.green / 255.0, color.blue / 255.0, alpha)
+    return (*rgba[:3], alpha)
+
+
+def _css_color(text: str):
+    """(r, g, b, a) floats, or None for no colour.  Names, hex and rgb()/hsl()
+    are read by bezraster.color, as for Canvas and scenes (one colour for one
+    string everywhere, out-of-range values clamped as CSS does); the rest
+    (rgba() and hsla(), whose alpha Pillow would take in 0..255 where CSS
+    has 0..1, transparent, CSS 4 syntax) by svgelements, which follows CSS."""
+    import svgelements as se
+    from .color import parse_color
+    if not text[:4].lower() in ("rgba", "hsla", "hsv(", "hsb("):
+        try:
+            return parse_color(text)
+        except ValueError:
+            pass
+    color = se.Color(text)
+    if color.value is None:
+        return None
+    return (color.red / 255.0, color.green / 255.0, color.blue / 255.0, color.alpha / 255.0)
 
 
 def _faded(color, alpha: float):

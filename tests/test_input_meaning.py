@@ -1,0 +1,106 @@
+"""What inputs mean: colour strings out of range, font-relative SVG units,
+the tolerance's bounds, and one policy for numbers at every entry point."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import bezraster as br
+from bezraster.cli import main
+from bezraster.color import parse_color
+
+# ------------------------------------------------------------------ colours
+# CSS clamps what is out of range (CSS Color 3, 4.2.1 and 4.2.4): rgb()
+# components to 0..255, hsl() saturation and lightness to 0..100%.
+OUT_OF_RANGE = {
+    "rgb(300,0,0)": (255, 0, 0),          # drew (44, 1, 0): 300 wrapped modulo 256
+    "rgb(999,999,999)": (255, 255, 255),  # drew (231, 231, 231)
+    "rgb(200%, 0%, 300%)": (255, 0, 255),
+    "hsl(0,200%,50%)": (255, 0, 0),       # drew (127, 131, 255)
+    "hsl(120, 100%, 150%)": (255, 255, 255),
+    "hsl(240, 500%, 40%)": (0, 0, 204),
+    "rgb(-5, 300, 0)": (0, 255, 0),       # refused by Canvas, clamped by SVG
+    "hsl(-120, 100%, 50%)": (0, 0, 255),  # hue wraps
+    "hsl(600, 100%, 50%)": (0, 0, 255),   # svgelements drew (0, 0, 255) at 600, grey at 720
+    "hsl(720, 50%, 50%)": (191, 64, 64),
+}
+
+
+def _pixel(canvas) -> tuple:
+    return tuple(int(v) for v in canvas.to_array()[1, 1, :3])
+
+
+def _by_canvas_background(text):
+    return _pixel(br.Canvas(4, 4, background=text))
+
+
+def _by_canvas_fill(text):
+    return _pixel(br.Canvas(4, 4).fill(br.Path.rect(0, 0, 4, 4), text))
+
+
+def _by_canvas_stroke(text):
+    return _pixel(br.Canvas(4, 4).stroke(br.Path().move_to(0, 1.5).line_to(4, 1.5), text, width=3))
+
+
+def _by_scene(text):
+    return _pixel(br.render({"width": 4, "height": 4, "background": text, "shapes": [
+        {"path": "M 0 0 H 2 V 2 H 0 Z", "fill": text}]}))
+
+
+def _by_render_background(text):
+    return _pixel(br.render({"width": 4, "height": 4, "shapes": []}, background=text))
+
+
+def _by_svg(text):
+    return _pixel(br.render_svg(f'<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4">'
+                                f'<rect width="4" height="4" fill="{text}"/></svg>'))
+
+
+def _by_cli_background(text, tmp_path):
+    from PIL import Image
+    src = tmp_path / "s.json"
+    src.write_text(json.dumps({"width": 4, "height": 4, "shapes": []}))
+    out = tmp_path / "s.png"
+    result = CliRunner().invoke(main, ["render", str(src), "-o", str(out), "--background", text])
+    assert result.exit_code == 0, result.output
+    return tuple(int(v) for v in np.asarray(Image.open(out))[1, 1, :3])
+
+
+ENTRY_POINTS = [_by_canvas_background, _by_canvas_fill, _by_canvas_stroke, _by_scene,
+                _by_render_background, _by_svg]
+
+
+@pytest.mark.parametrize("text", sorted(OUT_OF_RANGE))
+def test_out_of_range_colour_strings_clamp_as_css_does_at_every_entry_point(text, tmp_path):
+    expected = OUT_OF_RANGE[text]
+    r, g, b, a = parse_color(text)
+    assert all(0.0 <= c <= 1.0 for c in (r, g, b, a)), (r, g, b, a)
+    assert tuple(round(c * 255) for c in (r, g, b)) == expected
+    got = {f.__name__: f(text) for f in ENTRY_POINTS}
+    got["cli --background"] = _by_cli_background(text, tmp_path)
+    assert set(got.values()) == {expected}, got
+
+
+@settings(deadline=None, max_examples=60)
+@given(st.integers(0, 2000), st.integers(0, 2000), st.integers(0, 2000))
+def test_rgb_components_clamp_to_255(r, g, b):
+    got = parse_color(f"rgb({r}, {g}, {b})")
+    assert got == (min(r, 255) / 255, min(g, 255) / 255, min(b, 255) / 255, 1.0)
+
+
+@settings(deadline=None, max_examples=60)
+@given(st.integers(-1000, 1000), st.integers(-50, 400), st.integers(-50, 400))
+def test_hsl_out_of_range_is_the_clamped_colour_everywhere(h, s, lightness):
+    import colorsys
+    text = f"hsl({h}, {s}%, {lightness}%)"
+    css = colorsys.hls_to_rgb((h % 360) / 360, min(max(lightness, 0), 100) / 100,
+                              min(max(s, 0), 100) / 100)  # CSS: hue wraps, the rest clamps
+    got = parse_color(text)
+    assert max(abs(round(g * 255) - c * 255) for g, c in zip(got, css)) <= 0.5 + 1e-9
+    assert _by_svg(text) == _by_canvas_fill(text) == tuple(round(g * 255) for g in got[:3])
