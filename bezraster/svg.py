@@ -36,7 +36,8 @@ Three stages, each refusing what it cannot handle before the next one runs:
    paint's alpha, which is the same picture.
 
 Sizes: the document's size is its ``width``/``height`` (units px, in, cm, mm,
-pt, pc, em, ex; at 96 px per inch), a missing one taken from the viewBox's
+pt, pc at 96 px per inch; em, ex: bezraster/svgunits.py, which resolves
+font-relative units everywhere), a missing one taken from the viewBox's
 aspect ratio, else the viewBox's size, else 300 x 150 (CSS's default object
 size).  ``render_svg(width=, height=)`` replaces the document's viewport
 size (one of them alone keeps the aspect ratio), and the viewBox is then
@@ -61,6 +62,7 @@ import numpy as np
 from .canvas import MAX_PIXELS, MAX_SIDE, Canvas
 from .flatten import check_tolerance
 from .path import CIRCLE_K, Path
+from .svgunits import DEFAULT_FONT_SIZE, font_size_px, length_px, resolve_font_units
 
 #: Most elements a document may have, counted after ``use`` expansion.
 MAX_ELEMENTS = 50_000
@@ -74,9 +76,6 @@ SVG_NS = "http://www.w3.org/2000/svg"
 XLINK_HREF = "{http://www.w3.org/1999/xlink}href"
 #: CSS's default object size, for a document with neither size nor viewBox.
 DEFAULT_SIZE = (300.0, 150.0)
-#: Length units in px (CSS: 96 px per inch; em and ex at a 16 px font).
-UNITS = {"": 1.0, "px": 1.0, "in": 96.0, "cm": 96.0 / 2.54, "mm": 96.0 / 25.4,
-         "pt": 4.0 / 3.0, "pc": 16.0, "em": 16.0, "ex": 8.0}
 
 SHAPES = {"path", "rect", "circle", "ellipse", "line", "polyline", "polygon"}
 CONTAINERS = {"svg", "g", "defs", "use", "symbol"}
@@ -102,7 +101,6 @@ _CSS_URL_PAINT = re.compile(r"""((?:^|[;{\s])(?:fill|stroke)\s*:\s*)url\([^)]*\)
 _CSS_REFERENCE = re.compile(r"(?:^|[;{\s])(filter|mask|clip-path|marker(?:-start|-mid|-end)?)\s*:"
                             r"\s*url\(")
 _NUMBER_LIST = re.compile(r"[\s,]+")
-_LENGTH = re.compile(r"^\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)\s*([a-zA-Z%]*)\s*$")
 
 
 class UnsupportedSVGWarning(UserWarning):
@@ -146,6 +144,7 @@ def parse_svg(svg, width: int | None = None, height: int | None = None, *,
     report = _Report(name)
     ids = sanitize(root, report)
     check_expansion(root, ids, name)
+    resolve_font_units(root)
     (w, h), viewport, intrinsic, viewport_size = _viewport(root, width, height, scale, name)
     tree = _svgelements_tree(root, name)
     items = [] if viewport is None else _items([tree], viewport, report)
@@ -435,14 +434,13 @@ def check_expansion(root: ET.Element, ids: dict[str, ET.Element], name: str) -> 
 
 # ------------------------------------------------------------------ viewport
 
-def _length(value: str | None, name: str, what: str) -> float | None:
+def _length(value: str | None, name: str, what: str, font_px: float) -> float | None:
     """A length attribute in px; None when absent, a percentage or 'auto'."""
     if value is None or value.strip() in ("", "auto") or value.strip().endswith("%"):
         return None
-    m = _LENGTH.match(value)
-    if not m or m.group(2).lower() not in UNITS:
+    px = length_px(value, font_px)
+    if px is None:
         raise ValueError(f"{name}: <svg {what}={value!r}>: not a length")
-    px = float(m.group(1)) * UNITS[m.group(2).lower()]
     if not math.isfinite(px) or px < 0:
         raise ValueError(f"{name}: <svg {what}={value!r}>: must be a finite length >= 0")
     return px
@@ -468,7 +466,8 @@ def _viewport(root: ET.Element, width, height, scale, name: str):
     system's (percentages inside resolve against it), viewBox removed (this
     function maps it)."""
     vb = _view_box(root.get("viewBox"), name)
-    w, h = _length(root.get("width"), name, "width"), _length(root.get("height"), name, "height")
+    font = font_size_px(root.get("font-size"), DEFAULT_FONT_SIZE)  # px by now
+    w, h = (_length(root.get(key), name, key, font) for key in ("width", "height"))
     if vb is not None and vb[2] > 0 and vb[3] > 0:
         if w is None and h is None:
             w, h = vb[2], vb[3]
@@ -685,7 +684,8 @@ def _shape(el, viewport: tuple, report: _Report):
         return None
     opacity = _opacity(_own(el).get("opacity"))
     fill = _paint(values, "fill")
-    width = _number(el.stroke_width, 1.0)
+    font = font_size_px(values.get("font-size"), DEFAULT_FONT_SIZE)  # em and ex are of this
+    width = _px(el.stroke_width, 1.0, font)
     stroke = _paint(values, "stroke") if width > 0 else None  # SVG: width 0 draws no stroke
     if stroke is not None and not hasattr(Canvas, "stroke"):
         report.add("stroke (this bezraster has no stroker yet)")
@@ -693,7 +693,8 @@ def _shape(el, viewport: tuple, report: _Report):
     if opacity <= 0 or (fill is None and stroke is None):
         return None
     try:
-        path = _shape_path(el, report)
+        path = _shape_path(el, report, font)
+        transform = _compose(viewport, _matrix(el.transform, font))
     except ValueError as exc:
         raise ValueError(f"{report.name}: {element}: {exc}") from None
     if path.is_empty():
@@ -701,26 +702,62 @@ def _shape(el, viewport: tuple, report: _Report):
     both = fill is not None and stroke is not None
     alpha = 1.0 if both else opacity  # one paint: the same picture as a layer
     rule = _choice(values, "fill-rule", ("nonzero", "evenodd"), "nonzero")
-    dash = _dash_array(values.get("stroke-dasharray"))
+    dash = _dash_array(values.get("stroke-dasharray"), font)
     style = dict(width=width,
                  join=_choice(values, "stroke-linejoin", ("miter", "round", "bevel"), "miter"),
                  cap=_choice(values, "stroke-linecap", ("butt", "round", "square"), "butt"),
                  miter_limit=max(_number(values.get("stroke-miterlimit"), 4.0), 1.0),
                  dash=dash,
-                 dash_offset=_number(values.get("stroke-dashoffset"), 0.0) if dash else 0.0)
-    shape = SVGShape(path, _compose(viewport, el.transform), _faded(fill, alpha), rule,
+                 dash_offset=_px(values.get("stroke-dashoffset"), 0.0, font) if dash else 0.0)
+    shape = SVGShape(path, transform, _faded(fill, alpha), rule,
                      _faded(stroke, alpha), style,
                      _choice(values, "vector-effect", ("non-scaling-stroke",), "none") != "none",
                      _choice(values, "shape-rendering", ("crispEdges", "optimizeSpeed"),
                              "auto") == "auto", element)
+    _check_numbers(shape, report.name)
     return SVGGroup(opacity, [shape]) if both and opacity < 1 else shape
 
 
-def _compose(outer: tuple, m) -> tuple[float, ...]:
-    """outer after svgelements Matrix m, as an (a, b, c, d, e, f) tuple."""
+def _check_numbers(shape: SVGShape, name: str) -> None:
+    """The display list's one boundary: every number that reaches the drawing
+    code is a finite float, or the element is refused by name (and not with
+    a TypeError from deep inside, as an unresolved length once was)."""
+    style = shape.stroke_style
+    numbers = [(f"transform[{i}]", v) for i, v in enumerate(shape.transform)]
+    numbers += [(f"stroke {key}", style[key]) for key in ("width", "miter_limit", "dash_offset")]
+    numbers += [(f"stroke dash[{i}]", v) for i, v in enumerate(style["dash"] or ())]
+    for what, value in numbers:
+        if type(value) is not float or not math.isfinite(value):
+            raise ValueError(f"{name}: {shape.element}: {what} is {value!r}, not a finite number "
+                             "of px")
+
+
+def _compose(outer: tuple, inner: tuple) -> tuple[float, ...]:
+    """outer after inner, both (a, b, c, d, e, f) tuples."""
     a, b, c, d, e, f = outer
-    return (a * m.a + c * m.b, b * m.a + d * m.b, a * m.c + c * m.d, b * m.c + d * m.d,
-            a * m.e + c * m.f + e, b * m.e + d * m.f + f)
+    ma, mb, mc, md, me, mf = inner
+    return (a * ma + c * mb, b * ma + d * mb, a * mc + c * md, b * mc + d * md,
+            a * me + c * mf + e, b * me + d * mf + f)
+
+
+def _matrix(m, font: float) -> tuple[float, ...]:
+    """An svgelements Matrix as six floats: its translation may still hold
+    Lengths (from CSS, say), resolved here or refused."""
+    out = []
+    for key in "abcdef":
+        value = getattr(m, key)
+        px = length_px(value, font) if not isinstance(value, (int, float)) else float(value)
+        if px is None or isinstance(value, bool):
+            raise ValueError(f"transform {key}={value!r} is not a number or a length")
+        out.append(px)
+    return tuple(out)
+
+
+def _px(value, default: float, font: float) -> float:
+    """A length in px (em, ex against ``font``); ``default`` for what is not
+    a length or not finite, as SVG ignores a property's invalid value."""
+    px = length_px(value, font)
+    return px if px is not None and math.isfinite(px) else default
 
 
 def _number(value, default: float, percent_ok: bool = False) -> float:
@@ -786,23 +823,22 @@ def _faded(color, alpha: float):
     return color if color is None or alpha >= 1.0 else (*color[:3], color[3] * alpha)
 
 
-def _dash_array(value):
-    """The dash lengths, or None for solid (SVG: none, all zero, or any
-    negative value means no dashing).  An odd count repeats the list."""
+def _dash_array(value, font: float):
+    """The dash lengths in px, or None for solid (SVG: none, all zero, any
+    negative value or what is not a length means no dashing).  An odd count
+    repeats the list."""
     if value is None or str(value).strip() in ("none", ""):
         return None
-    try:
-        dash = [float(v.removesuffix("px")) for v in _NUMBER_LIST.split(str(value).strip()) if v]
-    except ValueError:
-        return None
-    if not dash or any(not math.isfinite(v) or v < 0 for v in dash) or sum(dash) <= 0:
+    dash = [length_px(v, font) for v in _NUMBER_LIST.split(str(value).strip()) if v]
+    if not dash or any(v is None or not math.isfinite(v) or v < 0 for v in dash) \
+            or sum(dash) <= 0:
         return None
     return dash * 2 if len(dash) % 2 else dash
 
 
 # ------------------------------------------------------------------ geometry
 
-def _shape_path(el, report: _Report) -> Path:
+def _shape_path(el, report: _Report, font: float) -> Path:
     """The shape's outline in its user space (SVG 2's equivalent paths: rects
     and ellipses start at their rightmost top point and run clockwise on
     screen, which is where dashes start)."""
@@ -816,16 +852,16 @@ def _shape_path(el, report: _Report) -> Path:
             report.add("invalid path data (drawn up to the error)")
             return parse_svg_path(d, strict=False)
     if isinstance(el, se.Rect):
-        return _rect_path(*(_number(v, 0.0) for v in (el.x, el.y, el.width, el.height,
-                                                      el.rx, el.ry)))
+        return _rect_path(*(_px(v, 0.0, font) for v in (el.x, el.y, el.width, el.height,
+                                                        el.rx, el.ry)))
     if isinstance(el, (se.Circle, se.Ellipse)):
-        rx, ry = _number(el.rx, 0.0), _number(el.ry, 0.0)
+        rx, ry = _px(el.rx, 0.0, font), _px(el.ry, 0.0, font)
         if rx <= 0 or ry <= 0:
             return Path()
-        return Path.ellipse(_number(el.cx, 0.0), _number(el.cy, 0.0), rx, ry)
+        return Path.ellipse(_px(el.cx, 0.0, font), _px(el.cy, 0.0, font), rx, ry)
     if isinstance(el, se.SimpleLine):
-        return Path().move_to(_number(el.x1, 0.0), _number(el.y1, 0.0)) \
-                     .line_to(_number(el.x2, 0.0), _number(el.y2, 0.0))
+        return Path().move_to(_px(el.x1, 0.0, font), _px(el.y1, 0.0, font)) \
+                     .line_to(_px(el.x2, 0.0, font), _px(el.y2, 0.0, font))
     if isinstance(el, (se.Polyline, se.Polygon)):
         path = Path()
         for i, p in enumerate(el.points):

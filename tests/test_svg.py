@@ -109,6 +109,47 @@ def test_document_size_from_width_height_units_and_viewbox(attrs, size):
     assert (c.width, c.height) == size
 
 
+def test_font_relative_units_are_the_font_size():
+    """em is the element's font size (16 px by default), ex half of it; once
+    <use x="1em"> raised a TypeError and rect x="1em" read as 0."""
+    doc = svg('<defs><rect id="r" width="4" height="4" fill="black"/></defs>'
+              '<use xlink:href="#r" x="1em" y="2ex"/>'                       # (16, 16)
+              '<g font-size="10px"><rect x="1em" y="0.2em" width="2em" height="1ex" '
+              'fill="red" style="stroke:blue; stroke-width:0.1em" stroke-dasharray="1em 1ex"/>'
+              '<g font-size="50%"><circle cx="6em" cy="1em" r="1ex" fill="green"/>'  # 5 px font
+              '<use xlink:href="#r" x="1em" transform="translate(1ex)"/></g></g>',
+              'width="4em" height="2em"')                                    # 64 x 32
+    expected = (canvas(64, 32).fill(br.Path.rect(0, 0, 4, 4).transformed((1, 0, 0, 1, 16, 16)),
+                                    "black")
+                .fill(br.Path.rect(10, 2, 20, 5), "red")
+                .stroke(br.Path.rect(10, 2, 20, 5), "blue", width=1, dash=[10, 5])
+                .fill(br.Path.circle(30, 5, 2.5), "green")
+                .fill(br.Path.rect(0, 0, 4, 4).transformed((1, 0, 0, 1, 7.5, 0)), "black"))
+    same(render(doc), expected)
+
+
+@pytest.mark.parametrize("font_size,px", [("20", 20), ("12pt", 16), ("large", 18),
+                                          ("2em", 32), ("150%", 24), ("larger", 19.2),
+                                          ("nonsense", 16)])
+def test_font_sizes_resolve_before_em(font_size, px):
+    doc = svg(f'<g font-size="{font_size}"><rect width="1em" height="1" fill="black"/></g>')
+    (shape, _), = parse_svg(doc).shapes()
+    assert shape.path.bounds()[2] == pytest.approx(px)
+
+
+def test_a_length_that_cannot_be_resolved_is_refused_naming_the_element(tmp_path):
+    from click.testing import CliRunner
+    from bezraster.cli import main
+    doc = svg('<rect id="q" width="4" height="4" transform="translate(2vw)"/>')
+    with pytest.raises(ValueError, match=r"<rect id='q'>: transform e=.*2vw.* not a number"):
+        render_svg(doc)
+    src = tmp_path / "q.svg"
+    src.write_text(doc)
+    result = CliRunner().invoke(main, ["render", str(src), "-o", str(tmp_path / "q.png")])
+    assert result.exit_code == 2 and "<rect id='q'>" in result.output, result.output
+    assert "internal error" not in result.output
+
+
 def test_requested_size_replaces_the_viewport_and_keeps_the_aspect():
     doc = f'<svg {NS} viewBox="0 0 10 5"><rect width="10" height="5" fill="black"/></svg>'
     for kw, size in [({"width": 40}, (40, 20)), ({"height": 40}, (80, 40)),
