@@ -15,6 +15,7 @@ import numpy as np
 
 from . import __version__
 from .atomic import write_atomically
+from .checks import check_numbers
 from .color import parse_color
 from .flatten import check_tolerance
 from .kernels.composite import premultiplied_color
@@ -93,6 +94,8 @@ class Canvas:
         device pixels (a non-uniform scale makes the stroke thicker one way);
         ``tolerance`` is in device pixels whatever the transform.
         """
+        check_numbers("Canvas.stroke", width=width, miter_limit=miter_limit, dash=dash,
+                      dash_offset=dash_offset)  # before the cache, where True == 1
         style, plan = prepare_stroke(width, join, cap, miter_limit, dash, dash_offset,
                                      tolerance, transform, self.width, self.height, antialias)
         verbs, points = path_arrays(path, "Canvas.stroke")

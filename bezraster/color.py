@@ -21,6 +21,8 @@ from functools import lru_cache
 
 from PIL import ImageColor
 
+from .checks import is_number
+
 Color = tuple[float, float, float, float]
 
 # rgb() and hsl() (and Pillow's hsv(), hsb()) with three plain arguments.
@@ -66,9 +68,12 @@ def parse_color(value) -> Color:
     if isinstance(value, str):
         return _parse_string(value)
     try:
-        parts = [float(c) for c in value]
-    except (TypeError, ValueError):
-        raise TypeError(f"{value!r} is not a color: expected a string or 3 or 4 numbers") from None
+        parts = list(value)
+    except TypeError:
+        parts = None
+    if parts is None or not all(is_number(c) for c in parts):  # not "1", not True
+        raise TypeError(f"{value!r} is not a color: expected a string or 3 or 4 numbers")
+    parts = [float(c) for c in parts]
     if len(parts) not in (3, 4):
         raise ValueError(f"{value!r} is not a color: a tuple needs 3 or 4 components, got {len(parts)}")
     for c in parts:

@@ -15,10 +15,9 @@ Wang's formula) is in kernels/flatten.py; this module checks inputs.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from .checks import number, number_array
 from .kernels import flatten as _k
 
 #: Default flatness tolerance in device pixels.
@@ -32,21 +31,17 @@ _NO_CLIP = np.array([-np.inf, -np.inf, np.inf, np.inf])
 
 
 def check_tolerance(tolerance: float | None) -> float:
-    """Return the tolerance to use, DEFAULT_TOLERANCE for None."""
+    """Return the tolerance to use, DEFAULT_TOLERANCE for None (bezraster.checks
+    says what is a number)."""
     if tolerance is None:
         return DEFAULT_TOLERANCE
-    try:
-        tol = float(tolerance)
-    except (TypeError, ValueError):
-        raise TypeError(f"tolerance must be a number, got {tolerance!r}") from None
-    if not math.isfinite(tol) or tol < MIN_TOLERANCE:
-        raise ValueError(f"tolerance must be a finite number >= {MIN_TOLERANCE}, got {tolerance!r}")
-    return tol
+    return number(tolerance, "tolerance", low=MIN_TOLERANCE,
+                  rule=f"a finite number >= {MIN_TOLERANCE}")
 
 
 def check_points(points, where: str) -> np.ndarray:
     """Return ``points`` as a float64 (n, 2) array; raise naming a bad point."""
-    arr = np.ascontiguousarray(points, dtype=np.float64)
+    arr = np.ascontiguousarray(number_array(points, "points", where))
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise ValueError(f"{where}: points must have shape (n, 2), got {arr.shape}")
     bad = ~np.isfinite(arr)

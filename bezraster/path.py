@@ -26,10 +26,11 @@ cached arrays are read-only so that no consumer can corrupt the path.
 from __future__ import annotations
 
 import math
-from numbers import Real
 from typing import Iterable, Iterator, NamedTuple, Sequence
 
 import numpy as np
+
+from .checks import check_numbers, number, number_array
 
 MOVE = 0
 LINE = 1
@@ -55,12 +56,7 @@ def points_per_verb(verb: int) -> int:
 
 def _check_number(where: str, name: str, value) -> float:
     """``value`` as a float, or ValueError/TypeError naming ``where`` and ``name``."""
-    if isinstance(value, bool) or not isinstance(value, Real):
-        raise TypeError(f"{where}: {name}={value!r} is not a number")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ValueError(f"{where}: {name}={v!r} is not finite")
-    return v
+    return number(value, name, where)  # the one policy: bezraster/checks.py
 
 
 def _check_point(where: str, name: str, p) -> tuple[float, float]:
@@ -137,7 +133,7 @@ class Path:
     def from_arrays(cls, verbs, points) -> "Path":
         """A path from verb and point arrays, validated like the builder's input."""
         v = np.asarray(verbs)
-        p = np.array(points, dtype=np.float64)  # a copy: ours becomes read-only
+        p = number_array(points, "points", "Path.from_arrays")  # a copy: ours becomes read-only
         if v.ndim != 1 or not (v.size == 0 or np.issubdtype(v.dtype, np.integer)):
             raise ValueError("Path.from_arrays: verbs must be a 1-D integer array")
         if p.size == 0:
@@ -466,6 +462,8 @@ class Path:
         """
         from .flatten import check_tolerance
         from .stroke import outline_arrays, stroke_style
+        check_numbers("Path.stroked", width=width, miter_limit=miter_limit, dash=dash,
+                      dash_offset=dash_offset)
         style = stroke_style(width, join, cap, miter_limit, dash, dash_offset, "Path.stroked")
         tol = check_tolerance(tolerance)
         if style.width == 0.0 or self.verbs.size == 0:

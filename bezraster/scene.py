@@ -36,6 +36,7 @@ import numpy as np
 
 from .bezier import Bezier
 from .canvas import MAX_PIXELS, MAX_SIDE, Canvas
+from .checks import number
 from .color import parse_color
 from .flatten import check_tolerance
 from .path import Path
@@ -124,10 +125,8 @@ def plan(scene, scale: float | None = None, background=None) -> Plan:
 def _check_scale(scale) -> float:
     if scale is None:
         return 1.0
-    if isinstance(scale, bool) or not isinstance(scale, (int, float)) \
-            or not math.isfinite(scale) or scale <= 0:
-        raise ValueError(f"render: scale must be a positive finite number, got {scale!r}")
-    return float(scale)
+    return number(scale, "scale", "render", low=0.0, low_open=True,
+                  rule="a positive finite number")
 
 
 def _override_background(background):

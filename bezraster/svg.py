@@ -60,6 +60,7 @@ from xml.etree import ElementTree as ET
 import numpy as np
 
 from .canvas import MAX_PIXELS, MAX_SIDE, Canvas
+from .checks import number
 from .flatten import check_tolerance
 from .path import CIRCLE_K, Path
 from .svgunits import DEFAULT_FONT_SIZE, font_size_px, length_px, resolve_font_units
@@ -494,7 +495,7 @@ def _output_size(w, h, width, height, scale, name):
     """((viewport width, height) in px, (canvas width, height)): the canvas is
     the viewport rounded up to whole pixels."""
     for what, value in (("width", width), ("height", height)):
-        if value is not None and (isinstance(value, bool) or value <= 0
+        if value is not None and (number(value, what, "render_svg") <= 0
                                   or not isinstance(value, (int, np.integer))):
             raise ValueError(f"render_svg: {what} must be a positive integer, got {value!r}")
     if width is not None and height is None:
@@ -504,9 +505,8 @@ def _output_size(w, h, width, height, scale, name):
     elif width is None:
         width, height = w, h
     if scale is not None:
-        if isinstance(scale, bool) or not (isinstance(scale, (int, float)) and math.isfinite(scale)
-                                           and scale > 0):
-            raise ValueError(f"render_svg: scale must be a finite number > 0, got {scale!r}")
+        scale = number(scale, "scale", "render_svg", low=0.0, low_open=True,
+                       rule="a finite number > 0")
         width, height = width * scale, height * scale
     if not (width <= MAX_SIDE and height <= MAX_SIDE and width * height <= MAX_PIXELS):
         raise ValueError(f"{name}: refused: the image would be {width:.6g} x {height:.6g} px, "

@@ -104,3 +104,74 @@ def test_hsl_out_of_range_is_the_clamped_colour_everywhere(h, s, lightness):
     got = parse_color(text)
     assert max(abs(round(g * 255) - c * 255) for g, c in zip(got, css)) <= 0.5 + 1e-9
     assert _by_svg(text) == _by_canvas_fill(text) == tuple(round(g * 255) for g in got[:3])
+
+
+# ------------------------------------------------------- one policy for numbers
+LINE = br.Path().move_to(2, 2).line_to(10, 6)
+SCENE = {"width": 8, "height": 8, "shapes": [{"path": "M 1 1 L 6 6", "stroke": "black"}]}
+SVG = '<svg xmlns="http://www.w3.org/2000/svg" width="8" height="8"><rect width="4" height="4"/></svg>'
+
+
+def _stroke(**kw):
+    return lambda: br.Canvas(16, 16).stroke(LINE, "black", **kw)
+
+
+# Every entry point that takes a number, each given a string and a bool
+# where a number belongs.  Before the one policy, about half accepted them.
+NOT_NUMBERS = {
+    "Canvas.stroke width='3'": _stroke(width="3"),
+    "Canvas.stroke width=True": _stroke(width=True),
+    "Canvas.stroke miter_limit='4'": _stroke(miter_limit="4"),
+    "Canvas.stroke dash_offset=True": _stroke(dash=[2, 1], dash_offset=True),
+    "Canvas.stroke dash=['2', 1]": _stroke(dash=["2", 1]),
+    "Canvas.stroke dash=[True, 1]": _stroke(dash=[True, 1]),
+    "Canvas.stroke tolerance='0.5'": _stroke(tolerance="0.5"),
+    "Canvas.fill tolerance=True": lambda: br.Canvas(8, 8).fill(LINE, "black", tolerance=True),
+    "Canvas.fill tolerance='0.5'": lambda: br.Canvas(8, 8).fill(LINE, "black", tolerance="0.5"),
+    "Canvas.save tolerance=True": lambda: br.Canvas(2, 2).save("/nonexistent/x.png",
+                                                               tolerance=True),
+    "Path.stroked width='3'": lambda: LINE.stroked("3"),
+    "Path.stroked tolerance=True": lambda: LINE.stroked(2, tolerance=True),
+    "Path.line_to x='3'": lambda: br.Path().move_to(0, 0).line_to("3", 0),
+    "Path.rect w=True": lambda: br.Path.rect(0, 0, True, 2),
+    "Path.from_arrays points of strings": lambda: br.Path.from_arrays(
+        [0, 1], [["0", "0"], ["1", "1"]]),
+    "Path.from_arrays points of bools": lambda: br.Path.from_arrays(
+        [0, 1], [[True, False], [False, True]]),
+    "Path.transformed matrix with '2'": lambda: LINE.transformed(("2", 0, 0, 1, 0, 0)),
+    "render tolerance=True": lambda: br.render(SCENE, tolerance=True),
+    "render tolerance='0.1'": lambda: br.render(SCENE, tolerance="0.1"),
+    "render scale='2'": lambda: br.render(SCENE, scale="2"),
+    "render_svg tolerance=True": lambda: br.render_svg(SVG, tolerance=True),
+    "render_svg scale='2'": lambda: br.render_svg(SVG, scale="2"),
+    "render_svg width='8'": lambda: br.render_svg(SVG, width="8"),
+    "coverage_mask tolerance=True": lambda: br.coverage_mask(LINE, 8, 8, tolerance=True),
+    "flatten_curve points of strings": lambda: br.flatten.flatten_curve([["0", "0"], ["1", "1"]]),
+    "parse_color ('1', '0', '0')": lambda: parse_color(("1", "0", "0")),
+    "parse_color (True, False, False)": lambda: parse_color((True, False, False)),
+    "Canvas background (1, 0, '0')": lambda: br.Canvas(2, 2, background=(1, 0, "0")),
+}
+
+
+@pytest.mark.parametrize("case", sorted(NOT_NUMBERS))
+def test_strings_and_bools_are_not_numbers_anywhere(case):
+    with pytest.raises(TypeError, match=r"not a number|must be numbers|is not a color"):
+        NOT_NUMBERS[case]()
+
+
+def test_the_batch_options_follow_the_same_policy(tmp_path):
+    from bezraster import batch
+    src = tmp_path / "s.json"
+    src.write_text(json.dumps(SCENE))
+    job = batch.Job(str(src), "scene", str(tmp_path / "s.png"))
+    outcome = batch.render_job(job, batch.Options(tolerance=True))
+    assert outcome.refused and "tolerance=True is not a number" in outcome.error
+
+
+def test_numpy_numbers_are_numbers():
+    c = br.Canvas(16, 16).stroke(LINE, "black", width=np.float32(2), miter_limit=np.int64(4),
+                                 dash=np.array([2.0, 1.0]), dash_offset=np.float64(0.5),
+                                 tolerance=np.float64(0.05))
+    assert c.to_array()[..., 3].any()
+    assert parse_color((np.float64(1), np.int8(0), 0)) == (1.0, 0.0, 0.0, 1.0)
+    br.Path().move_to(np.int32(1), np.float16(2)).line_to(3, 4)

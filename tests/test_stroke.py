@@ -222,7 +222,7 @@ def test_zero_length_dashes_are_dots():
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    ({"width": -1}, "width"), ({"width": math.nan}, "width"), ({"width": "3"}, None),
+    ({"width": -1}, "width"), ({"width": math.nan}, "width"), ({"width": "3"}, "width='3' is not a number"),
     ({"join": "mitre"}, "join"), ({"cap": "flat"}, "cap"), ({"miter_limit": 0.5}, "miter_limit"),
     ({"dash": [5, -1]}, "dash[1]"), ({"dash": [0, 0]}, "no length"), ({"dash": "5 5"}, "dash"),
     ({"dash": [5, math.inf]}, "dash[1]"), ({"dash_offset": math.nan}, "dash_offset"),
@@ -231,9 +231,6 @@ def test_bad_style_is_refused_by_name(kwargs, message):
     canvas = br.Canvas(20, 20)
     before = canvas.to_array().copy()
     path = line((1, 1), (15, 15))
-    if message is None:  # a numeric string is a number, as in float()
-        canvas.stroke(path, "black", **kwargs)
-        return
     with pytest.raises((ValueError, TypeError), match=message.replace("[", r"\[")):
         canvas.stroke(path, "black", **kwargs)
     with pytest.raises((ValueError, TypeError), match=message.replace("[", r"\[")):
