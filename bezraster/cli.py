@@ -41,7 +41,8 @@ def main() -> None:
 @click.option("--background", default=None,
               help='Background color for every input ("none": transparent).')
 @click.option("--tolerance", type=float, default=None,
-              help="Flattening tolerance in pixels (default: bezraster.DEFAULT_TOLERANCE).")
+              help="Flattening tolerance in pixels, 0.0001 to 10 (default: "
+                   "bezraster.DEFAULT_TOLERANCE, 0.01).")
 @click.option("-j", "--jobs", type=click.IntRange(min=1), default=None,
               help="Worker processes (default: one per core; 1 renders in this process).")
 def render(inputs, output, example, scale, width, height, background, tolerance, jobs) -> None:

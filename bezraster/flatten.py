@@ -27,6 +27,18 @@ DEFAULT_TOLERANCE = 0.01
 #: (it grows as 1/sqrt(tolerance)) for no visible gain in 8-bit output.
 MIN_TOLERANCE = 1e-4
 
+#: Largest accepted tolerance, in device pixels.  Past a few pixels no
+#: rendering is a picture of its input any more: at 10 px a circle of
+#: radius 20 is drawn as a square (800 of its 1257 px², measured), and
+#: round caps and joins narrower than the tolerance become polygons; and
+#: nothing is gained (pieces grow as 1/sqrt(tolerance), and are few by
+#: then).  Beyond it, geometry breaks: the stroker's tangent stubs grow
+#: with the tolerance, and a straight stroke vanishes once the tolerance
+#: is about 1000 times its length (measured: a 16 px line at 16001, a
+#: 0.01 px one at 16).  At 10 px every straight stroke of 0.01 px or more
+#: is still drawn whole (tests/test_input_meaning.py).
+MAX_TOLERANCE = 10.0
+
 _NO_CLIP = np.array([-np.inf, -np.inf, np.inf, np.inf])
 
 
@@ -35,8 +47,9 @@ def check_tolerance(tolerance: float | None) -> float:
     says what is a number)."""
     if tolerance is None:
         return DEFAULT_TOLERANCE
-    return number(tolerance, "tolerance", low=MIN_TOLERANCE,
-                  rule=f"a finite number >= {MIN_TOLERANCE}")
+    return number(tolerance, "tolerance", low=MIN_TOLERANCE, high=MAX_TOLERANCE,
+                  rule=f"a number of device pixels >= {MIN_TOLERANCE:g} and "
+                       f"<= {MAX_TOLERANCE:g}")
 
 
 def check_points(points, where: str) -> np.ndarray:

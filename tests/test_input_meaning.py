@@ -175,3 +175,48 @@ def test_numpy_numbers_are_numbers():
     assert c.to_array()[..., 3].any()
     assert parse_color((np.float64(1), np.int8(0), 0)) == (1.0, 0.0, 0.0, 1.0)
     br.Path().move_to(np.int32(1), np.float16(2)).line_to(3, 4)
+
+
+# ------------------------------------------------------------------ tolerance
+from bezraster.flatten import MAX_TOLERANCE, MIN_TOLERANCE, check_tolerance  # noqa: E402
+
+
+def _ink(canvas) -> float:
+    return canvas.to_array()[..., 3].astype(float).sum() / 255
+
+
+def test_tolerance_has_an_upper_bound_everywhere(tmp_path):
+    """A 16 px line stroked at tolerance 16001 drew nothing, silently."""
+    assert check_tolerance(MAX_TOLERANCE) == MAX_TOLERANCE
+    assert check_tolerance(MIN_TOLERANCE) == MIN_TOLERANCE
+    line = br.Path().move_to(20, 32).line_to(36, 32)
+    calls = [lambda t: br.Canvas(64, 64).stroke(line, "black", width=2, tolerance=t),
+             lambda t: br.Canvas(64, 64).fill(br.Path.circle(32, 32, 20), "black", tolerance=t),
+             lambda t: line.stroked(2, tolerance=t),
+             lambda t: br.render(SCENE, tolerance=t),
+             lambda t: br.render_svg(SVG, tolerance=t)]
+    for call in calls:
+        with pytest.raises(ValueError, match=f"tolerance must be .*<= {MAX_TOLERANCE:g}"):
+            call(16001)
+        with pytest.raises(ValueError, match="tolerance"):
+            call(MAX_TOLERANCE * 1.0001)
+        call(MAX_TOLERANCE)
+    src = tmp_path / "s.json"
+    src.write_text(json.dumps(SCENE))
+    result = CliRunner().invoke(main, ["render", str(src), "-o", str(tmp_path / "s.png"),
+                                       "--tolerance", "16001"])
+    assert result.exit_code == 2 and "--tolerance" in result.output
+    assert not (tmp_path / "s.png").exists()
+
+
+@pytest.mark.parametrize("length", [16, 1, 0.1, 0.01])
+def test_at_the_largest_tolerance_short_straight_strokes_are_drawn_whole(length):
+    """The bound's reason: a straight stroke vanishes once the tolerance is
+    about 1000 times its length (measured), and at MAX_TOLERANCE every
+    stroke of 0.01 px or more is still drawn exactly (butt caps: a
+    rectangle, which flattening cannot change)."""
+    line = br.Path().move_to(20, 32).line_to(20 + length, 32)
+    fine = _ink(br.Canvas(64, 64).stroke(line, "black", width=4))
+    coarse = _ink(br.Canvas(64, 64).stroke(line, "black", width=4, tolerance=MAX_TOLERANCE))
+    assert fine == pytest.approx(4 * length, abs=4 * 2 / 255)  # 8-bit rounding of 4 pixels
+    assert coarse == pytest.approx(fine, rel=1e-6)
