@@ -33,6 +33,8 @@ from functools import lru_cache
 from importlib import resources
 from numbers import Real
 
+from .checks import read_limited
+
 #: Problems listed in one SceneError message; the rest are counted.
 MAX_LISTED = 8
 #: Validation stops collecting after this many problems.
@@ -83,13 +85,18 @@ def load(scene) -> tuple[dict, str | None]:
     """(document, source name): a dict as it is, or a .json file parsed.
 
     A file that is empty, not UTF-8 or not JSON raises SceneError naming the
-    line and column; a value that is neither a dict nor a file name is a
-    TypeError (a programming error, not bad input).
+    line and column, and so does one over checks.MAX_INPUT_BYTES (64 MiB, as
+    for SVG), refused from its size before it is read; a value that is
+    neither a dict nor a file name is a TypeError (a programming error, not
+    bad input).
     """
     if isinstance(scene, (str, os.PathLike)):
         source = os.fspath(scene)
-        with open(source, "rb") as fh:
-            data = fh.read()
+        try:
+            data = read_limited(source)
+        except ValueError as exc:
+            raise SceneError([f"not a scene: {str(exc).removeprefix(source + ': ')}"],
+                             source) from None
         return parse_json(data, source), source
     if not isinstance(scene, dict):
         raise TypeError(f"scene: expected a dict or the path of a .json file, "

@@ -60,7 +60,7 @@ from xml.etree import ElementTree as ET
 import numpy as np
 
 from .canvas import MAX_PIXELS, MAX_SIDE, Canvas
-from .checks import number
+from .checks import MAX_INPUT_BYTES, number, read_limited
 from .flatten import check_tolerance
 from .path import CIRCLE_K, Path
 from .svgunits import DEFAULT_FONT_SIZE, font_size_px, length_px, resolve_font_units
@@ -70,8 +70,8 @@ MAX_ELEMENTS = 50_000
 #: Deepest element nesting, counted after ``use`` expansion (real files stay
 #: under 30; svgelements walks the tree recursively).
 MAX_DEPTH = 128
-#: Largest input, in bytes.
-MAX_BYTES = 64 << 20
+#: Largest input, in bytes (the same for scenes).
+MAX_BYTES = MAX_INPUT_BYTES
 
 SVG_NS = "http://www.w3.org/2000/svg"
 XLINK_HREF = "{http://www.w3.org/1999/xlink}href"
@@ -164,10 +164,7 @@ def _read_source(svg) -> tuple[bytes, str]:
         data, name = svg.encode("utf-8"), "SVG document"
     elif isinstance(svg, (str, os.PathLike)):
         name = os.fspath(svg)
-        if os.path.getsize(name) > MAX_BYTES:
-            raise ValueError(f"{name}: file is over the limit of {MAX_BYTES >> 20} MiB")
-        with open(name, "rb") as fh:
-            data = fh.read()
+        data = read_limited(name, MAX_BYTES)
     else:
         raise TypeError(f"render_svg: expected SVG text, bytes or a file path, "
                         f"got {type(svg).__name__}")

@@ -442,3 +442,42 @@ def naive_non_finite(value, where="") -> list[str]:
 @given(nested)
 def test_non_finite_numbers_are_all_found(doc):
     assert len(non_finite_numbers(doc)) == len(naive_non_finite(doc))
+
+
+# ------------------------------------------------------------------ input size
+def test_a_huge_scene_file_is_refused_from_its_size_without_reading_it(tmp_path):
+    """A 200 MB scene once took 31 s and 3 GB before failing; JSON input is
+    limited to 64 MiB as SVG input is."""
+    import tracemalloc
+    from click.testing import CliRunner
+    from bezraster.checks import MAX_INPUT_BYTES
+    from bezraster.cli import main
+    huge = tmp_path / "huge.json"
+    with open(huge, "wb") as fh:
+        fh.write(b'{"width": 8, "height": 8, "shapes": [')
+        fh.truncate(200 << 20)  # sparse: no 200 MB written, and none may be read
+    tracemalloc.start()
+    t0 = time.perf_counter()
+    with pytest.raises(SceneError, match=r"huge.json: not a scene: the file is 200.0 MiB, over "
+                                         r"the limit of 64 MiB"):
+        br.render(huge)
+    elapsed = time.perf_counter() - t0
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert elapsed < 0.5 and peak < 4 << 20, (elapsed, peak)
+    result = CliRunner().invoke(main, ["render", str(huge), "-o", str(tmp_path / "h.png")])
+    assert result.exit_code == 2 and "over the limit of 64 MiB" in result.output
+    with open(huge, "r+b") as fh:
+        fh.truncate(MAX_INPUT_BYTES)  # at the limit: read, and refused as JSON, not for size
+    with pytest.raises(SceneError, match="invalid JSON"):
+        br.render(huge)
+
+
+def test_a_scene_from_a_stream_stops_reading_at_the_limit():
+    """A stream has no size to look at: reading stops one byte past the limit
+    (/dev/zero never ends)."""
+    import os
+    if not os.path.exists("/dev/zero"):
+        pytest.skip("no /dev/zero")
+    with pytest.raises(SceneError, match="over the limit of 64 MiB"):
+        br.render("/dev/zero")
