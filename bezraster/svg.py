@@ -142,13 +142,14 @@ def parse_svg(svg, width: int | None = None, height: int | None = None, *,
     with ``warn``, unsupported features raise one UnsupportedSVGWarning."""
     data, name = _read_source(svg)
     root = parse_xml(data, name)
+    paths = _PathData(root)  # before anything copies the (possibly huge) d strings
     report = _Report(name)
     ids = sanitize(root, report)
     check_expansion(root, ids, name)
     resolve_font_units(root)
     (w, h), viewport, intrinsic, viewport_size = _viewport(root, width, height, scale, name)
     tree = _svgelements_tree(root, name)
-    items = [] if viewport is None else _items([tree], viewport, report)
+    items = [] if viewport is None else _items([tree], viewport, report, paths)
     if warn:
         report.warn(stacklevel=2)
     return SVGDocument(w, h, items, name, tuple(report.features), intrinsic, viewport_size)
@@ -649,18 +650,18 @@ def _svgelements_tree(root: ET.Element, name: str):
                          f"{type(exc).__name__}: {exc}") from None
 
 
-def _items(node, viewport: tuple, report: _Report) -> list:
+def _items(node, viewport: tuple, report: _Report, paths: "_PathData") -> list:
     """The display list of a container's children."""
     import svgelements as se
     items = []
     for child in node:
         if isinstance(child, se.Shape):
-            shape = _shape(child, viewport, report)
+            shape = _shape(child, viewport, report, paths)
             if shape is not None:
                 items.append(shape)
         elif isinstance(child, (se.Group, se.Use)):
             opacity = _opacity(_own(child).get("opacity"))
-            inner = _items(child, viewport, report) if opacity > 0 else []
+            inner = _items(child, viewport, report, paths) if opacity > 0 else []
             if inner:
                 items.append(SVGGroup(opacity, inner) if opacity < 1 else inner)
     return [x for item in items for x in (item if isinstance(item, list) else [item])]
@@ -673,7 +674,7 @@ def _own(el) -> dict:
     return el.values.get("attributes", {}) if hasattr(el, "values") else {}
 
 
-def _shape(el, viewport: tuple, report: _Report):
+def _shape(el, viewport: tuple, report: _Report, paths: "_PathData"):
     """An SVGShape (or an SVGGroup around one) for a shape element; None if
     it draws nothing."""
     values, element = el.values, _describe(el)
@@ -690,7 +691,7 @@ def _shape(el, viewport: tuple, report: _Report):
     if opacity <= 0 or (fill is None and stroke is None):
         return None
     try:
-        path = _shape_path(el, report, font)
+        path = _shape_path(el, report, font, paths)
         transform = _compose(viewport, _matrix(el.transform, font))
     except ValueError as exc:
         raise ValueError(f"{report.name}: {element}: {exc}") from None
@@ -835,19 +836,51 @@ def _dash_array(value, font: float):
 
 # ------------------------------------------------------------------ geometry
 
-def _shape_path(el, report: _Report, font: float) -> Path:
+class _PathData:
+    """Path data parsed once, by bezraster.
+
+    svgelements would parse every ``d`` itself (about 10 times slower than
+    bezraster's parser: 2 million segments took 29 s as SVG against 2.7 s
+    as JSON) only for its result to be thrown away.  So each path's data is
+    taken out of the tree before svgelements reads it, leaving ``d=""`` and
+    the index of the data in a private attribute, which svgelements copies
+    with the element (through ``<use>`` too).  Each index is parsed once,
+    however often it is used."""
+
+    KEY = "data-bezraster-d"
+
+    def __init__(self, root: ET.Element):
+        self.data: list[str] = []
+        self.parsed: dict[int, Path] = {}
+        for el in root.iter():
+            if _local(el.tag) == "path":
+                el.attrib[self.KEY] = str(len(self.data))
+                self.data.append(el.attrib.pop("d", ""))  # no d: draws nothing, as in SVG
+                el.attrib["d"] = ""
+
+    def path(self, el, report: _Report) -> Path:
+        from .svgpath import parse_svg_path
+        key = el.values.get("attributes", {}).get(self.KEY)
+        if key is None or not key.isdigit() or int(key) >= len(self.data):
+            return Path()  # not one of ours (a path svgelements made itself)
+        index = int(key)
+        if index not in self.parsed:
+            d = self.data[index]
+            try:
+                self.parsed[index] = parse_svg_path(d)
+            except ValueError:
+                report.add("invalid path data (drawn up to the error)")
+                self.parsed[index] = parse_svg_path(d, strict=False)
+        return self.parsed[index]
+
+
+def _shape_path(el, report: _Report, font: float, paths: "_PathData") -> Path:
     """The shape's outline in its user space (SVG 2's equivalent paths: rects
     and ellipses start at their rightmost top point and run clockwise on
     screen, which is where dashes start)."""
     import svgelements as se
-    from .svgpath import parse_svg_path
     if isinstance(el, se.Path):
-        d = el.values.get("attributes", {}).get("d", "")
-        try:
-            return parse_svg_path(d)
-        except ValueError:
-            report.add("invalid path data (drawn up to the error)")
-            return parse_svg_path(d, strict=False)
+        return paths.path(el, report)
     if isinstance(el, se.Rect):
         return _rect_path(*(_px(v, 0.0, font) for v in (el.x, el.y, el.width, el.height,
                                                         el.rx, el.ry)))

@@ -385,6 +385,52 @@ def test_bad_path_data_draws_up_to_the_error_and_warns():
     assert a[5, 15, 3] == 255 and a[15, 5, 3] == 0  # the triangle before the error
 
 
+def _long_path(n: int) -> str:
+    """n segments of a small zigzag: cheap to draw, so parsing dominates."""
+    return "M 1 1 " + " ".join(f"L {1 + (i % 50) * 0.5} {1 + (i % 7) * 0.25}" for i in range(n))
+
+
+def test_path_data_is_parsed_once_by_bezraster_not_by_svgelements(monkeypatch):
+    import svgelements
+    seen = []
+    real = svgelements.Path.parse
+
+    def parse(self, pathdef):
+        seen.append(len(pathdef or ""))
+        return real(self, pathdef)
+    monkeypatch.setattr(svgelements.Path, "parse", parse)
+    d = _long_path(100)
+    doc = svg(f'<defs><path id="p" d="{d}"/></defs><path d="{d}" fill="red"/>'
+              '<use xlink:href="#p" x="2"/><use xlink:href="#p" x="4"/><path fill="blue"/>')
+    shapes = [s for s, _ in parse_svg(doc).shapes()]
+    assert sum(seen) == 0  # svgelements saw only empty path data
+    assert len(shapes) == 3 and shapes[1].path is shapes[2].path  # one parse for both uses
+    assert shapes[0].path == br.Path.from_svg(d)
+    assert [s.transform[4] for s in shapes] == [0.0, 2.0, 4.0]
+
+
+def test_a_long_path_costs_about_as_much_as_svg_as_as_json():
+    """2M segments once took 29 s as SVG and 2.7 s as JSON: svgelements parsed
+    the data too.  Paired runs, medians; the bound is the issue's 2x."""
+    import json
+    import statistics
+    d = _long_path(60_000)
+    doc = svg(f'<path d="{d}" fill="black"/>', 'width="32" height="8"')
+    scene = json.dumps({"width": 32, "height": 8, "shapes": [{"path": d, "fill": "black"}]})
+    render_svg(svg('<path d="M 1 1 L 4 4 L 1 4 Z"/>'))  # warm
+    as_svg, as_json = [], []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        a = render_svg(doc).to_array()
+        t1 = time.perf_counter()
+        b = br.render(json.loads(scene)).to_array()
+        t2 = time.perf_counter()
+        as_svg.append(t1 - t0)
+        as_json.append(t2 - t1)
+    assert np.array_equal(a, b)
+    assert statistics.median(as_svg) < 2.0 * statistics.median(as_json), (as_svg, as_json)
+
+
 def test_requested_size_is_checked():
     for kw in ({"width": 0}, {"height": -3}, {"width": 2.5}, {"scale": 0},
                {"scale": float("nan")}):
