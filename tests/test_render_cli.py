@@ -391,9 +391,10 @@ def test_ctrl_c_stops_at_once_leaving_only_complete_pngs(tmp_path):
     _, stderr = proc.communicate(timeout=30)
     assert time.perf_counter() - interrupted < 2.0
     assert proc.returncode == 130, stderr
-    assert "interrupted" in stderr and "Traceback" not in stderr
+    assert "interrupted by SIGINT" in stderr and "Traceback" not in stderr
     written = pngs(out)
     assert 1 <= len(written) < 12
+    assert f"{len(written)} rendered, 0 failed, {12 - len(written)} not rendered" in stderr
     for name in written:
         with Image.open(out / name) as image:
             image.load()  # a truncated file would raise here
