@@ -77,22 +77,26 @@ def _token_offset(d: str, index: int, comma: bool = False) -> int:
     return len(d.rstrip(_WSP))  # past the last token: the end of the data
 
 
-def parse_svg_path(d: str, strict: bool = True) -> Path:
+def parse_svg_path(d: str, strict: bool = True, command_ends: list | None = None) -> Path:
     """Parse SVG path data into a new ``Path``.
 
     Errors raise ``SVGPathError`` (a ValueError) naming the offending token
     and its character offset.  With ``strict=False`` the path is instead
     returned as drawn up to the error, as the SVG error-handling rules ask of
-    renderers.
+    renderers.  ``command_ends``, a list, receives the number of verbs after
+    each command (each argument group of a repeated command): where path
+    segments end, since an arc becomes several cubics (markers need this).
     """
     if not isinstance(d, str):
         raise TypeError(f"SVG path data: expected a string, got {type(d).__name__}")
-    fast = _parse_fast(d)
+    fast = _parse_fast(d, command_ends)
     if fast is not None:
         return fast
+    if command_ends is not None:
+        command_ends.clear()
     path = Path()
     try:
-        _Parser(d, path).run()
+        _Parser(d, path, command_ends).run()
     except SVGPathError:
         if strict:
             raise
@@ -125,7 +129,7 @@ def _split_numbers(argstr: str) -> list[str] | None:
     return toks if sum(map(len, toks)) + separators == len(argstr) else None
 
 
-def _parse_fast(d: str) -> Path | None:
+def _parse_fast(d: str, ends: list | None = None) -> Path | None:
     """Parse ``d`` in one pass over its commands, or return None when
     anything is irregular: the token parser then reports the error.
 
@@ -161,6 +165,8 @@ def _parse_fast(d: str) -> Path | None:
             if verbs[-1] != CLOSE:
                 verbs.append(CLOSE)
             x, y, last, needs_move = sx, sy, "Z", True
+            if ends is not None:
+                ends.append(len(verbs))
             continue
         n = _ARITY[up]
         if up == "A" and not all(t in ("0", "1") for t in toks[3::7] + toks[4::7]):
@@ -182,6 +188,8 @@ def _parse_fast(d: str) -> Path | None:
                     verbs.append(MOVE)
                     coords += (x, y)
                 needs_move, up, last = False, "L", "L"  # further pairs are lines
+                if ends is not None:
+                    ends.append(len(verbs))
                 continue
             if needs_move:
                 verbs.append(MOVE)
@@ -229,6 +237,8 @@ def _parse_fast(d: str) -> Path | None:
                     coords += c
                 x, y = x2, y2
             last = up
+            if ends is not None:
+                ends.append(len(verbs))
     points = np.array(coords, dtype=np.float64).reshape(-1, 2)
     if not np.isfinite(points).all() or not (math.isfinite(cx) and math.isfinite(cy)):
         return None  # "1e999", or relative coordinates summing past the float range
@@ -238,9 +248,10 @@ def _parse_fast(d: str) -> Path | None:
 class _Parser:
     """One pass over the tokens, appending segments to ``path`` as they complete."""
 
-    def __init__(self, d: str, path: Path):
+    def __init__(self, d: str, path: Path, ends: list | None = None):
         self.d = d
         self.path = path
+        self.ends = ends           # verbs after each command, if asked for
         self.tokens = [m.groups() for m in _tokens(d)]
         self.i = 0                 # next token
         self.pending: str | None = None  # rest of a number token split by an arc flag
@@ -327,6 +338,8 @@ class _Parser:
             self.path.close()
         self.x, self.y = self.sx, self.sy
         self.last = "Z"
+        if self.ends is not None:
+            self.ends.append(len(self.path._verbs))
 
     def segment(self, cmd: str, upper: str, a: list[float]) -> None:
         """Append one command's segment(s); ``a`` holds its arguments."""
@@ -374,6 +387,8 @@ class _Parser:
         self.x, self.y = end
         self.cx, self.cy = ctrl
         self.last = upper
+        if self.ends is not None:
+            self.ends.append(len(self.path._verbs))
 
 
 def arc_to_cubics(x1: float, y1: float, rx: float, ry: float, phi_deg: float,

@@ -137,16 +137,20 @@ def test_font_sizes_resolve_before_em(font_size, px):
     assert shape.path.bounds()[2] == pytest.approx(px)
 
 
-def test_a_length_that_cannot_be_resolved_is_refused_naming_the_element(tmp_path):
+def test_an_invalid_transform_is_ignored_and_reported_naming_the_element(tmp_path):
+    """SVG 2: an attribute with an invalid value is as if it were not given.
+    Once a unit the reader did not know here raised a TypeError; then the
+    whole document was refused; a browser draws the rect untransformed."""
     from click.testing import CliRunner
     from bezraster.cli import main
-    doc = svg('<rect id="q" width="4" height="4" transform="translate(2vw)"/>')
-    with pytest.raises(ValueError, match=r"<rect id='q'>: transform e=.*2vw.* not a number"):
-        render_svg(doc)
+    doc = svg('<rect id="q" width="4" height="4" transform="translate(2furlong)"/>')
+    with pytest.warns(UnsupportedSVGWarning, match=r"invalid transform on <rect id='q'>"):
+        a = render_svg(doc).to_array()
+    same(a, canvas().fill(br.Path.rect(0, 0, 4, 4), "black"))
     src = tmp_path / "q.svg"
     src.write_text(doc)
     result = CliRunner().invoke(main, ["render", str(src), "-o", str(tmp_path / "q.png")])
-    assert result.exit_code == 2 and "<rect id='q'>" in result.output, result.output
+    assert result.exit_code == 0, result.output
     assert "internal error" not in result.output
 
 
@@ -292,11 +296,10 @@ def test_use_places_a_copy_and_symbols_draw_only_when_used():
 # --------------------------------------------------------------- unsupported features
 
 def test_unsupported_features_warn_once_and_the_rest_is_drawn():
-    doc = svg('<defs><linearGradient id="g"/><clipPath id="c"><rect width="1" height="1"/>'
-              '</clipPath><filter id="f"/></defs>'
-              '<rect width="10" height="10" fill="url(#g) #00ff00"/>'
-              '<rect x="12" width="10" height="10" fill="black" clip-path="url(#c)" '
-              'filter="url(#f)"/><rect x="24" width="10" height="10" style="fill:url(#g)"/>'
+    doc = svg('<defs><filter id="f"/></defs>'
+              '<rect width="10" height="10" fill="url(#nowhere) #00ff00"/>'
+              '<rect x="12" width="10" height="10" fill="black" filter="url(#f)"/>'
+              '<rect x="24" width="10" height="10" style="fill:url(#nowhere)"/>'
               '<text x="0" y="25">hi</text><image href="x.png" width="5" height="5"/>')
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -304,12 +307,28 @@ def test_unsupported_features_warn_once_and_the_rest_is_drawn():
     found = [w for w in caught if issubclass(w.category, UnsupportedSVGWarning)]
     assert len(found) == 1
     features = found[0].message.features
-    for name in ("linearGradient (fill)", "clipPath (clip-path)", "filter (filter)", "text",
-                 "image"):
+    for name in ("filter (filter)", "text", "image",
+                 "fill reference to a missing paint server #nowhere"):
         assert name in features, features
-    assert tuple(a[5, 5]) == (0, 255, 0, 255)   # the gradient's fallback color
-    assert a[5, 17, 3] == 255                   # drawn, unclipped
+    assert tuple(a[5, 5]) == (0, 255, 0, 255)   # a broken reference: the fallback color
+    assert a[5, 17, 3] == 255                   # drawn, unfiltered
     assert a[5, 29, 3] == 0                     # no fallback: not painted
+
+
+def test_broken_and_recursive_references_skip_only_the_element():
+    """A browser draws the rest of the document; bezraster once refused it."""
+    doc = svg('<g id="a"><rect width="10" height="10" fill="black"/><use href="#a"/></g>'
+              '<g id="b"><use href="#c"/></g><g id="c"><use href="#b"/>'
+              '<rect x="12" width="10" height="10" fill="red"/></g>'
+              '<use href="#missing"/><rect x="24" width="10" height="10" fill="blue" '
+              'clip-path="url(#missing)" mask="url(#nomask)" marker-end="url(#b)"/>')
+    with pytest.warns(UnsupportedSVGWarning) as caught:
+        a = render_svg(doc).to_array()
+    assert len(caught) == 1
+    text = str(caught[0].message)
+    assert "refers back to <g id='a'>" in text and "#missing" in text
+    assert a[5, 5, 3] == 255 and tuple(a[5, 17]) == (255, 0, 0, 255)
+    assert tuple(a[5, 29]) == (0, 0, 255, 255)  # the broken references are ignored
 
 
 def test_unused_definitions_do_not_warn():
@@ -356,9 +375,6 @@ BAD = {
     "use chain too deep": (svg('<rect id="u0" width="1" height="1"/>' + "".join(
         f'<g id="u{i + 1}"><use href="#u{i}"/></g>' for i in range(MAX_DEPTH))
         + f'<use href="#u{MAX_DEPTH}"/>'), "nested more than"),
-    "use cycle": (svg('<g id="a"><use href="#a"/></g>'), "refers back"),
-    "mutual use cycle": (svg('<g id="a"><use href="#b"/></g><g id="b"><use href="#a"/></g>'),
-                         "refers back"),
     "huge size": (f'<svg {NS} width="100000" height="100000"/>', "100000 x 100000 px"),
     "huge units": (f'<svg {NS} width="1e300in" height="10"/>', "over the limit"),
     "bad width": (f'<svg {NS} width="wide" height="10"/>', "not a length"),
@@ -390,20 +406,20 @@ def _long_path(n: int) -> str:
     return "M 1 1 " + " ".join(f"L {1 + (i % 50) * 0.5} {1 + (i % 7) * 0.25}" for i in range(n))
 
 
-def test_path_data_is_parsed_once_by_bezraster_not_by_svgelements(monkeypatch):
-    import svgelements
+def test_path_data_is_parsed_once_however_often_it_is_used(monkeypatch):
+    import bezraster.svg.geometry as geometry
     seen = []
-    real = svgelements.Path.parse
+    real = geometry.parse_svg_path
 
-    def parse(self, pathdef):
-        seen.append(len(pathdef or ""))
-        return real(self, pathdef)
-    monkeypatch.setattr(svgelements.Path, "parse", parse)
+    def parse(d, *args, **kw):
+        seen.append(len(d))
+        return real(d, *args, **kw)
+    monkeypatch.setattr(geometry, "parse_svg_path", parse)
     d = _long_path(100)
     doc = svg(f'<defs><path id="p" d="{d}"/></defs><path d="{d}" fill="red"/>'
               '<use xlink:href="#p" x="2"/><use xlink:href="#p" x="4"/><path fill="blue"/>')
     shapes = [s for s, _ in parse_svg(doc).shapes()]
-    assert sum(seen) == 0  # svgelements saw only empty path data
+    assert sorted(seen) == [0, len(d), len(d)]  # each element's data once; no d: empty
     assert len(shapes) == 3 and shapes[1].path is shapes[2].path  # one parse for both uses
     assert shapes[0].path == br.Path.from_svg(d)
     assert [s.transform[4] for s in shapes] == [0.0, 2.0, 4.0]
@@ -441,9 +457,14 @@ def test_requested_size_is_checked():
 
 
 def test_display_list_is_exposed():
-    doc = parse_svg(svg('<g opacity="0.5"><rect width="4" height="4" fill="red"/></g>'))
-    (shape, opacity), = list(doc.shapes())
+    doc = parse_svg(svg('<g opacity="0.5"><rect width="4" height="4" fill="red"/>'
+                        '<rect x="2" width="4" height="4" fill="red"/></g>'))
+    (shape, opacity), _ = list(doc.shapes())
     assert opacity == 0.5 and shape.fill == (1.0, 0.0, 0.0, 1.0) and shape.stroke is None
+    # one shape with one paint: the opacity is folded into the paint (the same picture)
+    (shape, opacity), = parse_svg(svg('<g opacity="0.5"><rect width="4" height="4" '
+                                      'fill="red"/></g>')).shapes()
+    assert opacity == 1.0 and shape.fill == (1.0, 0.0, 0.0, 0.5)
     assert (doc.width, doc.height, doc.intrinsic_size) == (40, 30, (40.0, 30.0))
 
 
