@@ -340,6 +340,10 @@ def _check_numbers(shape: SVGShape, name: str) -> None:
     """The display list's one boundary: every number that reaches the drawing
     code is a finite float, or the element is refused by name."""
     style = shape.stroke_style
+    values = (*shape.transform, style["width"], style["miter_limit"], style["dash_offset"],
+              *(style["dash"] or ()))
+    if all(isinstance(v, float) and math.isfinite(v) for v in values):
+        return
     numbers = [(f"transform[{i}]", v) for i, v in enumerate(shape.transform)]
     numbers += [(f"stroke {key}", style[key]) for key in ("width", "miter_limit", "dash_offset")]
     numbers += [(f"stroke dash[{i}]", v) for i, v in enumerate(style["dash"] or ())]

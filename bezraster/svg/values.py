@@ -9,6 +9,7 @@ here; style.py resolves them on the element.
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import NamedTuple
 
 import tinycss2
@@ -69,6 +70,14 @@ def url_of(token) -> tuple[bool, str | None]:
 
 
 def paint(text: str):
+    if "(" not in text or text.lstrip()[:4].lower() != "url(":  # no url: a colour or keyword
+        word = text.strip().lower()
+        if word == "none":
+            return NO_PAINT
+        if word in ("context-fill", "context-stroke"):
+            return Paint(word)
+        rgba = css_color(text)
+        return INVALID if rgba is None else Paint("color", rgba)
     tokens = _tokens(text)
     if not tokens:
         return INVALID
@@ -80,13 +89,7 @@ def paint(text: str):
             if fallback is INVALID or fallback.kind not in ("none", "color"):
                 return INVALID
         return Paint("url", ref=ref, fallback=fallback)
-    word = text.strip().lower()
-    if word == "none":
-        return NO_PAINT
-    if word in ("context-fill", "context-stroke"):
-        return Paint(word)
-    rgba = css_color(text)
-    return INVALID if rgba is None else Paint("color", rgba)
+    return INVALID
 
 
 def color(text: str):
@@ -232,8 +235,10 @@ CSS_ONLY = {"marker"}
 SHORTHANDS = {"marker": ("marker-start", "marker-mid", "marker-end")}
 
 
+@lru_cache(maxsize=1 << 16)
 def parse_declaration(name: str, text: str):
-    """The parsed value of ``name: text``, a CSS-wide keyword, or INVALID."""
+    """The parsed value of ``name: text``, a CSS-wide keyword, or INVALID
+    (cached: documents repeat their values, and parsed values are immutable)."""
     word = text.strip().lower()
     if word in WIDE_KEYWORDS:
         return word
