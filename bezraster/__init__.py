@@ -21,11 +21,14 @@ from .raster import coverage_mask
 from .scene import render
 from .svg import UnsupportedSVGWarning, render_svg
 
+# Many inputs, on this machine or a Dask cluster (dask is imported only then).
+from .many import render_many
+
 # Explanatory figures (br.figures.anatomy(...), ...).
 from . import figures
 
 __all__ = [
     "Bezier", "Canvas", "DEFAULT_TOLERANCE", "Path", "PathPen", "UnsupportedSVGWarning",
     "classify_cubic", "coverage_mask", "figures", "measure_text", "parse_color", "render",
-    "render_svg", "text_path", "text_width", "timing",
+    "render_many", "render_svg", "text_path", "text_width", "timing",
 ]

@@ -167,6 +167,9 @@ def render_job(job: Job, options: Options) -> Outcome:
 def _render(job: Job, options: Options):
     from .flatten import check_tolerance
     tolerance = check_tolerance(options.tolerance)
+    if job.kind == "tile":  # one tile of a big scene (bezraster.tiles.TileJob)
+        from .tiles import render_tile_job
+        return render_tile_job(job, options, tolerance), tolerance
     if job.kind == "svg":
         try:
             from .svg import render_svg
@@ -218,21 +221,33 @@ def write_atomic(filename: str, data: bytes) -> None:
 
 # -------------------------------------------------------------- the batch run
 def run(jobs: list[Job], options: Options, workers: int | None = None,
-        progress: bool | None = None, err=None) -> Summary:
-    """Render every job, write the PNGs, report on ``err`` (stderr)."""
+        progress: bool | None = None, err=None, *, render=None, on_outcome=None) -> Summary:
+    """Render every job, write the PNGs, report on ``err`` (stderr).
+
+    ``render(job, options) -> Outcome`` (default render_job) renders one job
+    (it must be picklable, for the worker processes); an Outcome that comes
+    back without PNG bytes is only reported (its render wrote it, or failed).
+    ``on_outcome(outcome)`` is called for each job once it is written.
+    """
     err = err or sys.stderr
+    render = render or render_job
     workers = max(1, min(workers or default_workers(), len(jobs)))
     if progress is None:
         progress = len(jobs) > 1 and hasattr(err, "isatty") and err.isatty()
     summary = Summary()
     start = time.perf_counter()
     report = _Reporter(summary, len(jobs), progress, err)
+
+    def done(outcome: Outcome) -> None:
+        report.outcome(_save(outcome))
+        if on_outcome is not None:
+            on_outcome(outcome)
     try:
         if workers == 1:
             for job in jobs:
-                report.outcome(_save(render_job(job, options)))
+                done(render(job, options))
         else:
-            _run_in_workers(jobs, options, workers, lambda o: report.outcome(_save(o)))
+            _run_in_workers(jobs, options, workers, done, render)
     finally:
         report.close()
         summary.seconds = time.perf_counter() - start
@@ -322,18 +337,20 @@ def _pool(workers: int) -> ProcessPoolExecutor:
 DIED = "the worker process died while rendering it (killed, out of memory, or a crash)"
 
 
-def _run_in_workers(jobs: list[Job], options: Options, workers: int, done) -> None:
-    lost = _run_pool(jobs, options, workers, done)
+def _run_in_workers(jobs: list[Job], options: Options, workers: int, done,
+                    render=render_job) -> None:
+    lost = _run_pool(jobs, options, workers, done, render)
     while lost:  # a worker died: one worker, one job at a time, finds whose job it was
-        lost = _run_one_by_one(lost, options, done)
+        lost = _run_one_by_one(lost, options, done, render)
 
 
-def _run_pool(jobs: list[Job], options: Options, workers: int, done) -> list[Job]:
+def _run_pool(jobs: list[Job], options: Options, workers: int, done,
+              render=render_job) -> list[Job]:
     """Render jobs in a pool; returns the jobs lost to a dead worker, in order."""
     pool = _pool(workers)
     lost = []
     try:
-        futures = {pool.submit(render_job, job, options): i for i, job in enumerate(jobs)}
+        futures = {pool.submit(render, job, options): i for i, job in enumerate(jobs)}
         for future in as_completed(futures):
             try:
                 outcome = future.result()
@@ -348,14 +365,14 @@ def _run_pool(jobs: list[Job], options: Options, workers: int, done) -> list[Job
     return [jobs[i] for i in sorted(lost)]
 
 
-def _run_one_by_one(jobs: list[Job], options: Options, done) -> list[Job]:
+def _run_one_by_one(jobs: list[Job], options: Options, done, render=render_job) -> list[Job]:
     """Render jobs in order in one worker until it dies; the dying job fails,
     and the jobs after it are returned."""
     pool = _pool(1)
     try:
         for i, job in enumerate(jobs):
             try:
-                outcome = pool.submit(render_job, job, options).result()
+                outcome = pool.submit(render, job, options).result()
             except BrokenProcessPool:
                 done(Outcome(job, error=DIED))
                 return jobs[i + 1:]

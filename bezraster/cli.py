@@ -44,30 +44,39 @@ def main() -> None:
               help="Flattening tolerance in pixels (default: bezraster.DEFAULT_TOLERANCE).")
 @click.option("-j", "--jobs", type=click.IntRange(min=1), default=None,
               help="Worker processes (default: one per core; 1 renders in this process).")
-def render(inputs, output, example, scale, width, height, background, tolerance, jobs) -> None:
+@click.option("--dask", "dask_address", metavar="ADDRESS", default=None,
+              help="Run on a Dask cluster: a scheduler address (tcp://host:8786), or local[:N] "
+                   "for a local cluster of N worker processes.")
+@click.option("--tile", type=int, default=None, metavar="PIXELS",
+              help="Draw each scene as PNG tiles of this size ({z}/{x}/{y}.png and tiles.json "
+                   "in the -o folder), for canvases of any size.")
+def render(inputs, output, example, scale, width, height, background, tolerance, jobs,
+           dask_address, tile) -> None:
     """Render JSON scenes and SVG files (or folders of them) to PNG files.
 
-    Exit status: 0 all rendered; 1 some input failed; 2 usage errors (bad
-    options, missing inputs, two inputs writing the same PNG) or every input
-    refused as invalid.  A failed render leaves no file behind.
+    Inputs and -o may be fsspec URLs (s3://, gs://, file://, ...).  Exit
+    status: 0 all rendered; 1 some input failed; 2 usage errors (bad
+    options, missing inputs, two inputs writing the same PNG, an unreachable
+    Dask scheduler) or every input refused as invalid.  A failed render
+    leaves no file behind.
     """
     from . import batch
-    options = batch.Options(scale=_positive(scale, "--scale"), width=width, height=height,
-                            background=_color(background), tolerance=_tolerance(tolerance))
+    from .dask_backend import DaskError  # (dask itself is imported only for --dask)
+    from .many import render_many
+    options = dict(scale=_positive(scale, "--scale"), width=width, height=height,
+                   background=_color(background), tolerance=_tolerance(tolerance))
     try:
-        work = batch.plan_jobs(inputs, output, example)
+        report = render_many(inputs, output, client=dask_address, jobs=jobs, tile=tile,
+                             example=example, **options)
+    except DaskError as exc:  # no cluster to run on: no usage text, exit status 2
+        raise BadInput(str(exc)) from None
     except batch.UsageError as exc:
         raise click.UsageError(str(exc)) from None
-    if (width or height) and any(job.kind != "svg" for job in work):
-        click.echo("bezraster: --width/--height apply to SVG inputs only; scenes keep their "
-                   "own size (use --scale)", err=True)
-    try:
-        summary = batch.run(work, options, workers=jobs)
     except KeyboardInterrupt:
         click.echo("bezraster: interrupted; no partial files were left", err=True)
         sys.exit(130)
-    click.echo(summary.line(), err=True)
-    sys.exit(summary.exit_status)
+    click.echo(report.line(), err=True)
+    sys.exit(report.exit_status)
 
 
 def _positive(value, option: str):

@@ -99,15 +99,20 @@ def paint(canvas, drawing: Plan, tolerance: float | None = None):
     return canvas
 
 
-def plan(scene, scale: float | None = None, background=None) -> Plan:
-    """Load, validate and build a scene; SceneError lists every problem."""
+def plan(scene, scale: float | None = None, background=None, *,
+         canvas_limits: bool = True) -> Plan:
+    """Load, validate and build a scene; SceneError lists every problem.
+
+    ``canvas_limits=False`` skips the Canvas size limits, for a scene that
+    is drawn in tiles (bezraster.tiles), each its own Canvas.
+    """
     extra_scale = _check_scale(scale)
     override = None if background is None else _override_background(background)
     doc, source = load(scene)
     validate(doc, source)
     s = float(doc.get("scale", 1)) * extra_scale
     problems: list[str] = []
-    width, height = _canvas_size(doc, s, problems)
+    width, height = _canvas_size(doc, s, problems, canvas_limits)
     if background is None:
         background = _paint(doc.get("background"), "background", problems)
     else:
@@ -140,21 +145,23 @@ def _override_background(background):
     return background
 
 
-def _canvas_size(doc: dict, s: float, problems: list) -> tuple[int, int]:
+def _canvas_size(doc: dict, s: float, problems: list, limits: bool = True) -> tuple[int, int]:
     """Canvas pixels for the scene at scale s, rounded up (so nothing of the
-    scene is cut off), checked against the Canvas limits."""
+    scene is cut off), checked against the Canvas limits (or, without
+    ``limits``, only against MAX_COORDINATE)."""
     size, oversized = [], False
+    max_side = MAX_SIDE if limits else MAX_COORDINATE
     for key in ("width", "height"):
         # round() first: 0.1 * 3 * 10 is 3.0000000000000004, which is 3 pixels
         pixels = round(doc[key] * s, 6)
-        if not pixels <= MAX_SIDE:  # also inf, from a huge scale
+        if not pixels <= max_side:  # also inf, from a huge scale
             scaled = f" x scale {s:g} = {pixels:g}" if s != 1 else ""
             problems.append(f"{key}: {doc[key]}{scaled} pixels is over the limit of "
-                            f"{MAX_SIDE} pixels a side")
-            pixels, oversized = MAX_SIDE, True
+                            f"{max_side:g} pixels a side")
+            pixels, oversized = max_side, True
         size.append(max(1, math.ceil(pixels)))
     w, h = size
-    if not oversized and w * h > MAX_PIXELS:
+    if limits and not oversized and w * h > MAX_PIXELS:
         problems.append(f"scene: a canvas of {w} x {h} = {w * h} pixels is over the limit "
                         f"of {MAX_PIXELS} pixels (1 GiB of RGBA)")
     return w, h

@@ -1,0 +1,109 @@
+"""Running render_many's jobs on a dask.distributed cluster.
+
+Imported only when a cluster is asked for (``--dask``, ``client=``), so that
+``import bezraster`` and plain renders never import dask.
+
+- ``connect(address)``: a Client for ``tcp://host:port`` (any address
+  dask.distributed accepts), or a LocalCluster of N worker processes for
+  ``local[:N]``, as a context manager that closes what it opened.  An
+  unreachable scheduler is a DaskError within CONNECT_TIMEOUT seconds.
+- ``run_on_dask``: one task per job (many.render_and_store: the worker reads
+  the input, renders, writes the PNG atomically, returns a small Outcome),
+  reported as tasks complete, in the order they complete.  A worker that
+  dies mid-task is dask's to handle: its tasks are run again elsewhere, and
+  the atomic write means the dead one left no file in place (its temporary
+  file is swept at the end of the run).  A task that kills every worker it
+  runs on (more than distributed's ``allowed-failures``) fails as its own
+  job, as with ``--jobs``.  Ctrl-C cancels every task of the run.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import re
+import time
+
+from . import batch
+from .batch import DIED, Outcome, UsageError
+
+#: Seconds to wait for a scheduler before giving up.
+CONNECT_TIMEOUT = 3.0
+_LOCAL = re.compile(r"^local(?::(\d+))?$")
+
+
+class DaskError(UsageError):
+    """No cluster to run on: a bad address, an unreachable scheduler (exit status 2)."""
+
+
+def _distributed():
+    try:
+        import distributed
+    except ImportError:
+        raise DaskError("--dask needs dask.distributed: pip install 'bezraster[dask]'") from None
+    return distributed
+
+
+@contextlib.contextmanager
+def connect(address: str, timeout: float = CONNECT_TIMEOUT):
+    """A Client for ``address`` (``local[:N]`` or a scheduler address)."""
+    distributed = _distributed()
+    local = _LOCAL.match(address.strip())
+    if local:
+        workers = int(local.group(1) or batch.default_workers())
+        if workers < 1:
+            raise DaskError(f"--dask {address}: a local cluster needs at least 1 worker")
+        with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                      dashboard_address=None, silence_logs=logging.ERROR) \
+                as cluster, distributed.Client(cluster) as client:
+            yield client
+        return
+    if address.startswith("local"):
+        raise DaskError(f"--dask {address}: expected local or local:N (N worker processes)")
+    start = time.perf_counter()
+    try:
+        client = distributed.Client(address, timeout=timeout)
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise DaskError(f"--dask {address}: cannot reach a Dask scheduler there "
+                        f"(gave up after {time.perf_counter() - start:.1f} s: "
+                        f"{_first_line(exc)})") from None
+    with client:
+        yield client
+
+
+def _first_line(exc: Exception) -> str:
+    text = str(exc).strip().splitlines()
+    return text[0] if text else type(exc).__name__
+
+
+def run_on_dask(client, work, options, run_id: str, report, progress, err) -> None:
+    """Render ``work`` as one task per job on ``client``'s cluster."""
+    distributed = _distributed()
+    from .many import render_and_store
+    if progress is None:
+        progress = len(work) > 1 and hasattr(err, "isatty") and err.isatty()
+    summary = report.summary
+    reporter = batch._Reporter(summary, len(work), progress, err)
+    keys = [f"bezraster-{run_id}-{i}" for i in range(len(work))]
+    futures = client.map(render_and_store, work, key=keys, options=options, run_id=run_id)
+    job_of = {f.key: job for f, job in zip(futures, work)}
+    try:
+        for future in distributed.as_completed(futures):
+            outcome = _outcome(future, job_of[future.key], distributed)
+            reporter.outcome(outcome)
+            report.add(outcome)
+            future.release()
+    except BaseException:
+        client.cancel(futures, force=True)
+        raise
+    finally:
+        reporter.close()
+
+
+def _outcome(future, job, distributed) -> Outcome:
+    try:
+        return future.result()
+    except distributed.KilledWorker:
+        return Outcome(job, error=DIED)
+    except Exception as exc:  # noqa: BLE001 (a bug, or the cluster went away: report it)
+        return Outcome(job, error=f"task failed on the cluster: {type(exc).__name__}: {exc}")
