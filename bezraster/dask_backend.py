@@ -54,7 +54,8 @@ def connect(address: str, timeout: float = CONNECT_TIMEOUT):
         if workers < 1:
             raise DaskError(f"--dask {address}: a local cluster needs at least 1 worker")
         with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                      dashboard_address=None, silence_logs=logging.ERROR) \
+                                      dashboard_address=None, silence_logs=logging.ERROR,
+                                      preload=[__name__]) \
                 as cluster, distributed.Client(cluster) as client:
             yield client
         return
@@ -69,6 +70,16 @@ def connect(address: str, timeout: float = CONNECT_TIMEOUT):
                         f"{_first_line(exc)})") from None
     with client:
         yield client
+
+
+def dask_setup(worker) -> None:
+    """Worker preload (local clusters): Ctrl-C reaches the whole process
+    group, and only this process acts on it (it cancels the run and closes
+    the cluster), so that no worker prints a traceback meanwhile."""
+    import signal
+    import threading
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _first_line(exc: Exception) -> str:

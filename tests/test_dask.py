@@ -1,0 +1,257 @@
+"""render_many and `bezraster render --dask` against a LocalCluster (2 worker
+processes): the same pixels as --jobs, faults (a worker killed mid-task, a
+bad input, Ctrl-C), an unreachable scheduler, fsspec URLs, lazy imports."""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+from PIL import Image
+
+distributed = pytest.importorskip("distributed")
+psutil = pytest.importorskip("psutil")
+
+import bezraster as br  # noqa: E402
+from bezraster import batch  # noqa: E402
+from bezraster.cli import main  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+
+GOOD = {"width": 40, "height": 24, "background": "white",
+        "shapes": [{"path": "M 2 2 C 30 0 40 20 20 22 Z", "fill": "#ff000080",
+                    "stroke": "#000", "stroke_width": 1.5, "line_join": "round"}]}
+
+
+def scene(i: int) -> dict:
+    """Small scenes that differ (so that a mix-up of outputs shows)."""
+    shapes = [{"path": f"M {2 + k} {2 + i} L {30 - k} {4 + k} L {8 + i} {20 - k} Z",
+               "fill": ["#1f77b4", "#ff7f0ecc", "#2ca02c80"][k % 3]} for k in range(3)]
+    return {"width": 36, "height": 24, "background": "white", "shapes": shapes}
+
+
+def slow_scene(seed: int) -> dict:
+    """About 0.3-0.5 s to render, long enough to kill a worker in the middle."""
+    points = " ".join(f"L {(i * 7919 + seed) % 1200} {(i * 104729) % 1200}" for i in range(3000))
+    return {"width": 1200, "height": 1200, "background": "white",
+            "shapes": [{"path": f"M 0 0 {points} Z", "fill": "#1f77b480"}]}
+
+
+def write_scenes(folder: Path, scenes: dict) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, content in scenes.items():
+        (folder / name).write_text(content if isinstance(content, str) else json.dumps(content))
+    return folder
+
+
+def files(folder: Path) -> list[str]:
+    """Every file under ``folder``, relative, hidden ones (temporaries) included."""
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
+
+
+def same_bytes(a: Path, b: Path) -> None:
+    assert files(a) == files(b)
+    for name in files(a):
+        assert (a / name).read_bytes() == (b / name).read_bytes(), name
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None, silence_logs=40) as local, \
+            distributed.Client(local) as client:
+        yield local, client
+
+
+@pytest.fixture
+def client(cluster):
+    local, client = cluster
+    client.wait_for_workers(2, timeout=60)
+    return client
+
+
+# ------------------------------------------------------------ same pixels
+def test_dask_writes_the_same_bytes_as_jobs_1(tmp_path, client):
+    src = write_scenes(tmp_path / "in", {f"s{i}.json": scene(i) for i in range(6)})
+    local = br.render_many([src], tmp_path / "local", jobs=1, scale=2)
+    on_dask = br.render_many([src], tmp_path / "dask", client=client, scale=2)
+    assert on_dask.exit_status == local.exit_status == 0
+    assert sorted(on_dask.rendered) == sorted(str(tmp_path / "dask" / f"s{i}.png")
+                                              for i in range(6))
+    assert on_dask.failed == [] and on_dask.seconds > 0
+    assert on_dask.line().startswith("6 rendered, 0 failed, ")
+    same_bytes(tmp_path / "local", tmp_path / "dask")
+
+
+def test_cli_dask_address_and_progress_bar(tmp_path, client):
+    src = write_scenes(tmp_path / "in", {f"s{i}.json": scene(i) for i in range(3)})
+    address = client.scheduler.address
+    result = CliRunner().invoke(main, ["render", str(src), "-o", str(tmp_path / "out"),
+                                       "--dask", address])
+    assert result.exit_code == 0, result.output
+    assert "3 rendered, 0 failed" in result.output and result.output.count("wrote ") == 3
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+    tty = Terminal()
+    report = br.render_many([src], tmp_path / "bar", client=client, err=tty)
+    assert report.exit_status == 0
+    assert "/3 [" in tty.getvalue() and "wrote" not in tty.getvalue()  # the tqdm bar
+
+
+# ------------------------------------------------------------------ faults
+def test_a_bad_input_fails_only_its_own_task(tmp_path, client):
+    src = write_scenes(tmp_path / "in", {"a.json": scene(1), "b.json": scene(2),
+                                         "bad.json": '{"width": 8, "height": 8, "shapes": '
+                                                     '[{"path": "M 0 0 L 4 4", "fill": 3}]}'})
+    err = io.StringIO()
+    report = br.render_many([src], tmp_path / "out", client=client, err=err)
+    assert report.exit_status == 1
+    assert [f.input for f in report.failed] == [str(src / "bad.json")]
+    assert "shapes[0].fill" in report.failed[0].reason and report.failed[0].refused
+    assert f"bezraster: {src / 'bad.json'}: shapes[0].fill" in err.getvalue()
+    assert files(tmp_path / "out") == ["a.png", "b.png"]
+    assert report.line().startswith("2 rendered, 1 failed")
+
+
+def test_a_worker_killed_mid_task_loses_nothing(tmp_path, client):
+    src = write_scenes(tmp_path / "in", {f"s{i:02}.json": slow_scene(i) for i in range(6)})
+    expected = br.render_many([src], tmp_path / "expected", jobs=1)
+    killed = []
+
+    def kill_a_busy_worker():
+        deadline = time.time() + 60
+        while time.time() < deadline and not killed:
+            busy = [w for w, keys in client.processing().items()
+                    if any(str(k).startswith("bezraster-") for k in keys)]
+            if busy:
+                time.sleep(0.15)  # well into a render
+                client.run(os._exit, 1, workers=busy[:1], on_error="ignore")
+                killed.append(busy[0])
+            time.sleep(0.02)
+    killer = threading.Thread(target=kill_a_busy_worker)
+    killer.start()
+    report = br.render_many([src], tmp_path / "out", client=client, err=io.StringIO())
+    killer.join()
+    assert killed, "no worker was busy"
+    assert report.exit_status == 0, report.failed
+    same_bytes(tmp_path / "expected", tmp_path / "out")  # no partial file, no leftover
+    assert expected.exit_status == 0
+
+
+def test_ctrl_c_cancels_and_leaves_no_partial_files(tmp_path):
+    """Ctrl-C (SIGINT to the process group) during a run on a local cluster."""
+    src = write_scenes(tmp_path / "in", {f"s{i:02}.json": slow_scene(i) for i in range(16)})
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "bezraster", "render", str(src), "-o", str(out),
+         "--dask", "local:2"], cwd=REPO, stderr=subprocess.PIPE, text=True,
+        start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    children = set()
+    deadline = time.time() + 90
+    while time.time() < deadline and not (out.exists() and any(out.glob("*.png"))):
+        children |= set(psutil.Process(proc.pid).children(recursive=True))
+        time.sleep(0.05)
+    interrupted = time.perf_counter()
+    os.killpg(proc.pid, signal.SIGINT)
+    _, stderr = proc.communicate(timeout=60)
+    assert time.perf_counter() - interrupted < 10
+    assert proc.returncode == 130, stderr
+    assert "interrupted" in stderr and "Traceback" not in stderr
+    written = files(out)
+    assert 1 <= len(written) < 16
+    for name in written:  # whole PNGs only, and no temporary file
+        assert name.endswith(".png") and not name.startswith(".")
+        with Image.open(out / name) as image:
+            image.load()
+    assert len(children) >= 2
+    time.sleep(0.5)
+    alive = [p for p in children if p.is_running() and p.status() != psutil.STATUS_ZOMBIE]
+    assert alive == []
+
+
+def test_an_unreachable_scheduler_is_exit_2_within_seconds(tmp_path):
+    src = write_scenes(tmp_path, {"a.json": GOOD}) / "a.json"
+    start = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-m", "bezraster", "render", str(src), "-o",
+                           str(tmp_path / "a.png"), "--dask", "tcp://127.0.0.1:9"],
+                          cwd=REPO, capture_output=True, text=True, timeout=60)
+    elapsed = time.perf_counter() - start
+    assert proc.returncode == 2, proc.stderr
+    assert "cannot reach a Dask scheduler" in proc.stderr and "Traceback" not in proc.stderr
+    assert elapsed < 8
+    assert not (tmp_path / "a.png").exists()
+
+
+@pytest.mark.parametrize("address,message", [
+    ("local:0", "at least 1 worker"), ("locall", "expected local or local:N")])
+def test_bad_local_addresses_are_usage_errors(tmp_path, address, message):
+    src = write_scenes(tmp_path, {"a.json": GOOD}) / "a.json"
+    result = CliRunner().invoke(main, ["render", str(src), "-o", str(tmp_path / "a.png"),
+                                       "--dask", address])
+    assert result.exit_code == 2 and message in result.output
+
+
+# ------------------------------------------------------------------ storage
+def test_file_urls_are_read_and_written_on_the_workers(tmp_path, client):
+    src = write_scenes(tmp_path / "in", {"a.json": scene(1), "b.json": scene(2)})
+    report = br.render_many([f"file://{src}"], f"file://{tmp_path}/out", client=client)
+    assert report.exit_status == 0, report.failed
+    assert sorted(report.rendered) == [f"file://{tmp_path}/out/a.png",
+                                       f"file://{tmp_path}/out/b.png"]
+    br.render_many([src], tmp_path / "plain", jobs=1)
+    same_bytes(tmp_path / "plain", tmp_path / "out")
+
+
+def test_memory_store_in_process_and_its_failures(tmp_path):
+    import fsspec
+    fs = fsspec.filesystem("memory")
+    fs.pipe("/br/in/a.json", json.dumps(scene(1)).encode())
+    fs.pipe("/br/in/b.svg", b"<svg xmlns='http://www.w3.org/2000/svg' width='8' height='8'>"
+                            b"<rect width='4' height='4' fill='red'/></svg>")
+    fs.pipe("/br/in/bad.json", b"{")
+    report = br.render_many(["memory://br/in"], "memory://br/out", jobs=1, err=io.StringIO())
+    assert report.exit_status == 1
+    assert [f.input for f in report.failed] == ["memory:///br/in/bad.json"]
+    assert "invalid JSON at line 1" in report.failed[0].reason
+    assert "/tmp" not in report.failed[0].reason  # named as the user named it
+    assert sorted(fs.ls("/br/out", detail=False)) == ["/br/out/a.png", "/br/out/b.png"]
+    local = br.render_many([str(write_scenes(tmp_path, {"a.json": scene(1)}) / "a.json")],
+                           tmp_path / "a.png", jobs=1)
+    assert local.exit_status == 0
+    assert fs.cat("/br/out/a.png") == (tmp_path / "a.png").read_bytes()
+    with pytest.raises(batch.UsageError, match="no such file or folder"):
+        br.render_many(["memory://br/missing.json"], "memory://br/out")
+
+
+# ------------------------------------------------------------------ imports
+def test_dask_is_imported_only_when_asked_for(tmp_path):
+    src = write_scenes(tmp_path, {"a.json": GOOD}) / "a.json"
+    code = ("import sys, bezraster as br; br.render(sys.argv[1]); "
+            "br.render_many([sys.argv[1]], sys.argv[2], jobs=1, err=open('/dev/null', 'w')); "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in "
+            "('dask', 'distributed', 'fsspec')))")
+    proc = subprocess.run([sys.executable, "-c", code, str(src), str(tmp_path / "a.png")],
+                          cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "[]"
+
+
+def test_sweep_removes_only_this_runs_temporaries(tmp_path):
+    from bezraster import storage
+    mine, theirs = storage.new_run_id(), storage.new_run_id()
+    for name in (f".bezraster-abc.{mine}.part", f".bezraster-def.{theirs}.part", "a.png"):
+        (tmp_path / name).write_bytes(b"x")
+    removed = storage.sweep([str(tmp_path / "a.png")], mine)
+    assert removed == [str(tmp_path / f".bezraster-abc.{mine}.part")]
+    assert files(tmp_path) == [f".bezraster-def.{theirs}.part", "a.png"]
