@@ -26,14 +26,14 @@ def run_tiles(work: list[Job], output: str, tile, opts: Options, client, jobs, r
     except ValueError as exc:
         raise UsageError(f"--tile: {exc}") from None
     folders = _folders(work, output)
-    grids = _plan(work, opts, tile, client)
+    grids = _plan(work, opts, tile, client, run_id)
     tile_work, planned = [], []
     for job, folder, grid in zip(work, folders, grids):
         if isinstance(grid, Outcome):
             _refused(grid, report, err)
             continue
         planned.append((job, folder, grid))
-        tile_work.extend(tiles.tile_jobs(job.name, job.kind, folder, grid))
+        tile_work.extend(tiles.tile_jobs(job.name, job.kind, folder, grid, run_id))
     targets.extend(j.target for j in tile_work)
     targets.extend(storage.join(f, tiles.INDEX_NAME) for _, f, _ in planned)
     if tile_work:
@@ -62,18 +62,18 @@ def _folders(work: list[Job], output: str) -> list[str]:
     return [storage.join(output, os.path.splitext(os.path.basename(j.target))[0]) for j in work]
 
 
-def _plan(work: list[Job], opts: Options, tile: int, client) -> list:
+def _plan(work: list[Job], opts: Options, tile: int, client, run_id: str) -> list:
     """A Grid (or a failure Outcome) for each input, planned where work runs."""
     if client is None:
-        return [plan_grid(job, opts, tile) for job in work]
-    futures = client.map(plan_grid, work, opts=opts, tile=tile, pure=False)
+        return [plan_grid(job, opts, tile, run_id) for job in work]
+    futures = client.map(plan_grid, work, opts=opts, tile=tile, run_id=run_id, pure=False)
     return client.gather(futures)
 
 
-def plan_grid(job: Job, opts: Options, tile: int):
+def plan_grid(job: Job, opts: Options, tile: int, run_id: str):
     """The tile grid of a scene (planning it, here), or an Outcome saying why not."""
     try:
-        return tiles.tiled(job.name, job.kind, opts, tile).grid
+        return tiles.tiled(job.name, job.kind, opts, tile, run_id).grid
     except (ValueError, TypeError) as exc:  # the scene is refused (SceneError)
         return Outcome(job, error=batch._explain(exc, job.name), refused=True)
     except OSError as exc:

@@ -90,6 +90,7 @@ class TileJob(Job):
     row: int = 0
     tile: int = 0
     source_kind: str = "scene"   # "scene" or "example"
+    run: str = ""                # the run's id: a planned scene is kept for its run only
 
 
 def check_tile(tile) -> int:
@@ -148,10 +149,11 @@ _CACHE: OrderedDict = OrderedDict()
 _CACHE_SIZE = 2
 
 
-def tiled(name: str, kind: str, options: Options, tile: int) -> Tiled:
-    """The scene ``name`` planned for tiles (cached per process): read here,
-    so that on a cluster each worker reads the input itself."""
-    key = (name, kind, repr(options), tile)
+def tiled(name: str, kind: str, options: Options, tile: int, run: str = "") -> Tiled:
+    """The scene ``name`` planned for tiles, cached per process for the run
+    ``run`` (a worker outlives runs, and inputs change between them): read
+    here, so that on a cluster each worker reads the input itself."""
+    key = (name, kind, repr(options), tile, run)
     if key in _CACHE:
         _CACHE.move_to_end(key)
         return _CACHE[key]
@@ -214,16 +216,16 @@ def render_tile(scene: Tiled, column: int, row: int, tolerance: float):
 
 def render_tile_job(job: TileJob, options: Options, tolerance: float):
     """The Canvas of a TileJob (batch.render_job calls this for kind "tile")."""
-    scene = tiled(job.name, job.source_kind, options, job.tile)
+    scene = tiled(job.name, job.source_kind, options, job.tile, job.run)
     return render_tile(scene, job.column, job.row, tolerance)
 
 
 # --------------------------------------------------------- jobs and index
-def tile_jobs(name: str, kind: str, folder: str, grid: Grid) -> list[TileJob]:
+def tile_jobs(name: str, kind: str, folder: str, grid: Grid, run: str) -> list[TileJob]:
     """One TileJob per tile of ``grid``, row by row, writing into ``folder``."""
     from .storage import join
     return [TileJob(name, "tile", join(folder, *grid.tile_name(x, y)), column=x, row=y,
-                    tile=grid.tile, source_kind=kind)
+                    tile=grid.tile, source_kind=kind, run=run)
             for y in range(grid.rows) for x in range(grid.columns)]
 
 
