@@ -116,8 +116,16 @@ def schema() -> None:
 @click.option("--scenes", default=None, help="Comma-separated scene names (default: all).")
 @click.option("--no-cold", is_flag=True, help="Skip the cold-start processes.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of tables.")
-def bench(repeats, scenes, no_cold, as_json) -> None:
+@click.option("--batch", is_flag=True,
+              help="Instead: 240 scenes on a 2-worker LocalCluster against --jobs 1, per-task "
+                   "costs, and a 20000 px scene as tiles (bezraster.bench_batch).")
+def bench(repeats, scenes, no_cold, as_json, batch) -> None:
     """Time bezraster against skia-python on standard scenes."""
+    if batch:
+        if importlib.util.find_spec("distributed") is None:
+            raise BadInput("bench --batch needs dask.distributed: pip install 'bezraster[dask]'")
+        from .bench_batch import main as batch_main
+        sys.exit(batch_main(["--json"] if as_json else []))
     try:
         import skia  # noqa: F401
     except ImportError:

@@ -1,0 +1,210 @@
+"""``bezraster bench --batch``: render_many on a LocalCluster against --jobs 1,
+the per-task overhead, and a big scene as tiles in bounded memory.
+
+1. **Batch.**  240 scenes of 512 x 512, 40 shapes each (random closed
+   cubic blobs, half filled, a quarter stroked, a quarter both), written
+   as .json files.  Timed: ``render_many(folder, out, jobs=1)`` in this
+   process (kernels warm), then the same on a LocalCluster of 2 worker
+   processes (started and warmed untimed; its start-up is reported apart).
+   Target: dask wall time <= 0.75 x the --jobs 1 wall time.
+2. **Per-task costs.**  The local cost of one scene (the --jobs 1 time
+   over the scene count), the cluster's cost per task beyond it
+   (workers x dask wall / scenes - local cost), and the round trip of an
+   empty task through client and scheduler (240 no-op tasks, mapped and
+   gathered as render_many does).  docs/dask.md scales these to 100
+   machines.
+3. **Tiles.**  A 20000 x 20000 scene (2000 shapes) rendered as 4096 px
+   tiles in a fresh process; its peak resident memory (ru_maxrss) against
+   the 1.6 GB a single canvas would need (and which the Canvas refuses).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+TARGET_RATIO = 0.75
+
+
+def blob(rng, width: float, height: float, radius: float) -> list:
+    """A closed chain of 3 to 6 cubics around a random centre."""
+    k = int(rng.integers(3, 7))
+    centre = rng.uniform(0, 1, 2) * (width, height)
+    angles = np.sort(rng.uniform(0, 2 * np.pi, k))
+    radii = radius * rng.uniform(0.4, 1.0, k)
+    knots = centre + np.column_stack([radii * np.cos(angles), radii * np.sin(angles)])
+    curves = []
+    for j in range(k):
+        a, b = knots[j], knots[(j + 1) % k]
+        c1 = a + (b - a) / 3 + rng.normal(0, radius / 5, 2)
+        c2 = a + 2 * (b - a) / 3 + rng.normal(0, radius / 5, 2)
+        curves.append([a.round(2).tolist(), c1.round(2).tolist(), c2.round(2).tolist(),
+                       b.round(2).tolist()])
+    return curves
+
+
+def random_scene(seed: int, width: int = 512, height: int = 512, shapes: int = 40,
+                 radius: float = 60.0) -> dict:
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(shapes):
+        color = "#%02x%02x%02x%02x" % (*rng.integers(0, 256, 3).tolist(), 160)
+        shape = {"curves": blob(rng, width, height, radius), "closed": True}
+        if i % 4 != 3:
+            shape["fill"] = color
+        if i % 4 >= 2:
+            shape.update(stroke="#202020", stroke_width=float(round(rng.uniform(0.5, 4), 2)),
+                         line_join="round")
+        out.append(shape)
+    return {"width": width, "height": height, "background": "#ffffff", "shapes": out}
+
+
+def write_scenes(folder: str, count: int, **kwargs) -> str:
+    os.makedirs(folder, exist_ok=True)
+    for i in range(count):
+        with open(os.path.join(folder, f"scene{i:04d}.json"), "w") as fh:
+            json.dump(random_scene(i, **kwargs), fh)
+    return folder
+
+
+def _noop(x):
+    return x
+
+
+def run_batch(count: int = 240, workers: int = 2, out=sys.stdout) -> dict:
+    import io
+    import logging
+
+    import distributed
+
+    from .many import render_many
+    with tempfile.TemporaryDirectory(prefix="bezraster-bench-") as tmp:
+        src = write_scenes(os.path.join(tmp, "in"), count)
+        quiet = io.StringIO()
+        render_many([os.path.join(src, "scene0000.json")], os.path.join(tmp, "warm.png"),
+                    jobs=1, err=quiet)  # kernels loaded before the clock starts
+        local = render_many([src], os.path.join(tmp, "local"), jobs=1, err=quiet)
+        started = time.perf_counter()
+        with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                      dashboard_address=None, silence_logs=logging.ERROR) \
+                as cluster, distributed.Client(cluster) as client:
+            startup = time.perf_counter() - started
+            client.run(_warm_worker, os.path.join(src, "scene0000.json"))
+            on_dask = render_many([src], os.path.join(tmp, "dask"), client=client, err=quiet)
+            round_trip = _empty_task_round_trip(client, count)
+    assert local.exit_status == on_dask.exit_status == 0, (local.failed, on_dask.failed)
+    per_scene = local.seconds / count
+    row = {"scenes": count, "size": "512x512", "shapes": 40, "workers": workers,
+           "jobs1_s": local.seconds, "dask_s": on_dask.seconds,
+           "ratio": on_dask.seconds / local.seconds, "target_ratio": TARGET_RATIO,
+           "cluster_start_s": startup, "local_per_scene_ms": 1e3 * per_scene,
+           "dask_overhead_per_task_ms": 1e3 * (workers * on_dask.seconds / count - per_scene),
+           "empty_task_round_trip_ms": 1e3 * round_trip}
+    if out is not None:
+        print(f"batch: {count} scenes of 512x512, 40 shapes each", file=out)
+        print(f"  --jobs 1                {local.seconds:7.2f} s  ({row['local_per_scene_ms']:.1f} "
+              f"ms a scene)", file=out)
+        print(f"  dask, {workers} workers          {on_dask.seconds:7.2f} s  = "
+              f"{row['ratio']:.2f} x --jobs 1 (target <= {TARGET_RATIO}); cluster start "
+              f"{startup:.2f} s, not counted", file=out)
+        print(f"  overhead per task       {row['dask_overhead_per_task_ms']:7.2f} ms "
+              f"(workers x wall / scenes - local cost)", file=out)
+        print(f"  empty task round trip   {row['empty_task_round_trip_ms']:7.2f} ms "
+              f"(client + scheduler + worker, {count} no-op tasks)", file=out)
+    return row
+
+
+def _warm_worker(scene_file: str) -> None:
+    from .scene import render
+    render(scene_file)
+
+
+def _empty_task_round_trip(client, count: int) -> float:
+    import distributed
+    client.gather(client.map(_noop, range(count), pure=False))  # warm
+    start = time.perf_counter()
+    futures = client.map(_noop, range(count), pure=False)
+    for future in distributed.as_completed(futures):
+        future.result()
+    return (time.perf_counter() - start) / count
+
+
+TILE_CODE = """
+import io, json, resource, sys, time
+import bezraster as br
+start = time.perf_counter()
+report = br.render_many([sys.argv[1]], sys.argv[2], tile=int(sys.argv[3]), jobs=1, err=io.StringIO())
+seconds = time.perf_counter() - start
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+print(json.dumps({"status": report.exit_status, "tiles": len(report.rendered),
+                  "seconds": seconds, "peak_rss_bytes": peak}))
+"""
+
+BASELINE_CODE = """
+import io, json, resource, sys
+import bezraster as br
+br.render_many([sys.argv[1]], sys.argv[2], jobs=1, err=io.StringIO())
+print(json.dumps({"peak_rss_bytes": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}))
+"""
+
+
+def run_tiles(side: int = 20000, tile: int = 4096, shapes: int = 2000, out=sys.stdout) -> dict:
+    """The big scene as tiles in a fresh process; peak memory against a
+    small scene's (the interpreter, numpy, numba and the kernels)."""
+    with tempfile.TemporaryDirectory(prefix="bezraster-bench-") as tmp:
+        big = os.path.join(tmp, "big.json")
+        with open(big, "w") as fh:
+            json.dump(random_scene(1, side, side, shapes, radius=side / 40), fh)
+        small = os.path.join(tmp, "small.json")
+        with open(small, "w") as fh:
+            json.dump(random_scene(1, 64, 64, 4, radius=10), fh)
+        tiled = _child(TILE_CODE, big, os.path.join(tmp, "tiles"), str(tile))
+        baseline = _child(BASELINE_CODE, small, os.path.join(tmp, "small.png"))
+    mib = 1 << 20
+    row = {"side": side, "tile": tile, "shapes": shapes, "tiles": tiled["tiles"],
+           "seconds": tiled["seconds"], "peak_rss_mib": tiled["peak_rss_bytes"] / mib,
+           "baseline_rss_mib": baseline["peak_rss_bytes"] / mib,
+           "tile_rgba_mib": tile * tile * 4 / mib, "canvas_rgba_mib": side * side * 4 / mib}
+    if out is not None:
+        print(f"tiles: {side} x {side} scene, {shapes} shapes, {tile} px tiles "
+              f"({row['tiles']} tiles) in {row['seconds']:.1f} s", file=out)
+        print(f"  peak RSS {row['peak_rss_mib']:.0f} MiB (a 64 px render: "
+              f"{row['baseline_rss_mib']:.0f} MiB; one tile's RGBA: {row['tile_rgba_mib']:.0f} "
+              f"MiB; the whole canvas would be {row['canvas_rgba_mib']:.0f} MiB)", file=out)
+    return row
+
+
+def _child(code: str, *args: str) -> dict:
+    repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    proc = subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True,
+                          cwd=repo, check=True)
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="bezraster bench --batch", description=__doc__.split(
+        "\n\n")[0])
+    parser.add_argument("--count", type=int, default=240, help="scenes in the batch")
+    parser.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")
+    parser.add_argument("--tile-side", type=int, default=20000, help="the tiled scene's side")
+    parser.add_argument("--no-tiles", action="store_true", help="skip the tiled scene")
+    parser.add_argument("--json", action="store_true", help="print JSON instead of text")
+    args = parser.parse_args(argv)
+    out = None if args.json else sys.stdout
+    result = {"batch": run_batch(args.count, args.workers, out)}
+    if not args.no_tiles:
+        result["tiles"] = run_tiles(args.tile_side, out=out)
+    if args.json:
+        print(json.dumps(result, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
