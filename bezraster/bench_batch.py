@@ -93,7 +93,7 @@ def run_batch(count: int = 240, workers: int = 2, out=sys.stdout) -> dict:
         local = render_many([src], os.path.join(tmp, "local"), jobs=1, err=quiet)
         started = time.perf_counter()
         with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                      dashboard_address=None, silence_logs=logging.ERROR) \
+                                      dashboard_address=":0", silence_logs=logging.ERROR) \
                 as cluster, distributed.Client(cluster) as client:
             startup = time.perf_counter() - started
             client.run(_warm_worker, os.path.join(src, "scene0000.json"))

@@ -54,7 +54,7 @@ def connect(address: str, timeout: float = CONNECT_TIMEOUT):
         if workers < 1:
             raise DaskError(f"--dask {address}: a local cluster needs at least 1 worker")
         with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                      dashboard_address=None, silence_logs=logging.ERROR,
+                                      dashboard_address=":0", silence_logs=logging.CRITICAL,
                                       preload=[__name__]) \
                 as cluster, distributed.Client(cluster) as client:
             yield client

@@ -45,7 +45,11 @@ def new_run_id() -> str:
 
 
 def _fs(url: str):
-    from fsspec.core import url_to_fs
+    try:
+        from fsspec.core import url_to_fs
+    except ImportError:
+        from .batch import UsageError
+        raise UsageError(f"{url}: URLs need fsspec: pip install 'bezraster[dask]'") from None
     return url_to_fs(url)
 
 

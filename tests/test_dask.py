@@ -67,7 +67,7 @@ def same_bytes(a: Path, b: Path) -> None:
 @pytest.fixture(scope="module")
 def cluster():
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None, silence_logs=40) as local, \
+                                  dashboard_address=":0", silence_logs=40) as local, \
             distributed.Client(local) as client:
         yield local, client
 
@@ -255,3 +255,15 @@ def test_sweep_removes_only_this_runs_temporaries(tmp_path):
     removed = storage.sweep([str(tmp_path / "a.png")], mine)
     assert removed == [str(tmp_path / f".bezraster-abc.{mine}.part")]
     assert files(tmp_path) == [f".bezraster-def.{theirs}.part", "a.png"]
+
+
+def test_bench_batch_reports_its_figures():
+    from bezraster import bench_batch
+    out = io.StringIO()
+    row = bench_batch.run_batch(count=4, workers=2, out=out)
+    assert row["scenes"] == 4 and row["jobs1_s"] > 0 and row["dask_s"] > 0
+    assert row["ratio"] == pytest.approx(row["dask_s"] / row["jobs1_s"])
+    assert row["empty_task_round_trip_ms"] > 0
+    assert "overhead per task" in out.getvalue()
+    tiles = bench_batch.run_tiles(side=2500, tile=1024, shapes=50, out=out)
+    assert tiles["tiles"] == 9 and tiles["peak_rss_mib"] > tiles["tile_rgba_mib"]
