@@ -6,7 +6,9 @@ the per-task overhead, and a big scene as tiles in bounded memory.
    as .json files.  Timed: ``render_many(folder, out, jobs=1)`` in this
    process (kernels warm), then the same on a LocalCluster of 2 worker
    processes (started and warmed untimed; its start-up is reported apart).
-   Target: dask wall time <= 0.75 x the --jobs 1 wall time.
+   Target: dask wall time <= 0.75 x the --jobs 1 wall time.  --jobs 2 is
+   timed too, interleaved with both, so that the machine's own parallelism
+   at the time (it is shared) can be told from dask's overhead.
 2. **Per-task costs.**  The local cost of one scene (the --jobs 1 time
    over the scene count), the cluster's cost per task beyond it
    (workers x dask wall / scenes - local cost), and the round trip of an
@@ -78,47 +80,70 @@ def _noop(x):
     return x
 
 
-def run_batch(count: int = 240, workers: int = 2, out=sys.stdout) -> dict:
+def run_batch(count: int = 240, workers: int = 2, repeats: int = 3, out=sys.stdout) -> dict:
+    """``repeats`` rounds of --jobs 1, --jobs N and dask (N workers), interleaved so
+    that a change of load on the machine hits all three; medians."""
     import io
     import logging
+    import statistics
 
     import distributed
 
     from .many import render_many
+    times: dict[str, list[float]] = {"jobs1": [], "jobsN": [], "dask": []}
     with tempfile.TemporaryDirectory(prefix="bezraster-bench-") as tmp:
         src = write_scenes(os.path.join(tmp, "in"), count)
         quiet = io.StringIO()
+
+        def timed(key: str, **where) -> None:
+            report = render_many([src], os.path.join(tmp, f"{key}{len(times[key])}"),
+                                 err=quiet, **where)
+            assert report.exit_status == 0, report.failed
+            times[key].append(report.seconds)
         render_many([os.path.join(src, "scene0000.json")], os.path.join(tmp, "warm.png"),
                     jobs=1, err=quiet)  # kernels loaded before the clock starts
-        local = render_many([src], os.path.join(tmp, "local"), jobs=1, err=quiet)
         started = time.perf_counter()
         with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                       dashboard_address=":0", silence_logs=logging.ERROR) \
                 as cluster, distributed.Client(cluster) as client:
             startup = time.perf_counter() - started
             client.run(_warm_worker, os.path.join(src, "scene0000.json"))
-            on_dask = render_many([src], os.path.join(tmp, "dask"), client=client, err=quiet)
+            for _ in range(repeats):
+                timed("jobs1", jobs=1)
+                timed("jobsN", jobs=workers)
+                timed("dask", client=client)
             round_trip = _empty_task_round_trip(client, count)
-    assert local.exit_status == on_dask.exit_status == 0, (local.failed, on_dask.failed)
-    per_scene = local.seconds / count
+    jobs1, jobs_n, on_dask = (statistics.median(times[k]) for k in ("jobs1", "jobsN", "dask"))
+    per_scene = jobs1 / count
     row = {"scenes": count, "size": "512x512", "shapes": 40, "workers": workers,
-           "jobs1_s": local.seconds, "dask_s": on_dask.seconds,
-           "ratio": on_dask.seconds / local.seconds, "target_ratio": TARGET_RATIO,
-           "cluster_start_s": startup, "local_per_scene_ms": 1e3 * per_scene,
-           "dask_overhead_per_task_ms": 1e3 * (workers * on_dask.seconds / count - per_scene),
-           "empty_task_round_trip_ms": 1e3 * round_trip}
+           "repeats": repeats, "jobs1_s": jobs1, "jobsN_s": jobs_n, "dask_s": on_dask,
+           "ratio": on_dask / jobs1, "jobsN_ratio": jobs_n / jobs1,
+           "target_ratio": TARGET_RATIO, "cluster_start_s": startup,
+           "local_per_scene_ms": 1e3 * per_scene,
+           "dask_overhead_per_task_ms": 1e3 * (workers * on_dask / count - per_scene),
+           "dask_over_jobsN_per_task_ms": 1e3 * workers * (on_dask - jobs_n) / count,
+           "empty_task_round_trip_ms": 1e3 * round_trip, "runs": times}
     if out is not None:
-        print(f"batch: {count} scenes of 512x512, 40 shapes each", file=out)
-        print(f"  --jobs 1                {local.seconds:7.2f} s  ({row['local_per_scene_ms']:.1f} "
-              f"ms a scene)", file=out)
-        print(f"  dask, {workers} workers          {on_dask.seconds:7.2f} s  = "
-              f"{row['ratio']:.2f} x --jobs 1 (target <= {TARGET_RATIO}); cluster start "
-              f"{startup:.2f} s, not counted", file=out)
-        print(f"  overhead per task       {row['dask_overhead_per_task_ms']:7.2f} ms "
-              f"(workers x wall / scenes - local cost)", file=out)
-        print(f"  empty task round trip   {row['empty_task_round_trip_ms']:7.2f} ms "
-              f"(client + scheduler + worker, {count} no-op tasks)", file=out)
+        _print_batch(row, out)
     return row
+
+
+def _print_batch(row: dict, out) -> None:
+    n, w = row["scenes"], row["workers"]
+    print(f"batch: {n} scenes of 512x512, 40 shapes each; medians of {row['repeats']} "
+          f"interleaved rounds", file=out)
+    print(f"  --jobs 1                {row['jobs1_s']:7.2f} s  ({row['local_per_scene_ms']:.1f} ms "
+          f"a scene)", file=out)
+    print(f"  --jobs {w}                {row['jobsN_s']:7.2f} s  = {row['jobsN_ratio']:.2f} x "
+          f"--jobs 1", file=out)
+    print(f"  dask, {w} workers          {row['dask_s']:7.2f} s  = {row['ratio']:.2f} x --jobs 1 "
+          f"(target <= {TARGET_RATIO}); cluster start {row['cluster_start_s']:.2f} s, not "
+          f"counted", file=out)
+    print(f"  overhead per task       {row['dask_overhead_per_task_ms']:7.2f} ms against a local "
+          f"render, {row['dask_over_jobsN_per_task_ms']:.2f} ms against --jobs {w}", file=out)
+    print(f"  empty task round trip   {row['empty_task_round_trip_ms']:7.2f} ms (client + "
+          f"scheduler + worker, {n} no-op tasks)", file=out)
+    print(f"  load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores", file=out)
 
 
 def _warm_worker(scene_file: str) -> None:
@@ -193,12 +218,13 @@ def main(argv=None) -> int:
         "\n\n")[0])
     parser.add_argument("--count", type=int, default=240, help="scenes in the batch")
     parser.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")
+    parser.add_argument("--repeats", type=int, default=3, help="interleaved rounds (medians)")
     parser.add_argument("--tile-side", type=int, default=20000, help="the tiled scene's side")
     parser.add_argument("--no-tiles", action="store_true", help="skip the tiled scene")
     parser.add_argument("--json", action="store_true", help="print JSON instead of text")
     args = parser.parse_args(argv)
     out = None if args.json else sys.stdout
-    result = {"batch": run_batch(args.count, args.workers, out)}
+    result = {"batch": run_batch(args.count, args.workers, args.repeats, out)}
     if not args.no_tiles:
         result["tiles"] = run_tiles(args.tile_side, out=out)
     if args.json:

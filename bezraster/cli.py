@@ -125,7 +125,7 @@ def bench(repeats, scenes, no_cold, as_json, batch) -> None:
         if importlib.util.find_spec("distributed") is None:
             raise BadInput("bench --batch needs dask.distributed: pip install 'bezraster[dask]'")
         from .bench_batch import main as batch_main
-        sys.exit(batch_main(["--json"] if as_json else []))
+        sys.exit(batch_main(["--repeats", str(min(repeats, 3))] + (["--json"] if as_json else [])))
     try:
         import skia  # noqa: F401
     except ImportError:

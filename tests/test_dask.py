@@ -260,7 +260,7 @@ def test_sweep_removes_only_this_runs_temporaries(tmp_path):
 def test_bench_batch_reports_its_figures():
     from bezraster import bench_batch
     out = io.StringIO()
-    row = bench_batch.run_batch(count=4, workers=2, out=out)
+    row = bench_batch.run_batch(count=4, workers=2, repeats=1, out=out)
     assert row["scenes"] == 4 and row["jobs1_s"] > 0 and row["dask_s"] > 0
     assert row["ratio"] == pytest.approx(row["dask_s"] / row["jobs1_s"])
     assert row["empty_task_round_trip_ms"] > 0
