@@ -109,6 +109,23 @@ def test_cli_dask_address_and_progress_bar(tmp_path, client):
     assert "/3 [" in tty.getvalue() and "wrote" not in tty.getvalue()  # the tqdm bar
 
 
+def test_tiles_on_dask_are_the_files_of_a_local_run(tmp_path, client):
+    big = {"width": 300, "height": 130, "background": "white",
+           "shapes": [dict(scene(k)["shapes"][k % 3], transform=[4, 0, 0, 4, 10 * k, 0])
+                      for k in range(5)]}
+    src = write_scenes(tmp_path / "in", {"big.json": big}) / "big.json"
+    local = br.render_many([src], tmp_path / "local", tile=64, jobs=1, err=io.StringIO())
+    on_dask = br.render_many([src], tmp_path / "dask", tile=64, client=client,
+                             err=io.StringIO())
+    assert local.exit_status == on_dask.exit_status == 0
+    assert len(on_dask.rendered) == 5 * 3
+    same_bytes(tmp_path / "local", tmp_path / "dask")
+    bad = write_scenes(tmp_path / "bad", {"bad.json": '{"width": 0}'}) / "bad.json"
+    refused = br.render_many([bad], tmp_path / "t", tile=64, client=client, err=io.StringIO())
+    assert refused.exit_status == 2 and refused.failed[0].input == str(bad)
+    assert not (tmp_path / "t").exists()
+
+
 # ------------------------------------------------------------------ faults
 def test_a_bad_input_fails_only_its_own_task(tmp_path, client):
     src = write_scenes(tmp_path / "in", {"a.json": scene(1), "b.json": scene(2),
