@@ -20,6 +20,7 @@ touching another run's files.
 
 from __future__ import annotations
 
+import errno
 import os
 import posixpath
 import re
@@ -71,13 +72,18 @@ def parent(name: str) -> str:
 
 # ------------------------------------------------------------------ reading
 def read_bytes(name: str) -> bytes:
-    """The bytes of an input, local or URL (OSError when it cannot be read)."""
+    """The bytes of an input, local or URL (OSError when it cannot be read,
+    or is over MAX_INPUT_BYTES)."""
     if not is_url(name):
         with open(name, "rb") as fh:
-            return fh.read(MAX_INPUT_BYTES + 1)
-    fs, path = _fs(name)
-    with fs.open(path, "rb") as fh:
-        return fh.read(MAX_INPUT_BYTES + 1)
+            data = fh.read(MAX_INPUT_BYTES + 1)
+    else:
+        fs, path = _fs(name)
+        with fs.open(path, "rb") as fh:
+            data = fh.read(MAX_INPUT_BYTES + 1)
+    if len(data) > MAX_INPUT_BYTES:
+        raise OSError(errno.EFBIG, f"over the limit of {MAX_INPUT_BYTES >> 20} MiB")
+    return data
 
 
 def local_copy(name: str, folder: str) -> str:

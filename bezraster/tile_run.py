@@ -42,9 +42,14 @@ def run_tiles(work: list[Job], output: str, tile, opts: Options, client, jobs, r
     failed = {f.input for f in report.failed}
     tolerance = _tolerance(opts)
     for job, folder, grid in planned:
-        if job.name not in failed:
-            storage.write_atomic(storage.join(folder, tiles.INDEX_NAME),
-                                 tiles.index_bytes(job.name, grid, tolerance), run_id)
+        if job.name in failed:
+            continue
+        index = storage.join(folder, tiles.INDEX_NAME)
+        try:
+            storage.write_atomic(index, tiles.index_bytes(job.name, grid, tolerance), run_id)
+        except OSError as exc:
+            _refused(Outcome(Job(job.name, job.kind, index),
+                             error=f"cannot write {index}: {exc.strerror or exc}"), report, err)
 
 
 def _folders(work: list[Job], output: str) -> list[str]:
@@ -81,6 +86,7 @@ def plan_grid(job: Job, opts: Options, tile: int, run_id: str):
 
 
 def _refused(outcome: Outcome, report, err) -> None:
+    """Count and report a failure that is not a tile's (planning, the index)."""
     summary = report.summary
     summary.refused += outcome.refused
     summary.failed += not outcome.refused

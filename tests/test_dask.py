@@ -284,3 +284,14 @@ def test_bench_batch_reports_its_figures():
     assert "overhead per task" in out.getvalue()
     tiles = bench_batch.run_tiles(side=2500, tile=1024, shapes=50, out=out)
     assert tiles["tiles"] == 9 and tiles["peak_rss_mib"] > tiles["tile_rgba_mib"]
+
+
+def test_an_input_over_64_mib_is_refused_unread(tmp_path):
+    import fsspec
+    fs = fsspec.filesystem("memory")
+    fs.pipe("/br/huge/a.json", b" " * ((64 << 20) + 1))
+    report = br.render_many(["memory://br/huge/a.json"], "memory://br/huge/a.png", jobs=1,
+                            err=io.StringIO())
+    assert report.exit_status == 1
+    assert report.failed[0].reason == "cannot read: over the limit of 64 MiB"
+    assert not fs.exists("/br/huge/a.png")
