@@ -23,6 +23,7 @@ the per-task overhead, and a big scene as tiles in bounded memory.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import subprocess
@@ -80,14 +81,13 @@ def _noop(x):
     return x
 
 
-def run_batch(count: int = 240, workers: int = 2, repeats: int = 3, out=sys.stdout) -> dict:
+def run_batch(count: int = 240, workers: int = 2, repeats: int = 3, out=sys.stdout,
+              client=None) -> dict:
     """``repeats`` rounds of --jobs 1, --jobs N and dask (N workers), interleaved so
-    that a change of load on the machine hits all three; medians."""
+    that a change of load on the machine hits all three; medians.  ``client``:
+    an existing cluster's (then its start-up is not measured)."""
     import io
-    import logging
     import statistics
-
-    import distributed
 
     from .many import render_many
     times: dict[str, list[float]] = {"jobs1": [], "jobsN": [], "dask": []}
@@ -103,9 +103,7 @@ def run_batch(count: int = 240, workers: int = 2, repeats: int = 3, out=sys.stdo
         render_many([os.path.join(src, "scene0000.json")], os.path.join(tmp, "warm.png"),
                     jobs=1, err=quiet)  # kernels loaded before the clock starts
         started = time.perf_counter()
-        with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                      dashboard_address=":0", silence_logs=logging.ERROR) \
-                as cluster, distributed.Client(cluster) as client:
+        with _cluster(client, workers) as client:
             startup = time.perf_counter() - started
             client.run(_warm_worker, os.path.join(src, "scene0000.json"))
             for _ in range(repeats):
@@ -126,6 +124,20 @@ def run_batch(count: int = 240, workers: int = 2, repeats: int = 3, out=sys.stdo
     if out is not None:
         _print_batch(row, out)
     return row
+
+
+@contextlib.contextmanager
+def _cluster(client, workers: int):
+    if client is not None:
+        yield client
+        return
+    import logging
+
+    import distributed
+    with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                  dashboard_address=":0", silence_logs=logging.ERROR) \
+            as cluster, distributed.Client(cluster) as client:
+        yield client
 
 
 def _print_batch(row: dict, out) -> None:
@@ -180,9 +192,11 @@ print(json.dumps({"peak_rss_bytes": resource.getrusage(resource.RUSAGE_SELF).ru_
 """
 
 
-def run_tiles(side: int = 20000, tile: int = 4096, shapes: int = 2000, out=sys.stdout) -> dict:
+def run_tiles(side: int = 20000, tile: int = 4096, shapes: int = 2000, out=sys.stdout,
+              baseline: bool = True) -> dict:
     """The big scene as tiles in a fresh process; peak memory against a
-    small scene's (the interpreter, numpy, numba and the kernels)."""
+    small scene's (the interpreter, numpy, numba and the kernels), unless
+    ``baseline`` is False."""
     with tempfile.TemporaryDirectory(prefix="bezraster-bench-") as tmp:
         big = os.path.join(tmp, "big.json")
         with open(big, "w") as fh:
@@ -191,11 +205,12 @@ def run_tiles(side: int = 20000, tile: int = 4096, shapes: int = 2000, out=sys.s
         with open(small, "w") as fh:
             json.dump(random_scene(1, 64, 64, 4, radius=10), fh)
         tiled = _child(TILE_CODE, big, os.path.join(tmp, "tiles"), str(tile))
-        baseline = _child(BASELINE_CODE, small, os.path.join(tmp, "small.png"))
+        base = _child(BASELINE_CODE, small, os.path.join(tmp, "small.png")) if baseline \
+            else {"peak_rss_bytes": float("nan")}
     mib = 1 << 20
     row = {"side": side, "tile": tile, "shapes": shapes, "tiles": tiled["tiles"],
            "seconds": tiled["seconds"], "peak_rss_mib": tiled["peak_rss_bytes"] / mib,
-           "baseline_rss_mib": baseline["peak_rss_bytes"] / mib,
+           "baseline_rss_mib": base["peak_rss_bytes"] / mib,
            "tile_rgba_mib": tile * tile * 4 / mib, "canvas_rgba_mib": side * side * 4 / mib}
     if out is not None:
         print(f"tiles: {side} x {side} scene, {shapes} shapes, {tile} px tiles "

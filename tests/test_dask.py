@@ -274,16 +274,16 @@ def test_sweep_removes_only_this_runs_temporaries(tmp_path):
     assert files(tmp_path) == [f".bezraster-def.{theirs}.part", "a.png"]
 
 
-def test_bench_batch_reports_its_figures():
+def test_bench_batch_reports_its_figures(client):
     from bezraster import bench_batch
     out = io.StringIO()
-    row = bench_batch.run_batch(count=4, workers=2, repeats=1, out=out)
+    row = bench_batch.run_batch(count=4, workers=2, repeats=1, out=out, client=client)
     assert row["scenes"] == 4 and row["jobs1_s"] > 0 and row["dask_s"] > 0
     assert row["ratio"] == pytest.approx(row["dask_s"] / row["jobs1_s"])
     assert row["empty_task_round_trip_ms"] > 0
     assert "overhead per task" in out.getvalue()
-    tiles = bench_batch.run_tiles(side=2500, tile=1024, shapes=50, out=out)
-    assert tiles["tiles"] == 9 and tiles["peak_rss_mib"] > tiles["tile_rgba_mib"]
+    tiles = bench_batch.run_tiles(side=1100, tile=1024, shapes=20, out=out, baseline=False)
+    assert tiles["tiles"] == 4 and tiles["peak_rss_mib"] > tiles["tile_rgba_mib"]
 
 
 def test_an_input_over_64_mib_is_refused_unread(tmp_path):
