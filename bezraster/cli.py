@@ -41,7 +41,8 @@ def main() -> None:
 @click.option("--background", default=None,
               help='Background color for every input ("none": transparent).')
 @click.option("--tolerance", type=float, default=None,
-              help="Flattening tolerance in pixels (default: bezraster.DEFAULT_TOLERANCE).")
+              help="Flattening tolerance in pixels, 0.0001 to 10 (default: "
+                   "bezraster.DEFAULT_TOLERANCE, 0.01).")
 @click.option("-j", "--jobs", type=click.IntRange(min=1), default=None,
               help="Worker processes (default: one per core; 1 renders in this process).")
 @click.option("--dask", "dask_address", metavar="ADDRESS", default=None,
@@ -56,25 +57,31 @@ def render(inputs, output, example, scale, width, height, background, tolerance,
 
     Inputs and -o may be fsspec URLs (s3://, gs://, file://, ...).  Exit
     status: 0 all rendered; 1 some input failed; 2 usage errors (bad
-    options, missing inputs, two inputs writing the same PNG, an unreachable
-    Dask scheduler) or every input refused as invalid.  A failed render
-    leaves no file behind.
+    options, missing inputs, two inputs writing the same PNG, an output that
+    is an input, an unreachable Dask scheduler) or every input refused as
+    invalid; 128 + n when stopped by signal n (Ctrl-C, SIGTERM, SIGHUP),
+    after a summary line.  A failed or interrupted render leaves no file
+    behind.
     """
     from . import batch
     from .dask_backend import DaskError  # (dask itself is imported only for --dask)
     from .many import render_many
+    from .workers import Interrupted, stop_on_signals
     options = dict(scale=_positive(scale, "--scale"), width=width, height=height,
                    background=_color(background), tolerance=_tolerance(tolerance))
     try:
-        report = render_many(inputs, output, client=dask_address, jobs=jobs, tile=tile,
-                             example=example, **options)
+        with stop_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C
+            report = render_many(inputs, output, client=dask_address, jobs=jobs, tile=tile,
+                                 example=example, **options)
     except DaskError as exc:  # no cluster to run on: no usage text, exit status 2
         raise BadInput(str(exc)) from None
     except batch.UsageError as exc:
         raise click.UsageError(str(exc)) from None
-    except KeyboardInterrupt:
-        click.echo("bezraster: interrupted; no partial files were left", err=True)
-        sys.exit(130)
+    except Interrupted as stop:
+        click.echo(f"bezraster: interrupted by {stop.signal_name}; no partial files were left",
+                   err=True)
+        click.echo(stop.summary.line(), err=True)
+        sys.exit(stop.exit_status)
     click.echo(report.line(), err=True)
     sys.exit(report.exit_status)
 

@@ -98,14 +98,17 @@ def run_on_dask(client, work, options, run_id: str, report, progress, err) -> No
     keys = [f"bezraster-{run_id}-{i}" for i in range(len(work))]
     futures = client.map(render_and_store, work, key=keys, options=options, run_id=run_id)
     job_of = {f.key: job for f, job in zip(futures, work)}
+    finished = 0
     try:
         for future in distributed.as_completed(futures):
             outcome = _outcome(future, job_of[future.key], distributed)
             reporter.outcome(outcome)
             report.add(outcome)
+            finished += 1
             future.release()
     except BaseException:
         client.cancel(futures, force=True)
+        summary.not_done += len(work) - finished
         raise
     finally:
         reporter.close()

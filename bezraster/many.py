@@ -23,6 +23,7 @@ mid-write left behind is removed when the run ends, however it ends.
 from __future__ import annotations
 
 import contextlib
+import signal
 import sys
 import time
 from dataclasses import dataclass, field
@@ -30,6 +31,7 @@ from functools import partial
 
 from . import batch, storage
 from .batch import Job, Options, Outcome, Summary
+from .workers import Interrupted
 
 
 @dataclass
@@ -80,6 +82,9 @@ def render_many(inputs, output: str, *, client=None, jobs: int | None = None,
     height, background, tolerance, as for the command line.  Usage errors
     (missing inputs, clashing outputs, bad options) raise batch.UsageError
     before anything is rendered; every other failure is in the report.
+    Interrupted (Ctrl-C; SIGTERM and SIGHUP under workers.stop_on_signals):
+    the run's tasks are cancelled, its temporary files removed, and
+    workers.Interrupted is raised with the summary so far.
     """
     opts = _options(options)
     err = err or sys.stderr
@@ -99,6 +104,11 @@ def render_many(inputs, output: str, *, client=None, jobs: int | None = None,
             else:
                 targets.extend(j.target for j in work)
                 run_jobs(work, opts, client, jobs, run_id, report, progress, err)
+    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM/SIGHUP under stop_on_signals
+        if isinstance(exc, Interrupted) and exc.summary is not None:
+            raise  # batch.run's, with its summary
+        signum = exc.signum if isinstance(exc, Interrupted) else signal.SIGINT
+        raise Interrupted(signum, report.summary) from None
     finally:  # after a local cluster is closed: its workers are gone by now
         storage.sweep(targets, run_id)
         report.seconds = report.summary.seconds = time.perf_counter() - start
@@ -152,6 +162,8 @@ def render_and_store(job: Job, options: Options, run_id: str) -> Outcome:
             local = job if job.kind == "tile" else _local_job(job, scratch)
         except OSError as exc:
             return Outcome(job, error=f"cannot read: {exc.strerror or exc}")
+        except ValueError as exc:  # over the size limit
+            return Outcome(job, error=batch._explain(exc, job.name), refused=True)
         outcome = batch.render_job(local, options)
     outcome.job = job
     if local is not job and outcome.error:

@@ -20,7 +20,6 @@ touching another run's files.
 
 from __future__ import annotations
 
-import errno
 import os
 import posixpath
 import re
@@ -28,11 +27,10 @@ import tempfile
 import uuid
 
 from .atomic import write_atomically
+from .checks import MAX_INPUT_BYTES, read_limited
 
 #: Stores whose single PUT is atomic (an object appears whole or not at all).
 OBJECT_STORES = frozenset({"s3", "s3a", "gs", "gcs", "az", "abfs", "abfss", "adl", "memory"})
-#: Inputs larger than this are refused unread (as bezraster.svg does for files).
-MAX_INPUT_BYTES = 64 << 20
 
 _URL = re.compile(r"^[A-Za-z][A-Za-z0-9+.\-]*://")
 
@@ -72,17 +70,20 @@ def parent(name: str) -> str:
 
 # ------------------------------------------------------------------ reading
 def read_bytes(name: str) -> bytes:
-    """The bytes of an input, local or URL (OSError when it cannot be read,
-    or is over MAX_INPUT_BYTES)."""
+    """The bytes of an input, local or URL: OSError when it cannot be read,
+    ValueError when it is over checks.MAX_INPUT_BYTES (as checks.read_limited,
+    which reads local files)."""
     if not is_url(name):
-        with open(name, "rb") as fh:
-            data = fh.read(MAX_INPUT_BYTES + 1)
-    else:
-        fs, path = _fs(name)
-        with fs.open(path, "rb") as fh:
-            data = fh.read(MAX_INPUT_BYTES + 1)
+        return read_limited(name)
+    fs, path = _fs(name)
+    size = fs.size(path)
+    if size is not None and size > MAX_INPUT_BYTES:
+        raise ValueError(f"{name}: the file is {size / (1 << 20):.1f} MiB, over the limit "
+                         f"of {MAX_INPUT_BYTES >> 20} MiB")
+    with fs.open(path, "rb") as fh:
+        data = fh.read(MAX_INPUT_BYTES + 1)
     if len(data) > MAX_INPUT_BYTES:
-        raise OSError(errno.EFBIG, f"over the limit of {MAX_INPUT_BYTES >> 20} MiB")
+        raise ValueError(f"{name}: over the limit of {MAX_INPUT_BYTES >> 20} MiB")
     return data
 
 

@@ -292,6 +292,6 @@ def test_an_input_over_64_mib_is_refused_unread(tmp_path):
     fs.pipe("/br/huge/a.json", b" " * ((64 << 20) + 1))
     report = br.render_many(["memory://br/huge/a.json"], "memory://br/huge/a.png", jobs=1,
                             err=io.StringIO())
-    assert report.exit_status == 1
-    assert report.failed[0].reason == "cannot read: over the limit of 64 MiB"
+    assert report.exit_status == 2  # refused, as a local file that size is
+    assert report.failed[0].reason == "the file is 64.0 MiB, over the limit of 64 MiB"
     assert not fs.exists("/br/huge/a.png")

@@ -109,6 +109,47 @@ def test_document_size_from_width_height_units_and_viewbox(attrs, size):
     assert (c.width, c.height) == size
 
 
+def test_font_relative_units_are_the_font_size():
+    """em is the element's font size (16 px by default), ex half of it; once
+    <use x="1em"> raised a TypeError and rect x="1em" read as 0."""
+    doc = svg('<defs><rect id="r" width="4" height="4" fill="black"/></defs>'
+              '<use xlink:href="#r" x="1em" y="2ex"/>'                       # (16, 16)
+              '<g font-size="10px"><rect x="1em" y="0.2em" width="2em" height="1ex" '
+              'fill="red" style="stroke:blue; stroke-width:0.1em" stroke-dasharray="1em 1ex"/>'
+              '<g font-size="50%"><circle cx="6em" cy="1em" r="1ex" fill="green"/>'  # 5 px font
+              '<use xlink:href="#r" x="1em" transform="translate(1ex)"/></g></g>',
+              'width="4em" height="2em"')                                    # 64 x 32
+    expected = (canvas(64, 32).fill(br.Path.rect(0, 0, 4, 4).transformed((1, 0, 0, 1, 16, 16)),
+                                    "black")
+                .fill(br.Path.rect(10, 2, 20, 5), "red")
+                .stroke(br.Path.rect(10, 2, 20, 5), "blue", width=1, dash=[10, 5])
+                .fill(br.Path.circle(30, 5, 2.5), "green")
+                .fill(br.Path.rect(0, 0, 4, 4).transformed((1, 0, 0, 1, 7.5, 0)), "black"))
+    same(render(doc), expected)
+
+
+@pytest.mark.parametrize("font_size,px", [("20", 20), ("12pt", 16), ("large", 18),
+                                          ("2em", 32), ("150%", 24), ("larger", 19.2),
+                                          ("nonsense", 16)])
+def test_font_sizes_resolve_before_em(font_size, px):
+    doc = svg(f'<g font-size="{font_size}"><rect width="1em" height="1" fill="black"/></g>')
+    (shape, _), = parse_svg(doc).shapes()
+    assert shape.path.bounds()[2] == pytest.approx(px)
+
+
+def test_a_length_that_cannot_be_resolved_is_refused_naming_the_element(tmp_path):
+    from click.testing import CliRunner
+    from bezraster.cli import main
+    doc = svg('<rect id="q" width="4" height="4" transform="translate(2vw)"/>')
+    with pytest.raises(ValueError, match=r"<rect id='q'>: transform e=.*2vw.* not a number"):
+        render_svg(doc)
+    src = tmp_path / "q.svg"
+    src.write_text(doc)
+    result = CliRunner().invoke(main, ["render", str(src), "-o", str(tmp_path / "q.png")])
+    assert result.exit_code == 2 and "<rect id='q'>" in result.output, result.output
+    assert "internal error" not in result.output
+
+
 def test_requested_size_replaces_the_viewport_and_keeps_the_aspect():
     doc = f'<svg {NS} viewBox="0 0 10 5"><rect width="10" height="5" fill="black"/></svg>'
     for kw, size in [({"width": 40}, (40, 20)), ({"height": 40}, (80, 40)),
@@ -342,6 +383,52 @@ def test_bad_path_data_draws_up_to_the_error_and_warns():
     with pytest.warns(UnsupportedSVGWarning, match="invalid path data"):
         a = render_svg(doc).to_array()
     assert a[5, 15, 3] == 255 and a[15, 5, 3] == 0  # the triangle before the error
+
+
+def _long_path(n: int) -> str:
+    """n segments of a small zigzag: cheap to draw, so parsing dominates."""
+    return "M 1 1 " + " ".join(f"L {1 + (i % 50) * 0.5} {1 + (i % 7) * 0.25}" for i in range(n))
+
+
+def test_path_data_is_parsed_once_by_bezraster_not_by_svgelements(monkeypatch):
+    import svgelements
+    seen = []
+    real = svgelements.Path.parse
+
+    def parse(self, pathdef):
+        seen.append(len(pathdef or ""))
+        return real(self, pathdef)
+    monkeypatch.setattr(svgelements.Path, "parse", parse)
+    d = _long_path(100)
+    doc = svg(f'<defs><path id="p" d="{d}"/></defs><path d="{d}" fill="red"/>'
+              '<use xlink:href="#p" x="2"/><use xlink:href="#p" x="4"/><path fill="blue"/>')
+    shapes = [s for s, _ in parse_svg(doc).shapes()]
+    assert sum(seen) == 0  # svgelements saw only empty path data
+    assert len(shapes) == 3 and shapes[1].path is shapes[2].path  # one parse for both uses
+    assert shapes[0].path == br.Path.from_svg(d)
+    assert [s.transform[4] for s in shapes] == [0.0, 2.0, 4.0]
+
+
+def test_a_long_path_costs_about_as_much_as_svg_as_as_json():
+    """2M segments once took 29 s as SVG and 2.7 s as JSON: svgelements parsed
+    the data too.  Paired runs, medians; the bound is the issue's 2x."""
+    import json
+    import statistics
+    d = _long_path(60_000)
+    doc = svg(f'<path d="{d}" fill="black"/>', 'width="32" height="8"')
+    scene = json.dumps({"width": 32, "height": 8, "shapes": [{"path": d, "fill": "black"}]})
+    render_svg(svg('<path d="M 1 1 L 4 4 L 1 4 Z"/>'))  # warm
+    as_svg, as_json = [], []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        a = render_svg(doc).to_array()
+        t1 = time.perf_counter()
+        b = br.render(json.loads(scene)).to_array()
+        t2 = time.perf_counter()
+        as_svg.append(t1 - t0)
+        as_json.append(t2 - t1)
+    assert np.array_equal(a, b)
+    assert statistics.median(as_svg) < 2.0 * statistics.median(as_json), (as_svg, as_json)
 
 
 def test_requested_size_is_checked():
