@@ -194,6 +194,9 @@ def render_job(job: Job, options: Options) -> Outcome:
 def _render(job: Job, options: Options):
     from .flatten import check_tolerance
     tolerance = check_tolerance(options.tolerance)
+    if job.kind == "tile":  # one tile of a big scene (bezraster.tiles.TileJob)
+        from .tiles import render_tile_job
+        return render_tile_job(job, options, tolerance), tolerance
     if job.kind == "svg":
         try:
             from .svg import render_svg
@@ -245,27 +248,37 @@ def write_atomic(filename: str, data: bytes) -> None:
 
 # -------------------------------------------------------------- the batch run
 def run(jobs: list[Job], options: Options, workers: int | None = None,
-        progress: bool | None = None, err=None) -> Summary:
+        progress: bool | None = None, err=None, *, render=None, on_outcome=None) -> Summary:
     """Render every job, write the PNGs, report on ``err`` (stderr).
+
+    ``render(job, options) -> Outcome`` (default render_job) renders one job
+    (in the worker processes); an Outcome that comes back without PNG bytes
+    is only reported (its render wrote it, or failed).  ``on_outcome(outcome)``
+    is called for each job once it is written or has failed.
 
     Interrupted (Ctrl-C, or SIGTERM/SIGHUP under ``stop_on_signals``): the
     workers are ended at once and ``Interrupted`` is raised with the summary
     so far (``not_done``: the jobs that were not finished)."""
     err = err or sys.stderr
+    render = render or render_job
     workers = max(1, min(workers or default_workers(), len(jobs)))
     if progress is None:
         progress = len(jobs) > 1 and hasattr(err, "isatty") and err.isatty()
     summary = Summary()
     start = time.perf_counter()
     report = _Reporter(summary, len(jobs), progress, err)
+
+    def done(outcome: Outcome) -> None:
+        report.outcome(_save(outcome))
+        if on_outcome is not None:
+            on_outcome(outcome)
     try:
         if workers == 1:
             for job in jobs:
-                report.outcome(_save(render_job(job, options)))
+                done(render(job, options))
         else:
-            map_unordered(functools.partial(render_job, options=options), jobs, workers,
-                          done=lambda o: report.outcome(_save(o)),
-                          died=lambda job: report.outcome(Outcome(job, error=DIED)))
+            map_unordered(functools.partial(render, options=options), jobs, workers,
+                          done=done, died=lambda job: done(Outcome(job, error=DIED)))
     except KeyboardInterrupt as exc:
         summary.not_done = len(jobs) - summary.rendered - summary.refused - summary.failed
         signum = exc.signum if isinstance(exc, Interrupted) else signal.SIGINT

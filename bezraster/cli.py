@@ -45,36 +45,45 @@ def main() -> None:
                    "bezraster.DEFAULT_TOLERANCE, 0.01).")
 @click.option("-j", "--jobs", type=click.IntRange(min=1), default=None,
               help="Worker processes (default: one per core; 1 renders in this process).")
-def render(inputs, output, example, scale, width, height, background, tolerance, jobs) -> None:
+@click.option("--dask", "dask_address", metavar="ADDRESS", default=None,
+              help="Run on a Dask cluster: a scheduler address (tcp://host:8786), or local[:N] "
+                   "for a local cluster of N worker processes.")
+@click.option("--tile", type=int, default=None, metavar="PIXELS",
+              help="Draw each scene as PNG tiles of this size ({z}/{x}/{y}.png and tiles.json "
+                   "in the -o folder), for canvases of any size.")
+def render(inputs, output, example, scale, width, height, background, tolerance, jobs,
+           dask_address, tile) -> None:
     """Render JSON scenes and SVG files (or folders of them) to PNG files.
 
-    Exit status: 0 all rendered; 1 some input failed; 2 usage errors (bad
+    Inputs and -o may be fsspec URLs (s3://, gs://, file://, ...).  Exit
+    status: 0 all rendered; 1 some input failed; 2 usage errors (bad
     options, missing inputs, two inputs writing the same PNG, an output that
-    is an input) or every input refused as invalid; 128 + n when stopped by
-    signal n (Ctrl-C, SIGTERM, SIGHUP), after a summary line.  A failed or
-    interrupted render leaves no file behind.
+    is an input, an unreachable Dask scheduler) or every input refused as
+    invalid; 128 + n when stopped by signal n (Ctrl-C, SIGTERM, SIGHUP),
+    after a summary line.  A failed or interrupted render leaves no file
+    behind.
     """
     from . import batch
-    options = batch.Options(scale=_positive(scale, "--scale"), width=width, height=height,
-                            background=_color(background), tolerance=_tolerance(tolerance))
-    try:
-        work = batch.plan_jobs(inputs, output, example)
-    except batch.UsageError as exc:
-        raise click.UsageError(str(exc)) from None
-    if (width or height) and any(job.kind != "svg" for job in work):
-        click.echo("bezraster: --width/--height apply to SVG inputs only; scenes keep their "
-                   "own size (use --scale)", err=True)
+    from .dask_backend import DaskError  # (dask itself is imported only for --dask)
+    from .many import render_many
     from .workers import Interrupted, stop_on_signals
+    options = dict(scale=_positive(scale, "--scale"), width=width, height=height,
+                   background=_color(background), tolerance=_tolerance(tolerance))
     try:
         with stop_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C
-            summary = batch.run(work, options, workers=jobs)
+            report = render_many(inputs, output, client=dask_address, jobs=jobs, tile=tile,
+                                 example=example, **options)
+    except DaskError as exc:  # no cluster to run on: no usage text, exit status 2
+        raise BadInput(str(exc)) from None
+    except batch.UsageError as exc:
+        raise click.UsageError(str(exc)) from None
     except Interrupted as stop:
         click.echo(f"bezraster: interrupted by {stop.signal_name}; no partial files were left",
                    err=True)
         click.echo(stop.summary.line(), err=True)
         sys.exit(stop.exit_status)
-    click.echo(summary.line(), err=True)
-    sys.exit(summary.exit_status)
+    click.echo(report.line(), err=True)
+    sys.exit(report.exit_status)
 
 
 def _positive(value, option: str):
@@ -114,8 +123,16 @@ def schema() -> None:
 @click.option("--scenes", default=None, help="Comma-separated scene names (default: all).")
 @click.option("--no-cold", is_flag=True, help="Skip the cold-start processes.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of tables.")
-def bench(repeats, scenes, no_cold, as_json) -> None:
+@click.option("--batch", is_flag=True,
+              help="Instead: 240 scenes on a 2-worker LocalCluster against --jobs 1, per-task "
+                   "costs, and a 20000 px scene as tiles (bezraster.bench_batch).")
+def bench(repeats, scenes, no_cold, as_json, batch) -> None:
     """Time bezraster against skia-python on standard scenes."""
+    if batch:
+        if importlib.util.find_spec("distributed") is None:
+            raise BadInput("bench --batch needs dask.distributed: pip install 'bezraster[dask]'")
+        from .bench_batch import main as batch_main
+        sys.exit(batch_main(["--repeats", str(min(repeats, 3))] + (["--json"] if as_json else [])))
     try:
         import skia  # noqa: F401
     except ImportError:
