@@ -176,26 +176,17 @@ class Converter:
             return []
         x, y = style.attribute_px(el, "x", "x"), style.attribute_px(el, "y", "y")
         matrix = compose(matrix, translate(x, y))
-        tag = local(target.tag)
-        if tag == "symbol":
+        if local(target.tag) in ("symbol", "svg"):  # a new viewport, sized by the use
             if not conditions_hold(target):
                 return []
             inner = style.child(self.cascade.of(target))
             if inner["display"] == "none":
                 return []
             with self.entering(target):
+                if local(target.tag) == "svg":  # SVG 2: a nested svg may have a transform
+                    matrix = compose(matrix, self.transform_of(target, inner))
                 items = self.nested_svg(target, el, inner, matrix)
                 return self.wrap(target, inner, items, matrix)
-        if tag == "svg":
-            if not conditions_hold(target):
-                return []
-            inner = style.child(self.cascade.of(target))
-            if inner["display"] == "none":
-                return []
-            with self.entering(target):
-                m = compose(matrix, self.transform_of(target, inner))
-                items = self.nested_svg(target, el, inner, m)
-                return self.wrap(target, inner, items, m)
         return self.element(target, style, matrix)
 
     def nested_svg(self, el: ET.Element, sizer: ET.Element, style: Style, matrix) -> list:

@@ -14,7 +14,7 @@ from typing import NamedTuple
 
 import tinycss2
 
-from .colors import CURRENT, css_color
+from .colors import css_color
 from .units import Length, font_size_px, parse_length
 
 INVALID = object()
