@@ -379,8 +379,6 @@ BAD = {
     "huge units": (f'<svg {NS} width="1e300in" height="10"/>', "over the limit"),
     "bad width": (f'<svg {NS} width="wide" height="10"/>', "not a length"),
     "bad viewBox": (f'<svg {NS} viewBox="0 0 -1 5"/>', "viewBox"),
-    "overflowing transform": (svg('<path d="M 0 0 L 1e300 0 L 5 5" transform="scale(1e10)"/>'),
-                              "overflow"),
 }
 
 
@@ -392,6 +390,15 @@ def test_bad_input_is_refused_quickly_with_a_clear_message(name):
     with pytest.raises(ValueError, match=message):
         render_svg(text)
     assert time.perf_counter() - t0 < 1.0
+
+
+def test_coordinates_the_canvas_refuses_skip_only_their_element():
+    doc = svg('<path id="far" d="M 0 0 L 1e300 0 L 5 5" transform="scale(1e10)"/>'
+              '<rect width="10" height="10" transform="skewX(90)"/>'
+              '<rect x="20" width="10" height="10" fill="red"/>')
+    with pytest.warns(UnsupportedSVGWarning, match=r"<path id='far'> \(.*overflow"):
+        a = render_svg(doc).to_array()
+    assert tuple(a[5, 25]) == (255, 0, 0, 255)
 
 
 def test_bad_path_data_draws_up_to_the_error_and_warns():

@@ -50,10 +50,7 @@ def render_svg(svg, width: int | None = None, height: int | None = None, *,
     doc = parse_svg(svg, width, height, scale=scale, warn=False)
     report = Report(doc.name, doc.unsupported)
     canvas = Canvas(doc.width, doc.height, background=background)
-    try:
-        play(canvas, doc.items, tolerance, report)
-    except ValueError as exc:
-        raise ValueError(f"{doc.name}: {exc}") from None
+    play(canvas, doc.items, tolerance, report)
     report.warn(stacklevel=2)
     return canvas
 

@@ -87,6 +87,7 @@ class Converter:
     def document(self, matrix, viewport: Viewport) -> list:
         self.root_viewport = viewport
         style = Style(None, self.cascade.of(self.root), viewport)
+        matrix = compose(matrix, self.transform_of(self.root, style))  # SVG 2 allows one
         items = self.children(self.root, style, matrix)
         return self.wrap(self.root, style, items, matrix)
 
@@ -111,6 +112,9 @@ class Converter:
         return self._tree_styles[key]
 
     def transform_of(self, el: ET.Element, style: Style):
+        css = style.declared.get("transform")
+        if isinstance(css, str) and css not in ("inherit", "initial", "unset"):
+            return parse_transform(css if css != "none" else "", style.font_px) or IDENTITY
         matrix = parse_transform(el.get("transform"), style.font_px)
         if matrix is None:
             self.report.add(f"invalid transform on {describe(el)} (ignored)")

@@ -53,8 +53,8 @@ class Player:
             else:
                 try:
                     self.shape(canvas, item)
-                except ValueError as exc:
-                    raise ValueError(f"{item.element}: {exc}") from None
+                except ValueError as exc:  # coordinates the Canvas refuses: skip the element
+                    self.report.add(f"{item.element} ({exc}; skipped)")
 
     # ------------------------------------------------------------ shapes
 

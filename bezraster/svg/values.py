@@ -229,8 +229,20 @@ for _name in ("x", "y", "cx", "cy", "r"):
     PROPERTIES[_name] = Property(False, None, length)
 for _name in ("width", "height", "rx", "ry"):
     PROPERTIES[_name] = Property(False, "auto", length_or_auto)
-#: Properties that are not presentation attributes (CSS only).
-CSS_ONLY = {"marker"}
+def transform(text: str):
+    """The CSS transform property: its text, kept for viewport.parse_transform
+    (which needs the element's font size); only checked here."""
+    from .viewport import parse_transform
+    if text.strip().lower() == "none":
+        return "none"
+    return text.strip() if parse_transform(text, 16.0) is not None else INVALID
+
+
+PROPERTIES["transform"] = Property(False, None, transform)
+#: Properties that are not read from presentation attributes here (marker:
+#: CSS only; transform: the attribute is read, and reported when invalid,
+#: by the converter, and a style sheet's transform wins over it).
+CSS_ONLY = {"marker", "transform"}
 #: Shorthands, expanded into their longhands.
 SHORTHANDS = {"marker": ("marker-start", "marker-mid", "marker-end")}
 

@@ -117,6 +117,10 @@ def _step(name: str, a: list[float]):
         return scale(a[0], a[1] if n == 2 else a[0])
     if name == "rotate" and n in (1, 3):
         return rotate(*a)
+    if name in ("translatex", "translatey") and n == 1:  # CSS transforms
+        return translate(a[0], 0.0) if name == "translatex" else translate(0.0, a[0])
+    if name in ("scalex", "scaley") and n == 1:
+        return scale(a[0], 1.0) if name == "scalex" else scale(1.0, a[0])
     if name == "skewx" and n == 1:
         return (1.0, 0.0, math.tan(math.radians(a[0])), 1.0, 0.0, 0.0)
     if name == "skewy" and n == 1:

@@ -244,6 +244,14 @@ case("transform_list_with_commas", structure,
      doc('<rect width="4" height="4" fill="#008000" '
          'transform="translate(10, 10) , scale(10)"/>'), PLAIN)
 
+case("css_transform_property_wins_over_attribute", structure,
+     doc('<style>#r { transform: translate(10px, 10px) scale(10) }</style>'
+         '<rect id="r" width="4" height="4" fill="#008000" transform="translate(30 30)"/>'),
+     PLAIN)
+case("transform_on_the_root_svg", structure,
+     doc('<rect width="4" height="4" fill="#008000"/>', 60, 60,
+         'transform="translate(10 10) scale(10)"'), PLAIN, note="SVG 2")
+
 # ------------------------------------------------------------------ recovery
 recovery = "recovery"
 case("use_cycle_skipped_rest_drawn", recovery,
