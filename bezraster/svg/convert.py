@@ -21,10 +21,11 @@ from types import MappingProxyType
 from xml.etree import ElementTree as ET
 
 from .css import Cascade
-from .display import SVGGroup, SVGShape
+from .display import ClipShape, SVGGroup, SVGShape
 from .geometry import MARKABLE, SHAPES, Geometry
 from .guard import href, id_map, local, local_id
 from .report import Report
+from .servers import PatternRef
 from .style import Style
 from .units import Viewport
 from .viewport import IDENTITY, compose, fit, parse_transform, parse_view_box, translate
@@ -67,6 +68,7 @@ class Converter:
     def __init__(self, root: ET.Element, report: Report, cascade: Cascade | None = None):
         from .markers import Markers
         from .masking import Masking
+        from .patterns import Patterns
         from .servers import PaintServers
         self.root = root
         self.report = report
@@ -79,6 +81,7 @@ class Converter:
         self.servers = PaintServers(self)
         self.masking = Masking(self)
         self.markers = Markers(self)
+        self.patterns = Patterns(self)
         self._tree_styles: dict[int, Style] = {}
         self.root_viewport: Viewport | None = None
 
@@ -239,9 +242,9 @@ class Converter:
             stroke = self.servers.paint(style, "stroke", path) if width > 0 else None
         parts = {"fill": None, "stroke": None, "markers": []}
         if fill is not None:
-            parts["fill"] = self._shape(path, matrix, style, fill, None, element)
+            parts["fill"] = self._part(path, matrix, style, fill, None, element)
         if stroke is not None:
-            parts["stroke"] = self._shape(path, matrix, style, None, stroke, element)
+            parts["stroke"] = self._part(path, matrix, style, None, stroke, element)
         if tag in MARKABLE:
             parts["markers"] = self.markers.of_shape(el, tag, style, matrix, path,
                                                      (fill, stroke))
@@ -251,17 +254,41 @@ class Converter:
             if part == "markers":
                 items.extend(item)
             elif item is not None:
-                if part == "stroke" and items and _fill_only(items[-1]):
+                if part == "stroke" and isinstance(item, SVGShape) and items \
+                        and _fill_only(items[-1]):
                     item = _merged(items.pop(), item)  # fill then stroke: one shape
                 items.append(item)
         return self.wrap(el, style, items, matrix)
 
+    def _part(self, path, matrix, style: Style, fill, stroke, element: str):
+        """The fill or the stroke of a shape: an SVGShape, or for a pattern
+        paint its group of tiles clipped to the area painted."""
+        paint = fill if fill is not None else stroke
+        if not isinstance(paint, PatternRef):
+            return self._shape(path, matrix, style, fill, stroke, element)
+        antialias = style["shape-rendering"] not in ("crispEdges", "optimizeSpeed")
+        if fill is not None:
+            area = ClipShape(path, matrix, style["fill-rule"], antialias)
+        elif style["vector-effect"] == "non-scaling-stroke":
+            self.report.add("pattern on a non-scaling stroke")
+            return None
+        else:
+            a, b, c, d = matrix[:4]
+            tolerance = min(max(0.1 / max(math.sqrt(abs(a * d - b * c)), 1e-12), 1e-4), 10.0)
+            outline = path.stroked(**self._stroke_style(style), tolerance=tolerance)
+            area = ClipShape(outline, matrix, "nonzero", antialias)
+        return self.patterns.group(paint, path, matrix, area,
+                                   f"<pattern id={paint.element.get('id')!r}>")
+
+    def _stroke_style(self, style: Style) -> dict:
+        dash = self._dashes(style)
+        return dict(width=style.px("stroke-width"), join=style["stroke-linejoin"],
+                    cap=style["stroke-linecap"], miter_limit=style["stroke-miterlimit"],
+                    dash=dash, dash_offset=style.px("stroke-dashoffset") if dash else 0.0)
+
     def _shape(self, path, matrix, style: Style, fill, stroke, element: str) -> SVGShape:
-        dash = self._dashes(style) if stroke is not None else None
-        stroke_style = dict(
-            width=style.px("stroke-width"), join=style["stroke-linejoin"],
-            cap=style["stroke-linecap"], miter_limit=style["stroke-miterlimit"], dash=dash,
-            dash_offset=style.px("stroke-dashoffset") if dash else 0.0)
+        stroke_style = self._stroke_style(style) if stroke is not None else dict(
+            width=1.0, join="miter", cap="butt", miter_limit=4.0, dash=None, dash_offset=0.0)
         shape = SVGShape(path, matrix, fill, style["fill-rule"], stroke,
                          MappingProxyType(stroke_style),
                          style["vector-effect"] == "non-scaling-stroke",

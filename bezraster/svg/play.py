@@ -102,6 +102,9 @@ class Player:
             return
         if group.clip is not None and _clips_everything(group.clip):
             return
+        if group.clip_required and not (self.can["clip"] and self.can["layer"]):
+            self.report.add(f"{group.element} (needs Canvas clips)")
+            return
         with ExitStack() as stack:
             stack.enter_context(self.clipped(canvas, group.clip))
             mask = mode = None

@@ -16,11 +16,14 @@ back to itself stops there and is reported.  Then (SVG 1.1, 13.2; SVG 2,
 - fill-opacity (and an element opacity folded in) scales every stop.
 
 A reference to nothing, or to what is not a paint server, uses the
-fallback colour if there is one, else paints nothing (and is reported);
-patterns are reported and use the fallback too.
+fallback colour if there is one, else paints nothing (and is reported).
+A pattern becomes a PatternRef here, and a group of tiles in patterns.py.
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
+from xml.etree import ElementTree as ET
 
 from .colors import CURRENT
 from .display import GRADIENTS, LinearGradientPaint, RadialGradientPaint
@@ -40,10 +43,20 @@ AXES = {"x1": "x", "x2": "x", "cx": "x", "fx": "x", "y1": "y", "y2": "y", "cy": 
 UNIT_BOX = Viewport(1.0, 1.0)
 
 
+class PatternRef(NamedTuple):
+    """A pattern paint before it meets its shape (patterns.py makes it a
+    group of tiles clipped to the shape); ``opacity`` is the paint's."""
+    element: ET.Element
+    style: object
+    opacity: float = 1.0
+
+
 def faded(paint, opacity: float):
     """A paint with its alpha (every stop's) multiplied by ``opacity``."""
     if paint is None or opacity >= 1.0:
         return paint
+    if isinstance(paint, PatternRef):
+        return paint._replace(opacity=paint.opacity * opacity)
     if isinstance(paint, GRADIENTS):
         from dataclasses import replace
         return replace(paint, stops=tuple((o, (*c[:3], c[3] * opacity)) for o, c in paint.stops))
@@ -72,7 +85,7 @@ class PaintServers:
         if tag in GRADIENT_TAGS:
             return _visible(faded(self.gradient(target, style, path), opacity))
         if tag == "pattern":
-            self.report.add(f"pattern ({name})")
+            return PatternRef(target, style, opacity)
         else:
             self.report.add(f"{name} reference to a missing paint server "
                             f"{('#' + paint.ref) if paint.ref else 'outside the document'}")
@@ -83,15 +96,15 @@ class PaintServers:
 
     # ------------------------------------------------------------ gradients
 
-    def chain(self, el) -> list:
-        """The gradient and those its href inherits from, in order."""
+    def chain(self, el, tags=GRADIENT_TAGS) -> list:
+        """The paint server and those its href inherits from, in order."""
         chain, seen = [el], {id(el)}
         while True:
             target = self.conv.ids.get(local_id(href(chain[-1])) or "")
-            if target is None or local(target.tag) not in GRADIENT_TAGS:
+            if target is None or local(target.tag) not in tags:
                 return chain
             if id(target) in seen:
-                self.report.add(f"gradient href cycle at #{target.get('id')} (cut there)")
+                self.report.add(f"{local(el.tag)} href cycle at #{target.get('id')} (cut there)")
                 return chain
             seen.add(id(target))
             chain.append(target)
@@ -167,6 +180,6 @@ class PaintServers:
 
 def _visible(paint):
     """None for a paint that paints nothing (a flat colour of alpha 0)."""
-    if paint is None or isinstance(paint, GRADIENTS):
+    if paint is None or isinstance(paint, (GRADIENTS, PatternRef)):
         return paint
     return paint if paint[3] > 0 else None

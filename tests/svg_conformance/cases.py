@@ -468,7 +468,46 @@ case("pattern_fallback_not_used_for_valid_pattern", servers,
      doc('<pattern id="p" width="10" height="10" patternUnits="userSpaceOnUse">'
          '<rect width="10" height="10" fill="#008000"/></pattern>'
          '<rect x="10" y="10" width="40" height="40" fill="url(#p) red"/>'), PLAIN,
-     needs=("patterns",), note="patterns are not drawn yet")
+     needs=("clip",))
+CHECKER = ('<path fill="#008000" d="M 10 10 h 10 v 10 h -10 z M 30 10 h 10 v 10 h -10 z '
+           'M 20 20 h 10 v 10 h -10 z M 40 20 h 10 v 10 h -10 z M 10 30 h 10 v 10 h -10 z '
+           'M 30 30 h 10 v 10 h -10 z M 20 40 h 10 v 10 h -10 z M 40 40 h 10 v 10 h -10 z"/>')
+TILE = '<rect width="10" height="10" fill="#008000"/><rect x="10" y="10" width="10" height="10" fill="#008000"/>'
+case("pattern_user_space_tiles", servers,
+     doc(f'<pattern id="p" x="10" y="10" width="20" height="20" patternUnits="userSpaceOnUse">'
+         f'{TILE}</pattern><rect x="10" y="10" width="40" height="40" fill="url(#p)"/>'),
+     doc(CHECKER), needs=("clip",))
+case("pattern_object_bounding_box_units", servers,
+     doc(f'<pattern id="p" width="0.5" height="0.5">{TILE}</pattern>'
+         '<rect x="10" y="10" width="40" height="40" fill="url(#p)"/>'),
+     doc(CHECKER), needs=("clip",), note="tile 20 x 20 at the box's corner (x, y default 0)")
+case("pattern_content_units", servers,
+     doc('<pattern id="p" width="0.5" height="0.5" patternContentUnits="objectBoundingBox">'
+         '<rect width="0.25" height="0.25" fill="#008000"/><rect x="0.25" y="0.25" '
+         'width="0.25" height="0.25" fill="#008000"/></pattern>'
+         '<rect x="10" y="10" width="40" height="40" fill="url(#p)"/>'), doc(CHECKER),
+     needs=("clip",))
+case("pattern_viewbox", servers,
+     doc('<pattern id="p" width="0.5" height="0.5" viewBox="0 0 2 2"><rect width="1" '
+         'height="1" fill="#008000"/><rect x="1" y="1" width="1" height="1" fill="#008000"/>'
+         '</pattern><rect x="10" y="10" width="40" height="40" fill="url(#p)"/>'),
+     doc(CHECKER), needs=("clip",))
+case("pattern_href_and_transform", servers,
+     doc(f'<pattern id="base" width="20" height="20" patternUnits="userSpaceOnUse">{TILE}'
+         '</pattern><pattern id="p" href="#base" patternTransform="translate(10 10)"/>'
+         '<rect x="10" y="10" width="40" height="40" fill="url(#p)"/>'),
+     doc(CHECKER), needs=("clip",))
+case("pattern_on_stroke", servers,
+     doc('<pattern id="p" width="60" height="60" patternUnits="userSpaceOnUse">'
+         '<rect width="60" height="60" fill="#008000"/></pattern>'
+         '<rect x="15" y="15" width="30" height="30" fill="none" stroke="url(#p)" '
+         'stroke-width="10"/>'), RING, needs=("clip",))
+case("pattern_tile_content_clipped", servers,
+     doc('<pattern id="p" width="20" height="20" patternUnits="userSpaceOnUse" x="10" y="10">'
+         '<rect width="10" height="30" fill="#008000"/></pattern>'
+         '<rect x="10" y="10" width="40" height="40" fill="url(#p)"/>'),
+     doc('<path fill="#008000" d="M 10 10 h 10 v 40 h -10 z M 30 10 h 10 v 40 h -10 z"/>'),
+     needs=("clip",), note="each tile is clipped to its 20 x 20 rect")
 
 # ------------------------------------------------------------------ masking
 masking = "masking"
