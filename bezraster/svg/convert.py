@@ -17,17 +17,21 @@ from __future__ import annotations
 
 import math
 from contextlib import contextmanager
+from dataclasses import replace
 from types import MappingProxyType
 from xml.etree import ElementTree as ET
 
 from .css import Cascade
 from .display import ClipShape, SVGGroup, SVGShape
 from .geometry import MARKABLE, SHAPES, Geometry
-from .guard import href, id_map, local, local_id
+from .guard import conditions_hold, href, id_map, local, local_id
+from .markers import Markers
+from .masking import Masking
+from .patterns import Patterns
 from .report import Report
-from .servers import PatternRef
+from .servers import PaintServers, PatternRef, faded
 from .style import Style
-from .units import Viewport
+from .units import Viewport, to_px
 from .viewport import IDENTITY, compose, fit, parse_transform, parse_view_box, translate
 
 #: Elements never rendered where they stand (referenced, or not graphics).
@@ -40,36 +44,15 @@ UNSUPPORTED_CONTENT = {"text", "image", "foreignObject"}
 ANIMATIONS = {"animate", "animateTransform", "animateMotion", "animateColor", "set", "mpath"}
 #: What a <switch> may choose.
 GRAPHICS = SHAPES | UNSUPPORTED_CONTENT | {"g", "svg", "use", "switch", "a"}
-#: The user's language, for systemLanguage.
-LANGUAGE = "en"
-
-
 def describe(el: ET.Element) -> str:
     tag = local(el.tag) or el.tag
     return f"<{tag} id={el.get('id')!r}>" if el.get("id") else f"<{tag}>"
-
-
-def conditions_hold(el: ET.Element) -> bool:
-    """SVG's conditional processing: no extension is supported, every
-    feature string is (SVG 2 dropped requiredFeatures), and the user's
-    language is LANGUAGE."""
-    if el.get("requiredExtensions") is not None:
-        return False
-    languages = el.get("systemLanguage")
-    if languages is not None:
-        tags = [t.strip().lower() for t in languages.split(",")]
-        return any(t == LANGUAGE or t.startswith(LANGUAGE + "-") for t in tags)
-    return True
 
 
 class Converter:
     """Converts one document; see the module docstring."""
 
     def __init__(self, root: ET.Element, report: Report, cascade: Cascade | None = None):
-        from .markers import Markers
-        from .masking import Masking
-        from .patterns import Patterns
-        from .servers import PaintServers
         self.root = root
         self.report = report
         self.ids = id_map(root)
@@ -302,7 +285,6 @@ class Converter:
         lengths = style["stroke-dasharray"]
         if not lengths:
             return None
-        from .units import to_px
         dash = [to_px(v, style.font_px, style.viewport, "d") for v in lengths]
         if sum(dash) <= 0 or not all(math.isfinite(v) for v in dash):
             return None
@@ -341,7 +323,6 @@ def _fill_only(item) -> bool:
 
 
 def _merged(fill: SVGShape, stroke: SVGShape) -> SVGShape:
-    from dataclasses import replace
     return replace(stroke, fill=fill.fill)
 
 
@@ -349,8 +330,6 @@ def _folded(item, opacity: float, blend: str):
     """A shape with one paint under opacity and a blend mode: the same
     picture as its group, with the opacity in the paint and the blend mode
     on the shape (None when that is not the same picture)."""
-    from dataclasses import replace
-    from .servers import faded
     if not isinstance(item, SVGShape) or (item.fill is not None and item.stroke is not None) \
             or item.blend != "normal":
         return None

@@ -16,7 +16,8 @@ problem:
   skips it with a warning and draws the rest, as browsers do.
 
 A document is refused only when it is not SVG at all (not XML, another root
-element) or when a guard trips.
+element) or when a guard trips.  Also here, as facts of the tree: ids,
+references, and SVG's conditional processing attributes.
 """
 
 from __future__ import annotations
@@ -147,6 +148,23 @@ def id_map(root: ET.Element) -> dict[str, ET.Element]:
         if key and key not in ids:
             ids[key] = el
     return ids
+
+
+#: The user's language, for systemLanguage.
+LANGUAGE = "en"
+
+
+def conditions_hold(el: ET.Element) -> bool:
+    """SVG's conditional processing: no extension is supported, every
+    feature string is (SVG 2 dropped requiredFeatures), and the user's
+    language is LANGUAGE."""
+    if el.get("requiredExtensions") is not None:
+        return False
+    languages = el.get("systemLanguage")
+    if languages is not None:
+        tags = [t.strip().lower() for t in languages.split(",")]
+        return any(t == LANGUAGE or t.startswith(LANGUAGE + "-") for t in tags)
+    return True
 
 
 def check_expansion(root: ET.Element, ids: dict[str, ET.Element], name: str) -> None:

@@ -22,10 +22,12 @@ inside itself is skipped and reported.
 from __future__ import annotations
 
 import math
+import re
 
 from ..path import CLOSE, MOVE, points_per_verb
 from .display import SVGGroup
 from .geometry import command_ends
+from .guard import local
 from .units import Viewport, parse_length, to_px
 from .viewport import compose, fit, parse_view_box, rotate, scale, translate
 
@@ -65,7 +67,6 @@ class Markers:
         if ref is None:
             return None
         target = self.conv.ids.get(ref.ref or "")
-        from .guard import local
         if target is None or local(target.tag) != "marker":
             self.report.add(f"marker reference to no <marker> ({ref.ref or ref.other}, ignored)")
             return None
@@ -137,7 +138,6 @@ def _orient(text, angle: float, is_start: bool) -> float:
         return angle
     if word == "auto-start-reverse":
         return angle + 180.0 if is_start else angle
-    import re
     m = re.fullmatch(r"\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)(deg|rad|grad|turn)?\s*",
                      text or "")
     return float(m.group(1)) * _ANGLE_UNITS[m.group(2) or ""] if m else 0.0

@@ -25,7 +25,7 @@ import math
 from ..path import Path
 from .display import ClipPath, ClipShape, Mask, SVGGroup, SVGShape
 from .geometry import SHAPES
-from .guard import href, local, local_id
+from .guard import conditions_hold, href, local, local_id
 from .units import Viewport, parse_length, to_px
 from .viewport import compose, inverse, translate
 
@@ -93,7 +93,6 @@ class Masking:
             if tag in ("text", "image"):
                 self.report.add(f"{tag} in clipPath")
             return []
-        from .convert import conditions_hold
         if not conditions_hold(child):
             return []
         style = parent_style.child(self.conv.cascade.of(child))

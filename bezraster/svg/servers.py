@@ -22,6 +22,7 @@ A pattern becomes a PatternRef here, and a group of tiles in patterns.py.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import NamedTuple
 from xml.etree import ElementTree as ET
 
@@ -58,7 +59,6 @@ def faded(paint, opacity: float):
     if isinstance(paint, PatternRef):
         return paint._replace(opacity=paint.opacity * opacity)
     if isinstance(paint, GRADIENTS):
-        from dataclasses import replace
         return replace(paint, stops=tuple((o, (*c[:3], c[3] * opacity)) for o, c in paint.stops))
     return (*paint[:3], paint[3] * opacity)
 

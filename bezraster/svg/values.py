@@ -16,6 +16,7 @@ import tinycss2
 
 from .colors import css_color
 from .units import Length, font_size_px, parse_length
+from .viewport import parse_transform
 
 INVALID = object()
 #: CSS-wide keywords, kept as markers through the cascade.
@@ -232,7 +233,6 @@ for _name in ("width", "height", "rx", "ry"):
 def transform(text: str):
     """The CSS transform property: its text, kept for viewport.parse_transform
     (which needs the element's font size); only checked here."""
-    from .viewport import parse_transform
     if text.strip().lower() == "none":
         return "none"
     return text.strip() if parse_transform(text, 16.0) is not None else INVALID
