@@ -1,31 +1,65 @@
 """bezraster: exact-area anti-aliased rasterizer for Bezier curves.
 
 This module only re-exports; each pipeline stage lives in its own module.
+
+The names are loaded on first use (PEP 562): ``import bezraster`` costs a
+few milliseconds and imports neither numba nor the figure, SVG or scene
+modules.  ``bezraster.Canvas`` imports the drawing pipeline (and numba) the
+first time it is touched; see docs/first-use.md for the start-up figures.
 """
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+from typing import TYPE_CHECKING
 
 __version__ = "0.1.0"
 
-# Geometry: curves, paths, their sources.
-from .bezier import Bezier
-from .path import Path
-from .pen import PathPen
-from .shapes import classify_cubic
-from .text import measure_text, text_path, text_width
-from . import timing
+#: Public name -> the module that defines it (a module's own name: the module).
+_EXPORTS = {
+    # Geometry: curves, paths, their sources.
+    "Bezier": "bezier", "Path": "path", "PathPen": "pen", "classify_cubic": "shapes",
+    "measure_text": "text", "text_path": "text", "text_width": "text", "timing": "timing",
+    # Drawing.
+    "Canvas": "canvas", "parse_color": "color", "DEFAULT_TOLERANCE": "flatten",
+    "coverage_mask": "raster", "render": "scene", "UnsupportedSVGWarning": "svg",
+    "render_svg": "svg",
+    # Explanatory figures (br.figures.anatomy(...), ...).
+    "figures": "figures",
+}
 
-# Drawing.
-from .canvas import Canvas
-from .color import parse_color
-from .flatten import DEFAULT_TOLERANCE
-from .raster import coverage_mask
-from .scene import render
-from .svg import UnsupportedSVGWarning, render_svg
+__all__ = sorted(_EXPORTS)
 
-# Explanatory figures (br.figures.anatomy(...), ...).
-from . import figures
 
-__all__ = [
-    "Bezier", "Canvas", "DEFAULT_TOLERANCE", "Path", "PathPen", "UnsupportedSVGWarning",
-    "classify_cubic", "coverage_mask", "figures", "measure_text", "parse_color", "render",
-    "render_svg", "text_path", "text_width", "timing",
-]
+def __getattr__(name: str):
+    module_name = _EXPORTS.get(name)
+    if module_name is None:
+        # Submodules (br.shapes, br.svg, ...) stay reachable as attributes, as
+        # they were when this module imported them all.
+        if importlib.util.find_spec(f"{__name__}.{name}") is None:
+            raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+        module_name = name
+    module = importlib.import_module(f"{__name__}.{module_name}")
+    value = module if module_name == name else getattr(module, name)
+    globals()[name] = value  # later look-ups skip this function
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))
+
+
+if TYPE_CHECKING:  # what static checkers and IDEs see; nothing is imported at run time
+    from . import figures, timing
+    from .bezier import Bezier
+    from .canvas import Canvas
+    from .color import parse_color
+    from .flatten import DEFAULT_TOLERANCE
+    from .path import Path
+    from .pen import PathPen
+    from .raster import coverage_mask
+    from .scene import render
+    from .shapes import classify_cubic
+    from .svg import UnsupportedSVGWarning, render_svg
+    from .text import measure_text, text_path, text_width

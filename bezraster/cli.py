@@ -21,7 +21,49 @@ class BadInput(click.ClickException):
     exit_code = 2
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+class _LazyGroup(click.Group):
+    """A group whose heavier subcommands are imported when they run: the
+    figures pull in the whole drawing pipeline (and numba), which
+    ``bezraster --help`` or ``schema`` have no use for."""
+
+    #: name -> (module, command, its help: --help lists it without importing)
+    lazy = {
+        "figure": (".figures.cli", "figure", "Draw an explanatory figure NAME: anatomy, shapes, "
+                   "motion, easing, circle, or all (the documentation set, into the folder -o)."),
+        "compare": (".compare_cli", "compare", "Render INPUT (.json scene or .svg) with "
+                    "bezraster and reference renderers; write comparison sheets (images, "
+                    "difference heat map, metrics, times)."),
+    }
+
+    def _available(self) -> list[str]:
+        # ``compare`` lives in its own module (another task's): listed when
+        # present.  Only the top module is probed: find_spec imports parents.
+        return [name for name, (module, _, _) in self.lazy.items()
+                if importlib.util.find_spec(f"{__package__}.{module.split('.')[1]}")]
+
+    def list_commands(self, ctx):
+        return sorted(set(super().list_commands(ctx)) | set(self._available()))
+
+    def get_command(self, ctx, name):
+        if name not in self.commands and name in self._available():
+            module, command, _ = self.lazy[name]
+            self.add_command(getattr(importlib.import_module(module, __package__), command), name)
+        return super().get_command(ctx, name)
+
+    def format_commands(self, ctx, formatter):
+        rows = []
+        for name in self.list_commands(ctx):
+            if name in self.commands:
+                rows.append((name, self.commands[name]))
+            else:  # not imported: a stand-in with the same help
+                rows.append((name, click.Command(name, help=self.lazy[name][2])))
+        limit = formatter.width - 6 - max(len(name) for name, _ in rows)
+        with formatter.section("Commands"):
+            formatter.write_dl([(name, cmd.get_short_help_str(limit)) for name, cmd in rows
+                                if not cmd.hidden])
+
+
+@click.group(cls=_LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="bezraster")
 def main() -> None:
     """bezraster: exact-area anti-aliased rendering of Bezier curves."""
@@ -123,13 +165,3 @@ def bench(repeats, scenes, no_cold, as_json) -> None:
         argv.append("--json")
     sys.exit(bench_main(argv))
 
-
-from .figures.cli import figure  # noqa: E402  (after main: the commands attach to it)
-
-main.add_command(figure)
-
-# ``compare`` lives in its own module (another task's); registered when present.
-if importlib.util.find_spec(f"{__package__}.compare_cli") is not None:
-    from .compare_cli import compare
-
-    main.add_command(compare)
