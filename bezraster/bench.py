@@ -8,10 +8,12 @@ median.  A timed run is the same work on both sides: create the canvas,
 clear it to the background, fill every path.  Nothing is encoded or copied
 out afterwards.  The garbage collector is paused during a timed run.
 
-The cold start is measured apart, in fresh ``python -c`` processes that
-import the library and render a small scene: with numba's cache warm (a
-cache directory filled by one earlier run) and cold (an empty one, so every
-kernel compiles), and the same for skia-python (import + render).
+The cold start is measured apart, in fresh ``python -c`` processes: the
+user's first command (``bezraster render --example``, fills only) and a
+small drawing that also strokes, dashes, draws a hairline and saves, each
+with numba's kernel cache empty (every kernel it uses compiles) and warm
+(the cache the empty run filled): wall time, CPU time and peak memory; and
+skia-python importing and drawing three fills, for reference.
 
 Scenes are registered by name in ``SCENES`` (name -> builder).  A builder
 returns a ``BenchScene``: size, background and a list of ``DrawOp``s, each
@@ -22,7 +24,7 @@ with ``@scene("e")``.
 
 Entry points: ``run_bench(scenes=None, repeats=7, out=sys.stdout)``,
 ``run_cold(repeats=3, out=sys.stdout, compile_repeats=1)``, ``main(argv)``
-for ``python -m bezraster.bench [--repeats N] [--scenes a,b] [--no-cold]
+for ``python -m bezraster.bench [--repeats N] [--scenes a,b] [--no-cold | --cold]
 [--cold-repeats N] [--compile-repeats N] [--json]``.
 """
 
@@ -430,25 +432,58 @@ def select_scenes(scenes=None) -> list[str]:
 
 # ------------------------------------------------------------- cold start
 
-#: What a cold process does: import, then draw a small scene (nothing saved).
-COLD_BEZRASTER = """
-import json, time
-t0 = time.perf_counter()
-import bezraster as br
-from bezraster.path import Path
-t1 = time.perf_counter()
-c = br.Canvas(256, 256, (1.0, 1.0, 1.0, 1.0))
-c.fill(Path.circle(128, 128, 90), (0.2, 0.4, 0.8, 0.7))
-c.fill(Path().move_to(20, 200).cubic_to(80, 10, 180, 10, 236, 200).close(),
-       (0.8, 0.2, 0.2, 0.6), fill_rule="evenodd")
-c.fill(Path().move_to(30, 30).quad_to(128, 250, 226, 30).line_to(128, 90).close(),
-       (0.1, 0.6, 0.3, 0.5))
-t2 = time.perf_counter()
-print(json.dumps({"import_s": t1 - t0, "render_s": t2 - t1}))
+#: Appended to every cold-start child: its own figures, as one JSON line.
+_REPORT = """
+import resource as _r
+_u = _r.getrusage(_r.RUSAGE_SELF)
+_peak = _u.ru_maxrss / (2 ** 20 if sys.platform == "darwin" else 2 ** 10)  # bytes on macOS
+print(json.dumps({"import_s": t1 - t0, "render_s": t2 - t1,
+                  "cpu_s": _u.ru_utime + _u.ru_stime, "peak_mb": _peak}))
 """
 
+#: What a user's first command does: ``bezraster render --example`` (fills
+#: only: blobs, a star, lettering), run in the child as the CLI runs it.
+COLD_EXAMPLE = """
+import json, runpy, sys, time
+t0 = time.perf_counter()
+import bezraster.cli
+t1 = time.perf_counter()
+sys.argv = ["bezraster", "render", "--example", "-o", OUTPUT]
+try:
+    runpy.run_module("bezraster", run_name="__main__")
+except SystemExit as exc:
+    if exc.code:
+        raise
+t2 = time.perf_counter()
+""" + _REPORT
+
+#: A small drawing that also strokes: fills (both rules), a round-joined
+#: stroke, a dashed one and a hairline, then a PNG.
+COLD_BEZRASTER = """
+import json, sys, time
+t0 = time.perf_counter()
+import bezraster as br
+t1 = time.perf_counter()
+c = br.Canvas(256, 256, (1.0, 1.0, 1.0, 1.0))
+c.fill(br.Path.circle(128, 128, 90), (0.2, 0.4, 0.8, 0.7))
+c.fill(br.Path().move_to(20, 200).cubic_to(80, 10, 180, 10, 236, 200).close(),
+       (0.8, 0.2, 0.2, 0.6), fill_rule="evenodd")
+wave = br.Path().move_to(30, 30).quad_to(128, 250, 226, 30).line_to(128, 90)
+c.stroke(wave, "black", width=4, join="round", cap="round")
+c.stroke(wave, "navy", width=2, dash=[8, 4])
+c.stroke(wave, "red", width=0)
+c.save(OUTPUT)
+t2 = time.perf_counter()
+""" + _REPORT
+
+#: name -> (what it does, child code)
+COLD_JOBS = {
+    "example": ("render --example (fills)", COLD_EXAMPLE),
+    "strokes": ("fill, stroke, dash, hairline, save", COLD_BEZRASTER),
+}
+
 COLD_SKIA = """
-import json, time
+import json, sys, time
 t0 = time.perf_counter()
 import skia
 t1 = time.perf_counter()
@@ -465,17 +500,18 @@ c.drawPath(p, paint(0.8, 0.2, 0.2, 0.6))
 p = skia.Path(); p.moveTo(30, 30); p.quadTo(128, 250, 226, 30); p.lineTo(128, 90); p.close()
 c.drawPath(p, paint(0.1, 0.6, 0.3, 0.5))
 t2 = time.perf_counter()
-print(json.dumps({"import_s": t1 - t0, "render_s": t2 - t1}))
-"""
+""" + _REPORT
 
 
-def _child(code: str, cache_dir: str | None) -> dict:
-    """Run ``code`` in a fresh interpreter; wall time and the child's own timings."""
+def _child(code: str, cache_dir: str | None, output: str | None = None) -> dict:
+    """Run ``code`` in a fresh interpreter (OUTPUT bound to ``output``): wall
+    time of the whole process, and the child's own figures."""
     env = dict(os.environ)
     package_root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH")) if p)
     if cache_dir is not None:
         env["NUMBA_CACHE_DIR"] = cache_dir
+    code = f"OUTPUT = {output or os.devnull!r}\n{code}"
     t0 = time.perf_counter()
     proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
     wall = time.perf_counter() - t0
@@ -490,39 +526,42 @@ def _median_runs(runs: list[dict]) -> dict:
 
 
 def run_cold(repeats: int = 3, out=sys.stdout, compile_repeats: int = 1) -> list[dict]:
-    """Cold-start times in fresh processes (seconds, medians).
+    """Start-up figures of fresh processes (medians), for each of COLD_JOBS.
 
-    Rows: bezraster with the numba cache warm (a temporary cache directory
-    filled by one run first; ``repeats`` runs), bezraster with it cold (a new
-    empty directory each run, so every kernel compiles; ``compile_repeats``
-    runs, by default one: it takes tens of seconds on a loaded machine),
-    skia-python (``repeats`` runs).  wall_s is the whole process (interpreter
-    start included); import_s and render_s are timed inside it.
+    Rows per job: numba's kernel cache empty (a new directory per run, so
+    every kernel the job needs compiles; ``compile_repeats`` runs), then
+    warm (the directory the first empty run filled; ``repeats`` runs); and
+    skia-python drawing three fills (``repeats`` runs) for reference.
+    wall_s is the whole process, interpreter start included; import_s and
+    render_s are timed inside it; cpu_s is its CPU time (steadier than
+    wall time on a loaded machine); peak_mb its peak resident memory.
     """
     if repeats < 1 or compile_repeats < 1:
         raise ValueError(f"run_cold: repeats and compile_repeats must be >= 1, "
                          f"got {repeats} and {compile_repeats}")
     rows = []
     with tempfile.TemporaryDirectory(prefix="bezraster-bench-") as tmp:
-        warm_dir = os.path.join(tmp, "warm")
-        _child(COLD_BEZRASTER, warm_dir)  # fills the cache
-        runs = [_child(COLD_BEZRASTER, warm_dir) for _ in range(repeats)]
-        rows.append({"case": "bezraster, numba cache warm", "runs": repeats,
-                     **_median_runs(runs)})
-        runs = [_child(COLD_BEZRASTER, os.path.join(tmp, f"cold{i}"))
-                for i in range(compile_repeats)]
-        rows.append({"case": "bezraster, numba cache cold", "runs": compile_repeats,
-                     **_median_runs(runs)})
+        png = os.path.join(tmp, "out.png")
+        for name, (what, code) in COLD_JOBS.items():
+            dirs = [os.path.join(tmp, f"{name}-cache{i}") for i in range(compile_repeats)]
+            runs = [_child(code, d, png) for d in dirs]
+            rows.append({"job": name, "case": f"{what}, cache empty", "cache": "empty",
+                         "runs": compile_repeats, **_median_runs(runs)})
+            runs = [_child(code, dirs[0], png) for _ in range(repeats)]
+            rows.append({"job": name, "case": f"{what}, cache warm", "cache": "warm",
+                         "runs": repeats, **_median_runs(runs)})
     if _skia() is not None:
         runs = [_child(COLD_SKIA, None) for _ in range(repeats)]
-        rows.append({"case": "skia-python", "runs": repeats, **_median_runs(runs)})
+        rows.append({"job": "skia", "case": "skia-python, 3 fills", "cache": "-",
+                     "runs": repeats, **_median_runs(runs)})
     if out is not None:
-        print("\ncold start: fresh `python -c` process, import + 256x256 scene of 3 fills"
-              " (medians)", file=out)
-        print(f"{'':30}{'runs':>5}{'process s':>10}{'import s':>10}{'render s':>10}", file=out)
+        print("\ncold start: fresh processes (medians); process s includes the interpreter; "
+              "empty = every kernel the job uses compiles", file=out)
+        print(f"{'':46}{'runs':>5}{'process s':>10}{'cpu s':>8}{'import s':>9}{'render s':>9}"
+              f"{'peak MB':>8}", file=out)
         for r in rows:
-            print(f"{r['case']:30}{r['runs']:5d}{r['wall_s']:10.3f}{r['import_s']:10.3f}"
-                  f"{r['render_s']:10.3f}", file=out)
+            print(f"{r['case']:46}{r['runs']:5d}{r['wall_s']:10.2f}{r['cpu_s']:8.2f}"
+                  f"{r['import_s']:9.2f}{r['render_s']:9.2f}{r['peak_mb']:8.0f}", file=out)
     return rows
 
 
@@ -535,6 +574,8 @@ def main(argv=None) -> int:
     parser.add_argument("--scenes", default=None,
                         help=f"comma-separated scene names (default all: {','.join(sorted(SCENES))})")
     parser.add_argument("--no-cold", action="store_true", help="skip the cold-start processes")
+    parser.add_argument("--cold", action="store_true",
+                        help="only the cold-start processes (empty and warm kernel cache)")
     parser.add_argument("--cold-repeats", type=int, default=3,
                         help="runs of the warm-cache and skia cold-start cases")
     parser.add_argument("--compile-repeats", type=int, default=1,
@@ -547,8 +588,10 @@ def main(argv=None) -> int:
             raise ValueError("--repeats, --cold-repeats and --compile-repeats must be >= 1")
     except ValueError as exc:
         parser.error(str(exc))  # exit status 2
+    if args.cold and args.no_cold:
+        parser.error("--cold and --no-cold exclude each other")
     out = None if args.json else sys.stdout
-    scenes = run_bench(names, args.repeats, out)
+    scenes = None if args.cold else run_bench(names, args.repeats, out)
     cold = None if args.no_cold else run_cold(args.cold_repeats, out, args.compile_repeats)
     if args.json:
         json.dump({"machine": machine_info(), "repeats": args.repeats, "scenes": scenes,

@@ -144,23 +144,37 @@ def schema() -> None:
     click.echo(schema_text(), nl=False)
 
 
+@main.command("warm-up")
+def warm_up() -> None:
+    """Compile the numba kernels now, with progress (else the first fill and
+    the first stroke wait for it); later processes load them from disk."""
+    from .warmup import warm_up as run
+    run()
+
+
 @main.command()
 @click.option("--repeats", type=int, default=7, show_default=True, help="Timed runs per scene.")
 @click.option("--scenes", default=None, help="Comma-separated scene names (default: all).")
 @click.option("--no-cold", is_flag=True, help="Skip the cold-start processes.")
+@click.option("--cold", is_flag=True,
+              help="Only the cold-start processes: start-up time and memory with the kernel "
+                   "cache empty and warm.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of tables.")
-def bench(repeats, scenes, no_cold, as_json) -> None:
+def bench(repeats, scenes, no_cold, cold, as_json) -> None:
     """Time bezraster against skia-python on standard scenes."""
     try:
         import skia  # noqa: F401
     except ImportError:
-        raise BadInput("bench needs skia-python: pip install 'bezraster[test]'") from None
+        if not cold:  # the cold start needs skia only for its reference row
+            raise BadInput("bench needs skia-python: pip install 'bezraster[test]'") from None
     from .bench import main as bench_main
     argv = ["--repeats", str(repeats)]
     if scenes:
         argv += ["--scenes", scenes]
     if no_cold:
         argv.append("--no-cold")
+    if cold:
+        argv.append("--cold")
     if as_json:
         argv.append("--json")
     sys.exit(bench_main(argv))

@@ -28,10 +28,15 @@ from __future__ import annotations
 import hashlib
 import os
 import shutil
+import sys
+import time
 from pathlib import Path
 
 import numba
 import numba.core.config
+import numba.core.event
+from numba.core import types
+from numba.core.registry import CPUDispatcher
 
 _HERE = Path(__file__).parent
 _PREFIX = "bezraster-kernels-"
@@ -69,26 +74,97 @@ def _cache_dir() -> str | None:
 _CACHE_DIR = None if numba.core.config.DISABLE_JIT else _cache_dir()
 
 
+class _Kernel(CPUDispatcher):
+    """A dispatcher that compiles one specialisation per plain argument type.
+
+    When a kernel calls another, numba types constant arguments (``0``, a
+    counter's first value, ``False``) as literals and compiles the callee
+    for those too: a callee in a loop that threads a counter through it is
+    compiled twice, once for ``Literal[int](0)`` and once for ``int64``
+    (measured: 155 specialisations of 84 kernels, 128 without).  Widening
+    literals to their type first costs nothing at run time: the constant is
+    passed as a value.
+    """
+
+    def get_call_template(self, args, kws):
+        args = tuple(types.unliteral(a) for a in args)
+        kws = {k: types.unliteral(v) for k, v in kws.items()}
+        return super().get_call_template(args, kws)
+
+
+class _CompileNotice(numba.core.event.Listener):
+    """Counts kernel compiles, and says once on stderr that kernels are being
+    compiled when one has been going on for NOTICE_AFTER seconds (the first
+    fill or stroke with an empty cache takes tens of seconds; silence that
+    long looks like a hang)."""
+
+    def __init__(self):
+        self.compiles = 0
+        self.shown = False
+        self._outer = []  # per nested compile event: is it inside one of ours?
+        self._started = 0.0
+
+    def on_start(self, event):
+        ours = bool(self._outer and self._outer[-1]) or \
+            isinstance(event.data.get("dispatcher"), _Kernel)
+        if ours and not any(self._outer):
+            self._started = time.perf_counter()
+        self._outer.append(ours)
+        self.compiles += ours
+        self._check()
+
+    def on_end(self, event):
+        self._check()
+        self._outer.pop()
+
+    def _check(self):
+        if (not self.shown and any(self._outer)
+                and time.perf_counter() - self._started > NOTICE_AFTER):
+            self.shown = True
+            print(NOTICE, file=sys.stderr, flush=True)
+
+
+#: Seconds of compiling before the notice is shown.
+NOTICE_AFTER = 2.0
+NOTICE = ("bezraster: compiling kernels (first use only; cached afterwards; "
+          "`bezraster warm-up` does it ahead)…")
+notice = _CompileNotice()
+numba.core.event.register("numba:compile", notice)
+
+
 def kernel(fn=None, *, inline: bool = False):
     """Compile ``fn`` as a numba kernel, cached on disk where possible.
 
     ``inline=True`` (as ``@kernel(inline=True)``) inlines the function into
-    its callers at numba's level: no call, and above all no reference
-    counting of the array arguments, which costs more than the arithmetic
-    in the per-cell helpers of the scan converter.
+    its callers at numba's level: no call, and no reference counting of the
+    array arguments.  Use it sparingly: every inlined call site is typed and
+    compiled again, and nested inlining multiplies (it made up two thirds of
+    all compile time).  LLVM inlines small helpers by itself, and the
+    reference counts of their arrays are then pruned: only a helper too
+    large for LLVM, called per cell or per vertex, is worth it (see
+    docs/first-use.md for the measurements).
     """
     if fn is None:
         return lambda f: kernel(f, inline=inline)
-    options = {"nogil": True, "inline": "always" if inline else "never"}
+    if numba.core.config.DISABLE_JIT:
+        return fn
+    options = {"nopython": True, "nogil": True, "inline": "always" if inline else "never"}
+    dispatcher = _Kernel(py_func=fn, locals={}, targetoptions=options)
     if _CACHE_DIR is None:
-        return numba.njit(cache=False, **options)(fn)
-    # numba picks a function's cache location when it is decorated, from
+        return dispatcher
+    # numba picks a function's cache location when caching is enabled, from
     # config.CACHE_DIR; set it for our kernels only and put it back.
     saved = numba.core.config.CACHE_DIR
     numba.core.config.CACHE_DIR = _CACHE_DIR
     try:
-        return numba.njit(cache=True, **options)(fn)
-    except Exception:  # no usable cache locator after all
-        return numba.njit(cache=False, **options)(fn)
+        dispatcher.enable_caching()
+    except Exception:  # no usable cache locator after all: compile each run
+        pass
     finally:
         numba.core.config.CACHE_DIR = saved
+    return dispatcher
+
+
+def cache_dir() -> str | None:
+    """Where compiled kernels are kept (None: nowhere, they compile each run)."""
+    return _CACHE_DIR

@@ -1,0 +1,241 @@
+"""First use: what ``import bezraster`` and the CLI load, the compile notice,
+``bezraster warm-up``, one specialisation per argument type, ``bench --cold``.
+
+Start-up figures are benchmarks (``bezraster bench --cold``), not timed
+tests; these tests check the mechanisms behind them.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import textwrap
+
+import numba.core.config
+import pytest
+
+import bezraster as br
+from bezraster import bench
+from bezraster.kernels import _jit
+from bezraster.kernels._jit import kernel
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+JIT = not numba.core.config.DISABLE_JIT
+needs_jit = pytest.mark.skipif(not JIT, reason="nothing compiles under NUMBA_DISABLE_JIT=1")
+
+#: Modules a plain ``import bezraster`` must not load (numba alone is ~0.3 s).
+HEAVY = ("numba", "bezraster.canvas", "bezraster.kernels", "bezraster.figures",
+         "bezraster.svg", "bezraster.scene", "bezraster.compare", "bezraster.bench",
+         "jsonschema", "PIL", "fontTools", "skia")
+
+
+def _python(code: str, env: dict | None = None, check: bool = True):
+    """Run ``code`` in a fresh interpreter from the repository root."""
+    full_env = {**os.environ, "PYTHONPATH": ROOT, **(env or {})}
+    proc = subprocess.run([sys.executable, "-c", textwrap.dedent(code)], cwd=ROOT,
+                          env=full_env, capture_output=True, text=True, timeout=900)
+    if check:
+        assert proc.returncode == 0, proc.stderr[-3000:]
+    return proc
+
+
+def _loaded_after(code: str) -> set[str]:
+    probe = "\nimport sys, json; print(json.dumps(sorted(sys.modules)))"
+    out = _python(textwrap.dedent(code) + probe).stdout
+    loaded = set(json.loads(out.strip().splitlines()[-1]))
+    return {m for m in HEAVY if any(x == m or x.startswith(m + ".") for x in loaded)}
+
+
+def test_import_loads_nothing_heavy():
+    assert _loaded_after("import bezraster") == set()
+
+
+def test_cli_help_and_schema_load_nothing_heavy():
+    code = """
+        import sys
+        from bezraster.cli import main
+        for argv in (["--help"], ["schema"]):
+            try:
+                main(argv, prog_name="bezraster")
+            except SystemExit as exc:
+                assert not exc.code, exc.code
+    """
+    assert _loaded_after(code) == set()
+
+
+def test_cli_lists_the_lazy_commands_with_their_help():
+    out = _python("from bezraster.cli import main; main(['--help'], prog_name='bezraster')",
+                  check=False).stdout
+    for name, words in (("figure", "explanatory figure"), ("compare", "with bezraster"),
+                        ("warm-up", "Compile the numba kernels"), ("render", "Render JSON")):
+        line = next((ln for ln in out.splitlines() if ln.strip().startswith(name + " ")), "")
+        assert words in line, out
+
+
+def test_figure_command_still_runs(tmp_path):
+    from click.testing import CliRunner
+
+    from bezraster.cli import main
+    target = tmp_path / "circle.png"
+    result = CliRunner().invoke(main, ["figure", "circle", "-o", str(target)])
+    assert result.exit_code == 0, result.output
+    assert target.stat().st_size > 0
+
+
+def test_lazy_names_resolve_and_are_listed():
+    for name in br.__all__:
+        assert getattr(br, name) is not None
+        assert name in dir(br)
+    assert br.Canvas is __import__("bezraster.canvas", fromlist=["Canvas"]).Canvas
+    assert br.shapes.__name__ == "bezraster.shapes"  # submodules stay attributes
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        br.nope  # noqa: B018
+
+
+# ---------------------------------------------------------------- compiling
+
+@kernel
+def _add(n, k):
+    return n + k
+
+
+@kernel
+def _count(m):
+    n = 0
+    for _ in range(m):
+        n = _add(n, 1)  # n is the constant 0 on the first pass, 1 is a constant
+    return n
+
+
+@needs_jit
+def test_constant_arguments_compile_no_extra_specialisation():
+    assert _count(5) == 5
+    # numba's own dispatcher makes two here: (Literal[int](0), Literal[int](1))
+    # and (int64, Literal[int](1)).
+    assert [str(sig) for sig in _add.signatures] == ["(int64, int64)"]
+
+
+NOTICE_PROBE = """
+    import json, sys
+    import numpy as np
+    from bezraster.kernels import _jit
+    _jit.NOTICE_AFTER = float(sys.argv[1]) if len(sys.argv) > 1 else {after}
+    from bezraster.kernels.fill import first_bad_point
+    from bezraster.kernels.scan import cell_extent
+    first_bad_point(np.zeros((3, 2)), 1.0)
+    cell_extent(np.zeros((2, 4)))
+    print(json.dumps({{"compiles": _jit.notice.compiles}}))
+"""
+
+
+@needs_jit
+def test_compile_notice_shows_once_and_only_while_compiling(tmp_path):
+    env = {"NUMBA_CACHE_DIR": str(tmp_path)}
+    first = _python(NOTICE_PROBE.format(after=0.0), env)
+    assert first.stderr.count(_jit.NOTICE) == 1, first.stderr  # two kernels, one notice
+    assert json.loads(first.stdout)["compiles"] >= 2
+    again = _python(NOTICE_PROBE.format(after=0.0), env)  # now cached: nothing to say
+    assert _jit.NOTICE not in again.stderr
+    assert json.loads(again.stdout)["compiles"] == 0
+
+
+@needs_jit
+def test_a_short_compile_shows_no_notice(tmp_path):
+    quick = _python(NOTICE_PROBE.format(after=1e9), {"NUMBA_CACHE_DIR": str(tmp_path)})
+    assert json.loads(quick.stdout)["compiles"] >= 2
+    assert _jit.NOTICE not in quick.stderr
+
+
+# Everything the public API draws with, in the types real calls pass.
+AFTER_WARM_UP = """
+    import json
+    import numpy as np
+    import bezraster as br
+    from bezraster.kernels import _jit
+    from bezraster.flatten import flatten_path
+    wave = br.Path.from_svg("M 5 30 C 20 0 40 60 60 30 Q 70 10 75 30")
+    c = br.Canvas(80, 60, background="white")
+    for rule in ("nonzero", "evenodd"):
+        for aa in (True, False):
+            c.fill(br.Path.circle(40, 30, 20), "#336699aa", fill_rule=rule, antialias=aa)
+    c.fill(wave, (1, 0, 0, 0.5), transform=(1, 0, 0.2, 1, 0, 0), tolerance=0.05)
+    for join, cap in (("miter", "butt"), ("round", "round"), ("bevel", "square")):
+        c.stroke(wave, "black", width=3, join=join, cap=cap, antialias=join != "bevel")
+    c.stroke(wave, "navy", width=2, dash=[4, 2, 1], dash_offset=-1)
+    c.stroke(wave, "red", width=0)
+    c.stroke(wave, "red", width=0.5, dash=[3, 3])
+    c.stroke(br.Path.circle(0, 0, 5), "green", width=1, transform=(3, 0, 0, 1.5, 40, 30))
+    br.coverage_mask(wave, 80, 60, fill_rule="evenodd")
+    wave.stroked(4, join="round")
+    flatten_path(np.asarray(wave.verbs), np.asarray(wave.points), 0.01, (0, 0, 80, 60))
+    br.Bezier([(0, 0), (1, 2), (3, 3), (4, 0), (5, 1)]).flatten()
+    br.render({"width": 32, "height": 32, "shapes": [
+        {"path": "M 4 4 L 28 4 L 16 28 Z", "fill": "red", "stroke": "blue",
+         "stroke_width": 2, "dash": [3, 1]}]})
+    br.render_svg('<svg xmlns="http://www.w3.org/2000/svg" width="20" height="20">'
+                  '<circle cx="10" cy="10" r="6" fill="none" stroke="black"/></svg>')
+    print(json.dumps({"compiles": _jit.notice.compiles}))
+"""
+
+
+@needs_jit
+def test_warm_up_compiles_what_the_api_uses():
+    # The shared cache of this checkout: warm-up fills whatever is missing
+    # (and other tests then find it); afterwards nothing compiles, whatever
+    # the API is asked to draw.
+    warm = subprocess.run([sys.executable, "-m", "bezraster", "warm-up"], cwd=ROOT,
+                          env={**os.environ, "PYTHONPATH": ROOT}, capture_output=True,
+                          text=True, timeout=1800)
+    assert warm.returncode == 0, warm.stderr
+    lines = warm.stderr.splitlines()
+    assert lines[0].startswith("bezraster warm-up: kernels are cached in ")
+    assert [ln.split("]")[0].strip() for ln in lines[1:-1]] == ["[1/3", "[2/3", "[3/3"]
+    assert lines[-1].startswith("bezraster warm-up: done in ")
+    assert _jit.NOTICE not in warm.stderr  # it says what it does itself
+    again = _python("from bezraster.warmup import warm_up; "
+                    "assert all(s.compiled == 0 for s in warm_up(None))")
+    assert again.stderr == ""
+    after = _python(AFTER_WARM_UP)
+    assert json.loads(after.stdout.strip().splitlines()[-1])["compiles"] == 0, after.stderr
+
+
+# ---------------------------------------------------------------- bench --cold
+
+def test_run_cold_compiles_in_fresh_caches_then_reuses_one(monkeypatch):
+    calls = []
+
+    def fake_child(code, cache_dir, output=None):
+        calls.append((code, cache_dir))
+        return {"wall_s": 1.0, "import_s": 0.1, "render_s": 0.5, "cpu_s": 0.9, "peak_mb": 99.0}
+
+    monkeypatch.setattr(bench, "_child", fake_child)
+    rows = bench.run_cold(repeats=2, out=None, compile_repeats=2)
+    assert [(r["job"], r["cache"], r["runs"]) for r in rows][:4] == [
+        ("example", "empty", 2), ("example", "warm", 2),
+        ("strokes", "empty", 2), ("strokes", "warm", 2)]
+    for job, (_, code) in bench.COLD_JOBS.items():
+        dirs = [d for c, d in calls if c == code]
+        empty, warm = dirs[:2], dirs[2:]
+        assert len(set(empty)) == 2 and warm == [empty[0]] * 2
+    assert all(r["peak_mb"] == 99.0 for r in rows)
+
+
+def test_cold_and_no_cold_exclude_each_other():
+    with pytest.raises(SystemExit) as exc:
+        bench.main(["--cold", "--no-cold"])
+    assert exc.value.code == 2
+
+
+@pytest.mark.slow
+def test_cold_jobs_run_and_report(tmp_path):
+    # The checkout's own cache (warm after the other tests): the children run
+    # the real jobs and report every figure.
+    for _, code in bench.COLD_JOBS.values():
+        png = tmp_path / "out.png"
+        row = bench._child(code, None, str(png))
+        assert row["wall_s"] > row["import_s"] > 0 and row["render_s"] > 0
+        assert row["cpu_s"] > 0 and 20 < row["peak_mb"] < 10_000
+        assert png.read_bytes().startswith(b"\x89PNG")
+        png.unlink()
