@@ -137,12 +137,16 @@ def kernel(fn=None, *, inline: bool = False):
 
     ``inline=True`` (as ``@kernel(inline=True)``) inlines the function into
     its callers at numba's level: no call, and no reference counting of the
-    array arguments.  Use it sparingly: every inlined call site is typed and
-    compiled again, and nested inlining multiplies (it made up two thirds of
-    all compile time).  LLVM inlines small helpers by itself, and the
-    reference counts of their arrays are then pruned: only a helper too
-    large for LLVM, called per cell or per vertex, is worth it (see
-    docs/first-use.md for the measurements).
+    array arguments (a helper that stays a call pays an atomic increment and
+    decrement per array argument).  It costs compile time: every inlined
+    call site is typed and compiled again, so inlined helpers that inline
+    others at several call sites multiply (scan.add_edge's four _walk_edge
+    calls, the stroker's two _pass_join calls per pass, each with _join
+    twice, were over half of all compile time).  So: inline a helper that
+    runs per cell or per vertex; where such a helper is called from several
+    places and is large, keep it a call with few array arguments
+    (_walk_edge and _join take one).  LLVM inlines small helpers by itself
+    and prunes their reference counts.  docs/first-use.md has the figures.
     """
     if fn is None:
         return lambda f: kernel(f, inline=inline)

@@ -132,7 +132,7 @@ def _inner_join(out, n, vx, vy, nax, nay, nbx, nby, eix, eiy, eox, eoy, len_in, 
     return _put(out, n, vx + r * nbx, vy + r * nby)
 
 
-@kernel(inline=True)
+@kernel
 def _join(out, n, vx, vy, dix, diy, dox, doy, eix, eiy, eox, eoy, len_in, len_out, r, join,
           limit, tol, corner, backward):
     """The outline at vertex V between travel directions di and do (unit),
