@@ -86,6 +86,17 @@ class _Kernel(CPUDispatcher):
     passed as a value.
     """
 
+    #: Caching is set up on the first compile, not at import: a process with
+    #: a warm cache only ever loads the few kernels Python calls (the others
+    #: are linked into those), and setting up each cache touches the disk.
+    cache_pending = False
+
+    def compile(self, sig):
+        if self.cache_pending:
+            self.cache_pending = False
+            _enable_cache(self)
+        return super().compile(sig)
+
     def get_call_template(self, args, kws):
         args = tuple(types.unliteral(a) for a in args)
         kws = {k: types.unliteral(v) for k, v in kws.items()}
@@ -154,8 +165,11 @@ def kernel(fn=None, *, inline: bool = False):
         return fn
     options = {"nopython": True, "nogil": True, "inline": "always" if inline else "never"}
     dispatcher = _Kernel(py_func=fn, locals={}, targetoptions=options)
-    if _CACHE_DIR is None:
-        return dispatcher
+    dispatcher.cache_pending = _CACHE_DIR is not None
+    return dispatcher
+
+
+def _enable_cache(dispatcher: _Kernel) -> None:
     # numba picks a function's cache location when caching is enabled, from
     # config.CACHE_DIR; set it for our kernels only and put it back.
     saved = numba.core.config.CACHE_DIR
@@ -166,7 +180,6 @@ def kernel(fn=None, *, inline: bool = False):
         pass
     finally:
         numba.core.config.CACHE_DIR = saved
-    return dispatcher
 
 
 def cache_dir() -> str | None:
