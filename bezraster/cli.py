@@ -145,11 +145,13 @@ def schema() -> None:
 
 
 @main.command("warm-up")
-def warm_up() -> None:
+@click.option("--profile", type=click.IntRange(min=0), default=0, metavar="N",
+              help="Also list the N kernels that took longest to compile.")
+def warm_up(profile) -> None:
     """Compile the numba kernels now, with progress (else the first fill and
     the first stroke wait for it); later processes load them from disk."""
     from .warmup import warm_up as run
-    run()
+    run(profile=profile)
 
 
 @main.command()

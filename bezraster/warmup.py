@@ -7,14 +7,20 @@ seconds).  This module does it when the user chooses to wait: it draws a
 few tiny shapes through the public API, one feature at a time, so that the
 kernels are compiled for exactly the argument types real calls use.
 
-Entry point: ``warm_up(out=sys.stderr) -> list[Step]``.
+Entry point: ``warm_up(out=sys.stderr, profile=0) -> list[Step]``;
+``profile=N`` also prints the N kernels that took longest to compile (CPU
+seconds of this thread, so that other load on the machine does not count;
+run it with an empty cache, e.g. ``NUMBA_CACHE_DIR=$(mktemp -d)``).
 """
 
 from __future__ import annotations
 
 import sys
 import time
+from collections import Counter
 from typing import Callable, NamedTuple
+
+import numba.core.event as events
 
 
 class Step(NamedTuple):
@@ -60,8 +66,45 @@ STEPS: list[tuple[str, Callable[[], None]]] = [
 ]
 
 
-def warm_up(out=sys.stderr) -> list[Step]:
-    """Compile (or load) every kernel; report each step on ``out`` (None: silent)."""
+class CompileProfile(events.Listener):
+    """Compile CPU time per kernel, own time only (what it took beyond the
+    kernels it calls), split into numba's front end and LLVM; from numba's
+    compile events."""
+
+    def __init__(self):
+        super().__init__()
+        self.front: Counter[str] = Counter()
+        self.llvm: Counter[str] = Counter()
+        self._stack: list[list] = []  # [kind, kernel name, start, time in children]
+
+    def on_start(self, event) -> None:
+        if event.kind == "numba:compile":
+            fn = event.data["dispatcher"].py_func
+            name = f"{fn.__module__.removeprefix(__package__ + '.')}.{fn.__qualname__}"
+        else:  # LLVM work, charged to the kernel being compiled
+            name = next((s[1] for s in reversed(self._stack) if s[0] == "numba:compile"), "?")
+        self._stack.append([event.kind, name, time.thread_time(), 0.0])
+
+    def on_end(self, event) -> None:
+        kind, name, start, children = self._stack.pop()
+        spent = time.thread_time() - start
+        if self._stack:
+            self._stack[-1][3] += spent
+        (self.front if kind == "numba:compile" else self.llvm)[name] += spent - children
+
+    def report(self, top: int, out) -> None:
+        total = self.front + self.llvm
+        print(f"compile CPU: {sum(total.values()):.1f} s (numba front end "
+              f"{sum(self.front.values()):.1f} s, LLVM {sum(self.llvm.values()):.1f} s); "
+              f"the {top} longest, own time:", file=out)
+        for name, seconds in total.most_common(top):
+            print(f"  {name:42} {seconds:6.2f} s  (front end {self.front[name]:5.2f}, "
+                  f"LLVM {self.llvm[name]:5.2f})", file=out)
+
+
+def warm_up(out=sys.stderr, profile: int = 0) -> list[Step]:
+    """Compile (or load) every kernel; report each step on ``out`` (None:
+    silent), and with ``profile`` the kernels that took longest."""
     from .kernels import _jit
 
     def say(text: str, end: str = "\n") -> None:
@@ -71,6 +114,10 @@ def warm_up(out=sys.stderr) -> list[Step]:
     where = _jit.cache_dir() or "nowhere: no writable cache directory, so every process compiles"
     say(f"bezraster warm-up: kernels are cached in {where}")
     shown, _jit.notice.shown = _jit.notice.shown, True  # we say what happens ourselves
+    recorder = CompileProfile()
+    if profile:
+        for kind in ("numba:compile", "numba:llvm_lock"):
+            events.register(kind, recorder)
     steps = []
     start = time.perf_counter()
     try:
@@ -84,5 +131,10 @@ def warm_up(out=sys.stderr) -> list[Step]:
             say(f"{step.seconds:.1f} s" + ("" if step.compiled else " (cached already)"))
     finally:
         _jit.notice.shown = shown
+        if profile:
+            for kind in ("numba:compile", "numba:llvm_lock"):
+                events.unregister(kind, recorder)
     say(f"bezraster warm-up: done in {time.perf_counter() - start:.1f} s")
+    if profile and out is not None:
+        recorder.report(profile, out)
     return steps
