@@ -81,8 +81,8 @@ class CompileProfile(events.Listener):
         if event.kind == "numba:compile":
             fn = event.data["dispatcher"].py_func
             name = f"{fn.__module__.removeprefix(__package__ + '.')}.{fn.__qualname__}"
-        else:  # LLVM work, charged to the kernel being compiled
-            name = next((s[1] for s in reversed(self._stack) if s[0] == "numba:compile"), "?")
+        else:  # LLVM work, charged to the kernel being compiled (None: a cache load)
+            name = next((s[1] for s in reversed(self._stack) if s[0] == "numba:compile"), None)
         self._stack.append([event.kind, name, time.thread_time(), 0.0])
 
     def on_end(self, event) -> None:
@@ -90,10 +90,14 @@ class CompileProfile(events.Listener):
         spent = time.thread_time() - start
         if self._stack:
             self._stack[-1][3] += spent
-        (self.front if kind == "numba:compile" else self.llvm)[name] += spent - children
+        if name is not None:
+            (self.front if kind == "numba:compile" else self.llvm)[name] += spent - children
 
     def report(self, top: int, out) -> None:
         total = self.front + self.llvm
+        if not total:
+            print("compile CPU: nothing compiled (every kernel came from the cache)", file=out)
+            return
         print(f"compile CPU: {sum(total.values()):.1f} s (numba front end "
               f"{sum(self.front.values()):.1f} s, LLVM {sum(self.llvm.values()):.1f} s); "
               f"the {top} longest, own time:", file=out)
