@@ -19,7 +19,6 @@ import pytest
 import bezraster as br
 from bezraster import bench
 from bezraster.kernels import _jit
-from bezraster.kernels._jit import kernel
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 JIT = not numba.core.config.DISABLE_JIT
@@ -96,25 +95,35 @@ def test_lazy_names_resolve_and_are_listed():
 
 # ---------------------------------------------------------------- compiling
 
-@kernel
-def _add(n, k):
+COUNTER = """
+def add(n, k):
     return n + k
 
-
-@kernel
-def _count(m):
+def count(m):
     n = 0
     for _ in range(m):
-        n = _add(n, 1)  # n is the constant 0 on the first pass, 1 is a constant
+        n = add(n, 1)  # n is the constant 0 on the first pass; 1 is a constant
     return n
+"""
+
+
+def _fresh_kernels(dispatcher):
+    """add and count compiled by a new ``dispatcher`` (class) each, no disk cache."""
+    namespace = {}
+    exec(COUNTER, namespace)
+    for name in ("add", "count"):
+        namespace[name] = dispatcher(py_func=namespace[name], locals={},
+                                     targetoptions={"nopython": True})
+    return namespace["add"], namespace["count"]
 
 
 @needs_jit
 def test_constant_arguments_compile_no_extra_specialisation():
-    assert _count(5) == 5
-    # numba's own dispatcher makes two here: (Literal[int](0), Literal[int](1))
-    # and (int64, Literal[int](1)).
-    assert [str(sig) for sig in _add.signatures] == ["(int64, int64)"]
+    add, count = _fresh_kernels(_jit._Kernel)
+    assert count(5) == 5
+    # numba's own dispatcher (registry.CPUDispatcher) makes two here:
+    # (Literal[int](0), Literal[int](1)) and (int64, Literal[int](1)).
+    assert [str(sig) for sig in add.signatures] == ["(int64, int64)"]
 
 
 NOTICE_PROBE = """
