@@ -463,6 +463,7 @@ COLD_BEZRASTER = """
 import json, sys, time
 t0 = time.perf_counter()
 import bezraster as br
+br.Canvas  # the drawing pipeline, numba with it, loads on first use
 t1 = time.perf_counter()
 c = br.Canvas(256, 256, (1.0, 1.0, 1.0, 1.0))
 c.fill(br.Path.circle(128, 128, 90), (0.2, 0.4, 0.8, 0.7))
