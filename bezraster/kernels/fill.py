@@ -12,11 +12,12 @@ from __future__ import annotations
 import numpy as np
 
 from ._jit import kernel
+from .bands import BAND_CELLS, banded_spans
 from .composite import composite_spans
 from .dash import dash_count, dash_polylines
 from .exact import exact_cells
 from .flatten import flatten_path_sized
-from .scan import cells_to_spans, polylines_to_cells
+from .scan import cell_bound, cells_of, cells_to_spans
 from .hairline import hairline_polylines_sized
 from .stroke import stroke_polylines_sized
 
@@ -50,10 +51,42 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
     Returns (positions, coverage, scratch); see scan.sweep_dense for the
     scratch buffer.
     """
+    verts, starts = fill_polylines(verbs, points, width, height, tol)
+    return draw_polygons(verts, starts, width, height, evenodd, antialias,
+                         np.zeros((1, 1), dtype=np.uint32), 0, True, scratch)
+
+
+@kernel
+def fill_polylines(verbs, points, width, height, tol):
+    """The flattened contours of a path to fill (culled to the canvas)."""
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
     verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip, False)
-    cells = polylines_to_cells(verts, starts, width, height, antialias)
-    return resolved_spans(verts, starts, cells, width, height, evenodd, antialias, scratch)
+    return verts, starts
+
+
+@kernel
+def draw_polygons(verts, starts, width, height, evenodd, antialias, pixels, color, collect,
+                  scratch):
+    """Scan-convert closed polylines and composite their spans into
+    ``pixels`` (collect False: returns no spans) or return them (collect
+    True): (positions, coverage, scratch).  Paths of more than BAND_CELLS
+    cells are converted in bands (kernels/bands.py)."""
+    bound = cell_bound(verts, starts, width, height)
+    if bound <= BAND_CELLS:
+        cells = cells_of(verts, starts, width, height, antialias, bound)
+    else:
+        keep = EXACT_MAX_CELLS if antialias else 0
+        cells, done, pos, cov, scratch = banded_spans(verts, starts, width, height, evenodd,
+                                                      antialias, keep, bound, 0, pixels,
+                                                      color, collect, scratch)
+        if done:
+            return pos, cov, scratch
+    pos, cov, scratch = resolved_spans(verts, starts, cells, width, height, evenodd, antialias,
+                                       scratch)
+    if collect:
+        return pos, cov, scratch
+    composite_spans(pixels, pos, cov, color)
+    return pos[:0], cov[:0], scratch
 
 
 @kernel
@@ -92,9 +125,11 @@ def fill_path(pixels, verbs, points, limit, tol, evenodd, antialias, color, scra
     bad = first_bad_point(points, limit)
     if bad >= 0:
         return bad, scratch
-    pos, cov, scratch = path_spans(verbs, points, float(pixels.shape[1]),
-                                   float(pixels.shape[0]), tol, evenodd, antialias, scratch)
-    composite_spans(pixels, pos, cov, color)
+    width = float(pixels.shape[1])
+    height = float(pixels.shape[0])
+    verts, starts = fill_polylines(verbs, points, width, height, tol)
+    _, _, scratch = draw_polygons(verts, starts, width, height, evenodd, antialias, pixels,
+                                  color, False, scratch)
     return -1, scratch
 
 
@@ -159,12 +194,9 @@ def stroke_path(pixels, verbs, points, limit, tol, clip, r, join, cap, miter_lim
                                              hairline, extend, matrix)
     if dashes > 0.0:
         return -1, dashes, scratch
-    width = float(pixels.shape[1])
-    height = float(pixels.shape[0])
-    cells = polylines_to_cells(outline, starts, width, height, antialias)
     # Parts of an outline often overlap (subpaths, dashes, loops): where they
-    # do inside a pixel, accumulation would add their areas.
-    pos, cov, scratch = resolved_spans(outline, starts, cells, width, height, False,
-                                       antialias, scratch)
-    composite_spans(pixels, pos, cov, color)
+    # do inside a pixel, accumulation would add their areas (resolved_spans).
+    _, _, scratch = draw_polygons(outline, starts, float(pixels.shape[1]),
+                                  float(pixels.shape[0]), False, antialias, pixels, color,
+                                  False, scratch)
     return -1, 0.0, scratch

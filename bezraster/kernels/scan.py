@@ -94,8 +94,11 @@ def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
 
 
 @kernel(inline=True)
-def _walk_edge(x0, y0, x1, y1, width, cells, n):
-    """Cells of an edge lying inside the clip box, row by row."""
+def _walk_edge(x0, y0, x1, y1, width, cells, n, band_lo, band_hi):
+    """Cells of an edge lying inside the clip box, row by row, in the rows
+    [band_lo, band_hi) only (see bands.py).  Every row crossing is computed
+    from the edge's own end points, so a band's cells are exactly those the
+    whole walk makes in its rows."""
     if y0 == y1:
         return n
     sign = 1.0
@@ -110,7 +113,13 @@ def _walk_edge(x0, y0, x1, y1, width, cells, n):
     row = math.floor(y0)
     ya = y0
     xa = x0
-    while ya < y1:
+    if row < band_lo:
+        if y1 <= band_lo:
+            return n
+        row = band_lo
+        ya = band_lo
+        xa = _clamp(_x_at(x0, y0, x1, y1, ya), lo, hi)
+    while ya < y1 and row < band_hi:
         yb = min(row + 1.0, y1)
         xb = x1 if yb >= y1 else _clamp(_x_at(x0, y0, x1, y1, yb), lo, hi)
         n = _row_piece(xa, ya - row, xb, yb - row, row, sign, width, cells, n)
@@ -151,14 +160,15 @@ def _clamp(v, a, b):
 
 
 @kernel(inline=True)
-def add_edge(x0, y0, x1, y1, width, height, cells, n):
-    """Clip an edge to [0, W] x [0, H] and append its cells from row n.
+def add_edge(x0, y0, x1, y1, width, height, cells, n, band_lo, band_hi):
+    """Clip an edge to [0, W] x [0, H] and append its cells in the rows
+    [band_lo, band_hi) (0 and H for all of them) from row n of ``cells``.
 
     Every cut point is clamped to the edge's own extent, so rounding can
     never move a piece outside the box (a piece outside would make the row
     walk run over rows that do not exist).
     """
-    if y0 == y1 or (y0 <= 0.0 and y1 <= 0.0) or (y0 >= height and y1 >= height):
+    if y0 == y1 or max(y0, y1) <= band_lo or min(y0, y1) >= band_hi:
         return n
     # Clip in y.
     if y0 < 0.0 or y0 > height:
@@ -170,16 +180,16 @@ def add_edge(x0, y0, x1, y1, width, height, cells, n):
     if y0 == y1 or (x0 >= width and x1 >= width):
         return n
     if x0 <= 0.0 and x1 <= 0.0:  # wholly left: only its cover counts
-        return _walk_edge(0.0, y0, 0.0, y1, width, cells, n)
+        return _walk_edge(0.0, y0, 0.0, y1, width, cells, n, band_lo, band_hi)
     # Cut at x = 0 (the left part moves onto x = 0) and at x = W (the right
     # part is dropped).  Pieces are walked in the edge's own direction.
     if x0 < 0.0 or x1 < 0.0:
         ym = _clamp(_y_at(x0, y0, x1, y1, 0.0), y0, y1)
         if x0 < 0.0:
-            n = _walk_edge(0.0, y0, 0.0, ym, width, cells, n)
+            n = _walk_edge(0.0, y0, 0.0, ym, width, cells, n, band_lo, band_hi)
             x0, y0 = 0.0, ym
         else:
-            n = _walk_edge(0.0, ym, 0.0, y1, width, cells, n)
+            n = _walk_edge(0.0, ym, 0.0, y1, width, cells, n, band_lo, band_hi)
             x1, y1 = 0.0, ym
     if x0 > width or x1 > width:
         ym = _clamp(_y_at(x0, y0, x1, y1, width), y0, y1)
@@ -187,24 +197,24 @@ def add_edge(x0, y0, x1, y1, width, height, cells, n):
             x0, y0 = width, ym
         else:
             x1, y1 = width, ym
-    return _walk_edge(x0, y0, x1, y1, width, cells, n)
+    return _walk_edge(x0, y0, x1, y1, width, cells, n, band_lo, band_hi)
 
 
 @kernel(inline=True)
-def add_edge_fast(x0, y0, x1, y1, width, height, cells, n):
+def add_edge_fast(x0, y0, x1, y1, width, height, cells, n, band_lo, band_hi):
     """add_edge, with a shortcut for the commonest edge of a finely flattened
     curve: inside the canvas and within one pixel row."""
     row = math.floor(y0)
-    if (row == math.floor(y1) and 0.0 <= y0 and y1 < height
+    if (row == math.floor(y1) and band_lo <= y0 and y1 < band_hi
             and 0.0 <= min(x0, x1) and max(x0, x1) <= width):
         if y0 < y1:
             return _row_piece(x0, y0 - row, x1, y1 - row, row, 1.0, width, cells, n)
         return _row_piece(x1, y1 - row, x0, y0 - row, row, -1.0, width, cells, n)
-    return add_edge(x0, y0, x1, y1, width, height, cells, n)
+    return add_edge(x0, y0, x1, y1, width, height, cells, n, band_lo, band_hi)
 
 
 @kernel(inline=True)
-def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n):
+def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n, band_lo, band_hi):
     """Pixel-centre sampling: one full-strength cell per row centre crossed.
 
     A row's centre y = r + 0.5 counts when y0 <= yc < y1 (half open, so a
@@ -217,8 +227,8 @@ def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n):
     if y0 > y1:
         x0, y0, x1, y1 = x1, y1, x0, y0
         sign = -1.0
-    r0 = max(0.0, math.ceil(y0 - 0.5))
-    r1 = min(height - 1.0, math.ceil(y1 - 0.5) - 1.0)
+    r0 = max(band_lo, math.ceil(y0 - 0.5))
+    r1 = min(band_hi - 1.0, math.ceil(y1 - 0.5) - 1.0)
     row = r0
     while row <= r1:
         xc = _x_at(x0, y0, x1, y1, row + 0.5)
@@ -234,8 +244,8 @@ def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n):
 
 
 @kernel
-def polylines_to_cells(verts, starts, width, height, antialias):
-    """Cells (col, row, cover, area) of closed polylines, unsorted."""
+def cell_bound(verts, starts, width, height):
+    """At most how many cells the closed polylines make (edge_cell_bound)."""
     total = 0
     for c in range(starts.shape[0] - 1):
         a = starts[c]
@@ -244,7 +254,30 @@ def polylines_to_cells(verts, starts, width, height, antialias):
             j = i + 1 if i + 1 < b else a
             total += edge_cell_bound(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
                                      width, height)
-    cells = np.empty((total, 4))
+    return total
+
+
+@kernel(inline=True)
+def edge_cells(verts, i, j, width, height, antialias, cells, n, band_lo, band_hi):
+    """The cells of edge verts[i] -> verts[j] in rows [band_lo, band_hi)."""
+    if antialias:
+        return add_edge_fast(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
+                             width, height, cells, n, band_lo, band_hi)
+    return add_edge_aliased(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
+                            width, height, cells, n, band_lo, band_hi)
+
+
+@kernel
+def polylines_to_cells(verts, starts, width, height, antialias):
+    """Cells (col, row, cover, area) of closed polylines, unsorted."""
+    return cells_of(verts, starts, width, height, antialias,
+                    cell_bound(verts, starts, width, height))
+
+
+@kernel
+def cells_of(verts, starts, width, height, antialias, bound):
+    """polylines_to_cells with the cell bound already known."""
+    cells = np.empty((bound, 4))
     n = 0
     for c in range(starts.shape[0] - 1):
         a = starts[c]
@@ -253,12 +286,7 @@ def polylines_to_cells(verts, starts, width, height, antialias):
             continue
         for i in range(a, b):
             j = i + 1 if i + 1 < b else a  # the closing edge last
-            if antialias:
-                n = add_edge_fast(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
-                                  width, height, cells, n)
-            else:
-                n = add_edge_aliased(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
-                                     width, height, cells, n)
+            n = edge_cells(verts, i, j, width, height, antialias, cells, n, 0.0, height)
     return cells[:n]
 
 
@@ -435,37 +463,54 @@ def _sweep_dense(cells, extent, width, evenodd, scratch):
     rows = r1 - r0 + 1
     if scratch.shape[0] < rows * w:
         scratch = np.zeros(rows * w)
-    for i in range(n):
-        k = (int(cells[i, 1]) - r0) * w + int(cells[i, 0]) - c0
-        scratch[k] += cells[i, 3]
-        scratch[k + 1] += cells[i, 2] - cells[i, 3]
+    accumulate(cells, n, scratch, r0, c0, w)
     m = 0
     hot = np.empty(rows, dtype=np.int64)
     n_hot = 0
     right = int(width)
     for r in range(rows):
-        acc = scratch[r * w:(r + 1) * w]
-        value = 0.0
-        peak = 0.0
-        start = 0
-        for c in range(w):
-            delta = acc[c]
-            if delta == 0.0:
-                continue
-            acc[c] = 0.0
-            if c > start:
-                m = _put_span(span_pos, span_cov, m, r0 + r, c0 + start, c0 + c,
-                              apply_fill_rule(value, evenodd))
-            start = c
-            value += delta
-            peak = max(peak, abs(value))
-        if c0 + start < right:
-            m = _put_span(span_pos, span_cov, m, r0 + r, c0 + start, right,
-                          apply_fill_rule(value, evenodd))
+        m, peak = sweep_row(scratch[r * w:(r + 1) * w], r0 + r, c0, right, evenodd,
+                            span_pos, span_cov, m)
         if peak > 1.0 + OVERLAP_EPS:
             hot[n_hot] = r0 + r
             n_hot += 1
     return span_pos[:m], span_cov[:m], scratch, hot[:n_hot]
+
+
+@kernel(inline=True)
+def accumulate(cells, n, scratch, r0, c0, w):
+    """Add cells[:n] into the dense buffer of rows from r0, columns from c0,
+    w columns a row: a cell's area to its own column, cover - area to the
+    next (see _sweep_dense)."""
+    for i in range(n):
+        k = (int(cells[i, 1]) - r0) * w + int(cells[i, 0]) - c0
+        scratch[k] += cells[i, 3]
+        scratch[k + 1] += cells[i, 2] - cells[i, 3]
+
+
+@kernel(inline=True)
+def sweep_row(acc, row, c0, right, evenodd, span_pos, span_cov, m):
+    """Append the spans of one accumulated row (acc, from column c0; the
+    value after its last column holds to column ``right``) and zero it.
+    Returns (span count, peak |accumulated value|)."""
+    value = 0.0
+    peak = 0.0
+    start = 0
+    for c in range(acc.shape[0]):
+        delta = acc[c]
+        if delta == 0.0:
+            continue
+        acc[c] = 0.0
+        if c > start:
+            m = _put_span(span_pos, span_cov, m, row, c0 + start, c0 + c,
+                          apply_fill_rule(value, evenodd))
+        start = c
+        value += delta
+        peak = max(peak, abs(value))
+    if c0 + start < right:
+        m = _put_span(span_pos, span_cov, m, row, c0 + start, right,
+                      apply_fill_rule(value, evenodd))
+    return m, peak
 
 
 @kernel

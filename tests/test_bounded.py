@@ -1,0 +1,198 @@
+"""Bounded work: inputs that used to eat gigabytes are drawn or refused
+quickly, in memory bounded by the canvas and the documented budgets.
+
+Each reproducer runs in a subprocess under a limit on its address space
+(RLIMIT_AS) and a wall-clock timeout, so that a regression fails fast with
+a MemoryError instead of swapping the machine.  The limit is the address
+space a warm process already has after drawing small shapes (numba and
+LLVM reserve a lot of it) plus HEADROOM_MIB; the cases here need far less
+than that headroom (README, "Bounded work"), and on the code before the
+fix every one of them needed from 2 to over 6 GB.
+
+The time budget, TIME_BUDGET, is 3 s of CPU time (process time, which load
+on a shared machine barely changes) for the drawing call alone: the cases
+take up to about 1 s, and the code before the fix took 5 to 35 s when it
+did not run out of memory.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path as FilePath
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import bezraster as br
+from bezraster.kernels import bands, fill, scan
+
+ROOT = FilePath(__file__).resolve().parent.parent
+HEADROOM_MIB = 768
+TIME_BUDGET = 3.0
+
+# Warm-up: compiles (or loads) every kernel the cases use, and measures the
+# address space a process has once they are loaded.
+_WARM = """
+c = br.Canvas(64, 64)
+c.fill(br.Path.circle(5, 5, 3), "black")
+c.fill(br.Path.circle(5, 5, 3), "black", fill_rule="evenodd", antialias=False)
+for kw in ({}, {"dash": [1, 1]}, {"width": 0}, {"width": 0, "dash": [1, 1]}):
+    c.stroke(br.Path.circle(5, 5, 3), "black", **kw)
+br.Path.circle(5, 5, 3).stroked(1)
+br.Path.circle(5, 5, 3).stroked(1, dash=[1, 1])
+br.render({"width": 8, "height": 8, "shapes": [{"path": "M 0 0 L 5 5", "stroke": "black"}]})
+"""
+
+_HARNESS = """
+import json, resource, sys, time
+limit = int(sys.argv[1])
+if limit:
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+import numpy as np
+import bezraster as br
+{warm}
+def case():
+{body}
+t0, c0 = time.perf_counter(), time.process_time()
+try:
+    result = {{"outcome": "drawn", "value": case()}}
+except MemoryError:
+    result = {{"outcome": "MemoryError"}}
+except ValueError as exc:
+    result = {{"outcome": "refused", "message": str(exc)}}
+result["seconds"] = time.process_time() - c0
+result["wall"] = time.perf_counter() - t0
+status = open("/proc/self/status").read()
+result["vm_peak_kib"] = int(status.split("VmPeak:")[1].split()[0])
+print(json.dumps(result))
+"""
+
+
+def run_limited(body: str, limit: int, timeout: float = 120.0) -> dict:
+    """Run ``body`` (the statements of a function ``case()``, whose return
+    value must be JSON) in a fresh process limited to ``limit`` bytes of
+    address space (0: unlimited); returns what happened and how long the
+    call took."""
+    script = _HARNESS.format(warm=_WARM, body=textwrap.indent(textwrap.dedent(body), "    "))
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    done = subprocess.run([sys.executable, "-c", script, str(limit)], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=timeout)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+@pytest.fixture(scope="module")
+def limit() -> int:
+    """The address-space limit: a warm process's peak plus HEADROOM_MIB."""
+    warm = run_limited("return 0", 0, timeout=1200.0)  # may compile the kernels
+    return warm["vm_peak_kib"] * 1024 + HEADROOM_MIB * 2**20
+
+
+def assert_bounded(result: dict, outcome: str, budget: float = TIME_BUDGET) -> None:
+    assert result["outcome"] == outcome, result
+    assert result["seconds"] < budget, result
+
+
+# --- cells grow with edge length: banded scan conversion ----------------
+
+ZIGZAG = """
+S = {side}
+path = br.Path().move_to(0, S)
+for i in range(1, {n} + 1):
+    path.line_to(i * S / {n}, 0 if i % 2 else S)
+path.close()
+"""
+
+
+def zigzag(n: int, side: int) -> br.Path:
+    scope = {"br": br}
+    exec(ZIGZAG.format(n=n, side=side), scope)
+    return scope["path"]
+
+
+@pytest.mark.parametrize("n", [10_000, 20_000])
+def test_a_long_zigzag_is_drawn_in_bounded_memory(limit, n):
+    """The issue's reproducer: 10,000 segments across 4096 x 4096 px (41
+    million cells; 2.1 GB and 7 s before, 20,000 needed over 6 GB).  Time
+    is proportional to the cells (about 25 ns each, README), so 20,000
+    segments get twice the budget.  Row r of the teeth covers r + 1/2
+    pixels exactly; 8-bit output is within one level per pixel (4096 / 255
+    a row); a band drawn twice or missed is off by hundreds."""
+    result = run_limited(ZIGZAG.format(n=n, side=4096) + """
+canvas = br.Canvas(S, S)
+canvas.fill(path, "black")
+rows = canvas.to_premultiplied()[..., 3].sum(axis=1, dtype=np.int64) / 255.0
+return float(np.abs(rows - (np.arange(S) + 0.5)).max())
+""", limit)
+    assert_bounded(result, "drawn", budget=TIME_BUDGET * n / 10_000)
+    assert result["value"] <= 4096 / 255
+
+
+def test_banded_coverage_is_the_closed_form():
+    """A zigzag big enough to be banded (its cell bound is over BAND_CELLS)
+    has the exact coverage r + 1/2 in row r, in float before quantizing."""
+    path = zigzag(600, 2048)
+    verts, starts = fill.fill_polylines(path.verbs, path.points, 2048.0, 2048.0, 0.01)
+    assert scan.cell_bound(verts, starts, 2048.0, 2048.0) > bands.BAND_CELLS
+    mask = br.coverage_mask(path, 2048, 2048)
+    assert np.abs(mask.sum(axis=1) - (np.arange(2048) + 0.5)).max() < 1e-6
+
+
+def one_pass(verts, starts, width, height, evenodd, antialias, exact):
+    """Coverage of closed polylines in one pass (no bands), as a mask."""
+    cells = scan.polylines_to_cells(verts, starts, width, height, antialias)
+    if exact:
+        pos, cov, _ = fill.resolved_spans(verts, starts, cells, width, height, evenodd,
+                                          antialias, np.zeros(0))
+    else:
+        pos, cov, _, _ = scan.cells_to_spans(cells, width, evenodd, np.zeros(0))
+    return spans_mask(pos, cov, width, height)
+
+
+def spans_mask(pos, cov, width, height):
+    mask = np.zeros((int(height), int(width)))
+    for (row, x0, x1), c in zip(pos, cov):
+        assert not mask[row, x0:x1].any(), "spans overlap"
+        mask[row, x0:x1] = c
+    return mask
+
+
+point = st.tuples(st.floats(-10, 50), st.floats(-10, 40))
+
+
+@pytest.mark.kernels
+@settings(deadline=None, max_examples=40, suppress_health_check=[HealthCheck.too_slow])
+@given(contours=st.lists(st.lists(point, min_size=3, max_size=12), min_size=1, max_size=3),
+       band=st.integers(1, 9), keep=st.sampled_from([0, 10**6]),
+       evenodd=st.booleans(), antialias=st.booleans())
+def test_bands_make_the_one_pass_coverage(contours, band, keep, evenodd, antialias):
+    """Any polygons, any band height: bands give the one-pass coverage.
+    With ``keep`` cells kept the exact overlap cut applies as in one pass;
+    with none kept the bands stream, which only paths too big for the cut
+    do.  The sums differ only in the order of additions (dense against
+    sorted sweeps), hence the 1e-12."""
+    path = br.Path()
+    for contour in contours:
+        path.move_to(*contour[0])
+        for p in contour[1:]:
+            path.line_to(*p)
+        path.close()
+    verts, starts = fill.fill_polylines(path.verbs, path.points, 40.0, 30.0, 0.01)
+    bound = scan.cell_bound(verts, starts, 40.0, 30.0)
+    exact = keep > 0 and antialias
+    expected = one_pass(verts, starts, 40.0, 30.0, evenodd, antialias, exact)
+    kept, done, pos, cov, _ = bands.banded_spans(
+        verts, starts, 40.0, 30.0, evenodd, antialias, keep, bound, band,
+        np.zeros((1, 1), dtype=np.uint32), 0, True, np.zeros(0))
+    if not done:  # handed back: one pass over the kept cells, as the pipeline does
+        assert keep > 0
+        pos, cov, _ = fill.resolved_spans(verts, starts, kept, 40.0, 30.0, evenodd,
+                                          antialias, np.zeros(0))
+    assert np.abs(spans_mask(pos, cov, 40.0, 30.0) - expected).max() < 1e-12
