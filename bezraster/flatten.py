@@ -29,6 +29,7 @@ DEFAULT_TOLERANCE = 0.01
 MIN_TOLERANCE = 1e-4
 
 _NO_CLIP = np.array([-np.inf, -np.inf, np.inf, np.inf])
+_NO_LENGTHS = np.zeros(0)  # culled pieces are not measured (kernels/flatten.py)
 
 
 def check_tolerance(tolerance: float | None) -> float:
@@ -66,7 +67,8 @@ def flatten_curve(control_points, tolerance: float | None = None) -> np.ndarray:
     while True:
         out = np.empty((size, 2))
         out[0] = ctrl[0]
-        n = _k.flatten_bezier(ctrl[:, 0].copy(), ctrl[:, 1].copy(), tol, _NO_CLIP, out, 1)
+        n = _k.flatten_bezier(ctrl[:, 0].copy(), ctrl[:, 1].copy(), tol, _NO_CLIP, out, 1,
+                              _NO_LENGTHS)
         if n != _k.OVERFLOW:
             return out[:n].copy()
         size *= 4

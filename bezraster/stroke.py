@@ -173,18 +173,16 @@ def plan_stroke(style: StrokeStyle, matrix, tolerance: float, width: int, height
             hairline, coverage = True, 0.5 * (len_x + len_y)
     extend = float(HAIRLINE_CAP_EXTENSION[style.cap]) if hairline else 0.0
     reach = 1.0 if hairline else 0.5 * w * s * max(style.miter_limit, math.sqrt(2.0))
-    clip = _user_clip(a, b, c, d, e, f, det, width, height, reach + CULL_MARGIN,
-                      dashed=style.dash.size > 0)
+    clip = _user_clip(a, b, c, d, e, f, det, width, height, reach + CULL_MARGIN)
     return StrokePlan(tolerance / s, clip, 0.5 * w, hairline, coverage, extend,
                       np.array((a, b, c, d, e, f), dtype=np.float64))
 
 
-def _user_clip(a, b, c, d, e, f, det, width, height, margin, dashed) -> np.ndarray:
+def _user_clip(a, b, c, d, e, f, det, width, height, margin) -> np.ndarray:
     """The device box grown by ``margin``, mapped back to user space (its
-    bounding box).  Dashed strokes are not culled: replacing an off-canvas
-    curve by its chord would shift the dashes that follow."""
-    if dashed:
-        return np.array([-np.inf, -np.inf, np.inf, np.inf])
+    bounding box).  Curves beyond it are culled, dashed ones too: the
+    dashes that follow a culled curve are placed by its arc length
+    (kernels/dash.py)."""
     xs = (-margin, width + margin)
     ys = (-margin, height + margin)
     ux, uy = [], []

@@ -196,3 +196,58 @@ def test_bands_make_the_one_pass_coverage(contours, band, keep, evenodd, antiali
         pos, cov, _ = fill.resolved_spans(verts, starts, kept, 40.0, 30.0, evenodd,
                                           antialias, np.zeros(0))
     assert np.abs(spans_mask(pos, cov, 40.0, 30.0) - expected).max() < 1e-12
+
+
+# --- dashes on far-off curves: culled, measured, counted in closed form ----
+
+FAR_CURVE = "M 10 10 C {s} 0 0 {s} 50 50"
+
+
+@pytest.mark.parametrize("scale", [1e12, 1e14])
+def test_dashes_on_a_far_off_curve_are_drawn(limit, scale):
+    """The issue's reproducer: a curve from (10, 10) out to 1e12 and back to
+    (50, 50), dashed [s / 10, s / 10] (out of memory in 1.6 s before; at
+    1e14, 20 s and 3 GB).  Its visible ends are a horizontal stretch at
+    y = 10 and a vertical one at x = 50, y >= 50: each is wholly on or off,
+    by the dash phase at arc length 0 and at the curve's length (from
+    Bezier.length, an independent quadrature).  So the dashed stroke must
+    be the solid stroke with the ends that are off removed, exactly: with
+    dash_offset moving through the four on/off combinations."""
+    result = run_limited(f"""
+import math
+s = {scale!r}
+path = br.Path.from_svg("{FAR_CURVE.format(s=scale)}")
+length = br.Bezier([(10, 10), (s, 0), (0, s), (50, 50)]).length()
+solid = br.Canvas(64, 64)
+solid.stroke(path, "black", width=2)
+solid = solid.to_array()[..., 3]
+worst = 0
+period = s / 5
+for offset in (0.0, 0.4, 0.75, 0.85):
+    offset *= period
+    canvas = br.Canvas(64, 64)
+    canvas.stroke(path, "black", width=2, dash=[s / 10, s / 10], dash_offset=offset)
+    expected = solid.copy()
+    if offset % period >= period / 2:
+        expected[:30] = 0
+    if (offset + length) % period >= period / 2:
+        expected[30:] = 0
+    worst = max(worst, int(np.abs(canvas.to_array()[..., 3].astype(int) - expected).max()))
+return [worst, int(solid[:30].sum()), int(solid[30:].sum())]
+""", limit)
+    assert_bounded(result, "drawn")
+    worst, start_ink, end_ink = result["value"]
+    assert start_ink > 20 * 255 and end_ink > 10 * 255  # both ends are visible
+    assert worst == 0
+
+
+@pytest.mark.parametrize("scale", [1e12, 3.3e14])
+def test_dashes_are_counted_before_they_are_made(limit, scale):
+    """The same curve dashed [4, 2]: 2.4e11 dashes, refused, now without
+    making any (0.6 s and 336 MB before; 5 s and 2.2 GB at 3.3e14)."""
+    result = run_limited(f"""
+canvas = br.Canvas(64, 64)
+canvas.stroke(br.Path.from_svg("{FAR_CURVE.format(s=scale)}"), "black", dash=[4, 2])
+""", limit)
+    assert_bounded(result, "refused")
+    assert "dashes, over the limit" in result["message"]

@@ -13,6 +13,17 @@ dot for round and square caps.
 Arc length is that of the polyline, within the flattening tolerance of the
 curve's: a chord of length l and sagitta h is shorter than its arc by about
 8 h^2 / (3 l), far below a pixel over any dash.
+
+Culled chords
+-------------
+A curve piece that lies wholly beyond one side of the canvas and the pen's
+reach is flattened to its chord, with its true arc length beside it
+(``lengths``, kernels/flatten.py).  Nothing drawn along such a chord can be
+seen, so the pattern crosses it in closed form: the dash in progress ends
+at the chord's start, whole periods are skipped by a remainder, and a dash
+that is on at the chord's end starts there; the chord itself is kept only
+inside a dash that spans it.  So a dash pattern costs nothing along curves
+off the canvas, and dashes are counted (dash_count) from lengths, not made.
 """
 
 from __future__ import annotations
@@ -24,25 +35,35 @@ import numpy as np
 from ._jit import kernel
 
 
+@kernel(inline=True)
+def _segment_length(verts, lengths, i, j):
+    """Length of the path from vertex i to j: a culled chord's arc length,
+    else the chord's."""
+    if lengths.shape[0] > 0 and lengths[j] > 0.0:
+        return lengths[j]
+    return math.hypot(verts[j, 0] - verts[i, 0], verts[j, 1] - verts[i, 1])
+
+
 @kernel
-def polyline_length(verts, a, b, closed):
+def polyline_length(verts, a, b, closed, lengths):
     total = 0.0
     for i in range(a + 1, b):
-        total += math.hypot(verts[i, 0] - verts[i - 1, 0], verts[i, 1] - verts[i - 1, 1])
+        total += _segment_length(verts, lengths, i - 1, i)
     if closed and b - a > 1:
         total += math.hypot(verts[a, 0] - verts[b - 1, 0], verts[a, 1] - verts[b - 1, 1])
     return total
 
 
 @kernel
-def dash_count(verts, starts, closed, pattern):
-    """An upper bound on the dashes the pattern makes of these contours."""
+def dash_count(verts, starts, closed, pattern, lengths):
+    """An upper bound on the dashes the pattern makes of these contours, in
+    closed form (their lengths over the period)."""
     period = 0.0
     for v in pattern:
         period += v
     total = 0.0
     for c in range(starts.shape[0] - 1):
-        length = polyline_length(verts, starts[c], starts[c + 1], closed[c] != 0)
+        length = polyline_length(verts, starts[c], starts[c + 1], closed[c] != 0, lengths)
         total += (length / period + 2.0) * (pattern.shape[0] // 2)
     return total
 
@@ -70,8 +91,22 @@ def _start_state(pattern, phase):
 
 
 @kernel
+def _skip(pattern, i, left):
+    """(index, remaining) of the interval a length ``left`` past the start
+    of interval i ends in; whole periods are skipped by a remainder."""
+    period = 0.0
+    for v in pattern:
+        period += v
+    left = left % period
+    while left > pattern[i]:
+        left -= pattern[i]
+        i = (i + 1) % pattern.shape[0]
+    return i, pattern[i] - left
+
+
+@kernel
 def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_out, n,
-                  begin, end, k):
+                  begin, end, k, lengths):
     """Append one contour's dashes; returns (n, k) after them."""
     i, rem = _start_state(pattern, phase)
     on = i % 2 == 0
@@ -85,7 +120,17 @@ def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_ou
         j = a + s if a + s < b else a  # the closing segment ends at the start
         x0, y0 = verts[a + s - 1, 0], verts[a + s - 1, 1]
         x1, y1 = verts[j, 0], verts[j, 1]
-        seg = math.hypot(x1 - x0, y1 - y0)
+        if j != a and lengths.shape[0] > 0 and lengths[j] > rem:  # a culled chord
+            if on:
+                end[k] = n
+                k += 1
+            i, rem = _skip(pattern, (i + 1) % pattern.shape[0], lengths[j] - rem)
+            on = i % 2 == 0
+            if on:
+                begin[k] = n
+                n = _emit(out, corner_out, n, x1, y1, corner[j])
+            continue
+        seg = _segment_length(verts, lengths, a + s - 1, j)
         pos = 0.0
         while seg - pos > rem:
             pos += rem
@@ -117,12 +162,13 @@ def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_ou
 
 
 @kernel
-def dash_polylines(verts, starts, corner, closed, pattern, phase, max_dashes):
+def dash_polylines(verts, starts, corner, closed, pattern, phase, max_dashes, lengths):
     """The dashes of flattened contours as open polylines.
 
     Returns (vertices, corner flags, begin, end): dash i is
     vertices[begin[i]:end[i]].  ``max_dashes`` bounds the output (see
-    dash_count, which the caller checks first).
+    dash_count, which the caller checks first); ``lengths``: culled chords'
+    arc lengths (module notes), or empty.
     """
     dashes = int(max_dashes) + 4
     size = verts.shape[0] + 2 * dashes + 2 * starts.shape[0] + 16
@@ -138,5 +184,5 @@ def dash_polylines(verts, starts, corner, closed, pattern, phase, max_dashes):
         if b - a < 2 and not (b - a == 1 and closed[c] != 0):
             continue
         n, k = _dash_contour(verts, corner, a, b, closed[c] != 0, pattern, phase,
-                             out, corner_out, n, begin, end, k)
+                             out, corner_out, n, begin, end, k, lengths)
     return out[:n], corner_out[:n], begin[:k], end[:k]

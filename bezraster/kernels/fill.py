@@ -16,7 +16,7 @@ from .bands import BAND_CELLS, banded_spans
 from .composite import composite_spans
 from .dash import dash_count, dash_polylines
 from .exact import exact_cells
-from .flatten import flatten_path_sized
+from .flatten import flatten_path_measured, flatten_path_sized
 from .scan import cell_bound, cells_of, cells_to_spans
 from .hairline import hairline_polylines_sized
 from .stroke import stroke_polylines_sized
@@ -157,16 +157,19 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
     built and ``dashes`` is that count, else it is 0.
     """
     # Tangent stubs orient caps and joins; a hairline has neither (Skia draws
-    # its segments, chords included, as they come).
-    verts, starts, corner, closed = flatten_path_sized(verbs, points, tol, clip, not hairline)
+    # its segments, chords included, as they come).  Culled pieces keep
+    # their arc lengths for the dashes (kernels/dash.py).
+    dashed = pattern.shape[0] > 0
+    verts, starts, corner, closed, lengths, _ = flatten_path_measured(
+        verbs, points, tol, clip, not hairline, dashed, -1)
     begin = starts[:-1]
     end = starts[1:]
-    if pattern.shape[0] > 0:
-        dashes = dash_count(verts, starts, closed, pattern)
+    if dashed:
+        dashes = dash_count(verts, starts, closed, pattern, lengths)
         if dashes > max_dashes:
             return np.empty((0, 2)), np.zeros(1, dtype=np.int64), dashes
         verts, corner, begin, end = dash_polylines(verts, starts, corner, closed, pattern,
-                                                   phase, dashes)
+                                                   phase, dashes, lengths)
         closed = np.zeros(begin.shape[0], dtype=np.uint8)
     if hairline:
         verts = _map_points(verts.copy(), matrix)

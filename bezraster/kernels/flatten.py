@@ -29,6 +29,9 @@ curve contributes to the pixels right of it depends, row by row, only on the
 signed count of its crossings with that row, which a continuous curve shares
 with its chord; above, below or right of the box nothing is contributed at
 all.  So coordinates of 1e12 cost a few dozen splits, not 1e12 segments.
+Dashes need the length a culled piece stands for: with ``lengths`` given
+(a float array beside the output, all zero), the vertex that ends a culled
+piece gets the piece's arc length there (kernels/arclength.py).
 
 Depth is capped at MAX_DEPTH; at the cap the chord is emitted whatever its
 error (reached only by pathological input, e.g. 1e300 coordinates).
@@ -41,6 +44,7 @@ import math
 import numpy as np
 
 from ._jit import kernel
+from .arclength import bezier_length
 
 MAX_DEPTH = 48
 _STACK = MAX_DEPTH + 2
@@ -119,11 +123,24 @@ def _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n):
 
 
 @kernel
-def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
+def _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol):
+    """Record the arc length of a culled cubic at its end vertex n."""
+    if lengths.shape[0] > 0:
+        lengths[n] = bezier_length(np.array([ax, bx, cx, dx]), np.array([ay, by, cy, dy]),
+                                   LENGTH_TOLERANCE * tol)
+
+
+#: Culled pieces are measured to this fraction of the flattening tolerance.
+LENGTH_TOLERANCE = 0.01
+
+
+@kernel
+def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths):
     """Append a cubic's polyline (start point excluded) to ``out`` from row n.
 
-    ``stack``: scratch (MAX_DEPTH + 2, 9).  Returns the new row count, or
-    OVERFLOW when ``out`` is full.
+    ``stack``: scratch (MAX_DEPTH + 2, 9); ``lengths``: see the module
+    notes (empty: not measured).  Returns the new row count, or OVERFLOW
+    when ``out`` is full.
     """
     stack[0, 0] = x0
     stack[0, 1] = y0
@@ -144,7 +161,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
         dx, dy = stack[sp, 6], stack[sp, 7]
         depth = stack[sp, 8]
         count = 1
-        if not (depth >= MAX_DEPTH or _box_outside(ax, ay, bx, by, cx, cy, dx, dy, clip)
+        culled = _box_outside(ax, ay, bx, by, cx, cy, dx, dy, clip)
+        if not (depth >= MAX_DEPTH or culled
                 or _cubic_is_flat(ax, ay, bx, by, cx, cy, dx, dy, tol)):
             count = _cubic_wang_count(ax, ay, bx, by, cx, cy, dx, dy, tol)
         if count <= UNIFORM_MAX:
@@ -152,6 +170,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
             # evaluating them directly is cheaper than splitting further.
             if n + count > cap:
                 return OVERFLOW
+            if culled:
+                _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol)
             n = _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n)
             continue
         # de Casteljau at t = floor(count / 2) / count.
@@ -179,13 +199,13 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
 
 
 @kernel
-def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n):
+def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n, lengths):
     """A quadratic as its degree-elevated cubic: the same curve, and the same
     Wang count (the cubic's second differences are a third of the
     quadratic's, and d(d-1)/8 goes from 1/4 to 3/4)."""
     return flatten_cubic(x0, y0, (x0 + 2.0 * x1) / 3.0, (y0 + 2.0 * y1) / 3.0,
                          (2.0 * x1 + x2) / 3.0, (2.0 * y1 + y2) / 3.0, x2, y2,
-                         tol, clip, stack, out, n)
+                         tol, clip, stack, out, n, lengths)
 
 
 @kernel
@@ -211,7 +231,7 @@ def _split(xs, ys, t, left_x, left_y, right_x, right_y):
 
 
 @kernel
-def flatten_high_degree(xs, ys, tol, clip, out, n):
+def flatten_high_degree(xs, ys, tol, clip, out, n, lengths):
     """The same subdivision for degree >= 4 (Wang's count only); rare."""
     k = xs.shape[0]
     stack_x = np.empty((_STACK, k))
@@ -227,11 +247,14 @@ def flatten_high_degree(xs, ys, tol, clip, out, n):
         py = stack_y[sp].copy()
         dep = depth[sp]
         count = 1
-        if dep < MAX_DEPTH and not _outside(px, py, clip):
+        culled = _outside(px, py, clip)
+        if dep < MAX_DEPTH and not culled:
             count = _wang_count(px, py, tol)
         if count <= 1:
             if n >= out.shape[0]:
                 return OVERFLOW
+            if culled and lengths.shape[0] > 0:
+                lengths[n] = bezier_length(px, py, LENGTH_TOLERANCE * tol)
             out[n, 0] = px[k - 1]
             out[n, 1] = py[k - 1]
             n += 1
@@ -248,7 +271,7 @@ def flatten_high_degree(xs, ys, tol, clip, out, n):
 
 
 @kernel
-def flatten_bezier(xs, ys, tol, clip, out, n):
+def flatten_bezier(xs, ys, tol, clip, out, n, lengths):
     """Append one Bezier's polyline (start point excluded); see flatten_path."""
     d = xs.shape[0] - 1
     if d == 1:
@@ -259,15 +282,16 @@ def flatten_bezier(xs, ys, tol, clip, out, n):
         return n + 1
     stack = np.empty((_STACK, 9))
     if d == 2:
-        return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n)
+        return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n,
+                            lengths)
     if d == 3:
         return flatten_cubic(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], xs[3], ys[3],
-                             tol, clip, stack, out, n)
-    return flatten_high_degree(xs, ys, tol, clip, out, n)
+                             tol, clip, stack, out, n, lengths)
+    return flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
 
 
 @kernel
-def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangents):
+def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangents, lengths):
     """Flatten a whole path (verb codes of bezraster.path) into ``out``.
 
     Writes vertices into ``out`` (cap, 2) and contour start rows into
@@ -285,6 +309,8 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangents
     _insert_tangent_vertices), so that caps and corner joins are built on
     the curve's tangents rather than on its first and last chords, which
     are off by half a chord's turn (0.3 px at the corners of a 12 px pen).
+
+    ``lengths``: the arc lengths of culled pieces (module notes), or empty.
     """
     stack = np.empty((_STACK, 9))
     n_contours = 0
@@ -325,11 +351,11 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangents
             qx, qy = points[p, 0], points[p, 1]
             x, y = points[p + 1, 0], points[p + 1, 1]
             p += 2
-            n = flatten_quad(cx, cy, qx, qy, x, y, tol, clip, stack, out, n)
+            n = flatten_quad(cx, cy, qx, qy, x, y, tol, clip, stack, out, n, lengths)
         elif verb == 3:
             x, y = points[p + 2, 0], points[p + 2, 1]
             n = flatten_cubic(cx, cy, points[p, 0], points[p, 1], points[p + 1, 0],
-                              points[p + 1, 1], x, y, tol, clip, stack, out, n)
+                              points[p + 1, 1], x, y, tol, clip, stack, out, n, lengths)
             p += 3
         else:  # a Bezier of degree `verb` >= 4
             k = int(verb) + 1
@@ -342,13 +368,16 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangents
                 ys[i] = points[p, 1]
                 p += 1
             x, y = xs[k - 1], ys[k - 1]
-            n = flatten_high_degree(xs, ys, tol, clip, out, n)
+            n = flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
         if n < 0:
             return OVERFLOW, 0
         if tangents and verb >= 2:
+            n_curve = n
             n = _insert_tangent_vertices(out, n0, n, cx, cy, points, p0, p - p0, tol)
             if n < 0:
                 return OVERFLOW, 0
+            if n == n_curve + 2 and lengths.shape[0] > 0:
+                _follow_stubs(lengths, n0, n_curve)
         corner[n - 1] = 1
         cx = x
         cy = y
@@ -409,6 +438,20 @@ def _insert_tangent_vertices(out, n0, n, x0, y0, points, first, count, tol):
 
 
 @kernel
+def _follow_stubs(lengths, n0, n):
+    """Move culled lengths along with the vertices _insert_tangent_vertices
+    shifted: out[n0:n - 1] moved down one; the last vertex moved two, behind
+    the end stub, and its length goes to the stub, which now ends the chord
+    it stood for."""
+    last = lengths[n - 1]
+    for i in range(n - 2, n0 - 1, -1):
+        lengths[i + 1] = lengths[i]
+    lengths[n0] = 0.0
+    lengths[n] = last
+    lengths[n + 1] = 0.0
+
+
+@kernel
 def estimate_vertices(verbs, points, tol):
     """A buffer size for flatten_path: Wang counts, each capped at 4096.
 
@@ -445,14 +488,34 @@ def flatten_path_sized(verbs, points, tol, clip, tangents=False):
     Returns (vertices (n, 2), contour_starts (contours + 1,), corner (n,),
     closed (contours,)) as flatten_path fills them.
     """
+    verts, starts, corner, closed, _, _ = flatten_path_measured(verbs, points, tol, clip,
+                                                                tangents, False, -1)
+    return verts, starts, corner, closed
+
+
+@kernel
+def flatten_path_measured(verbs, points, tol, clip, tangents, measure, max_vertices):
+    """flatten_path_sized, and (measure) the arc lengths of culled pieces,
+    and at most ``max_vertices`` vertices (-1: no limit).
+
+    Returns (vertices, contour_starts, corner, closed, lengths, ok): lengths
+    as in flatten_path (empty unless ``measure``); ok is False, and nothing
+    else meaningful, when the polylines would have over max_vertices.
+    """
     starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
     closed = np.zeros(verbs.shape[0] + 1, dtype=np.uint8)
     size = estimate_vertices(verbs, points, tol) + (2 * verbs.shape[0] if tangents else 0)
     while True:
+        if max_vertices >= 0:
+            size = min(size, max_vertices)
         out = np.empty((size, 2))
         corner = np.zeros(size, dtype=np.uint8)
+        lengths = np.zeros(size if measure else 0)
         n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
-                                     tangents)
+                                     tangents, lengths)
         if n != OVERFLOW:
-            return out[:n], starts[:n_contours + 1], corner[:n], closed[:n_contours]
+            return (out[:n], starts[:n_contours + 1], corner[:n], closed[:n_contours],
+                    lengths[:n], True)
+        if size == max_vertices:
+            return out[:0], starts[:1], corner[:0], closed[:0], lengths[:0], False
         size *= 4
