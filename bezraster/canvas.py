@@ -21,7 +21,7 @@ from .kernels.composite import premultiplied_color
 from .kernels.fill import fill_path, stroke_path
 from .path import check_matrix
 from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule, path_arrays
-from .stroke import MAX_DASHES, hairline_color, prepare_stroke
+from .stroke import MAX_DASHES, MAX_OUTLINE_VERTICES, hairline_color, prepare_stroke, refusal
 
 if sys.byteorder != "little":  # the uint32 <-> RGBA byte view below assumes it
     raise ImportError("bezraster needs a little-endian machine (pixels are RGBA bytes "
@@ -104,17 +104,16 @@ class Canvas:
             premul = premultiplied_color(*hairline_color(parse_color(color), plan.coverage))
         else:
             premul = _premultiplied(color)
-        bad, dashes, scratch = stroke_path(
+        bad, refused, amount, scratch = stroke_path(
             self._pixels, verbs, points, MAX_COORDINATE, plan.tolerance, plan.clip,
             plan.radius, style.join, style.cap, style.miter_limit, style.dash,
             style.dash_phase, float(MAX_DASHES), plan.hairline, plan.extend, plan.matrix,
-            bool(antialias), premul, _scratch())
+            MAX_OUTLINE_VERTICES, bool(antialias), premul, _scratch())
         _keep_scratch(scratch)
         if bad >= 0:
             raise bad_point_error(points, bad, "Canvas.stroke")
-        if dashes > 0:
-            raise ValueError(f"Canvas.stroke: dash pattern {list(dash)!r} would make about "
-                             f"{dashes:.3g} dashes, over the limit of {MAX_DASHES}")
+        if refused:
+            raise ValueError(f"Canvas.stroke: {refusal(refused, amount, dash)}")
         return self
 
     def to_premultiplied(self) -> np.ndarray:

@@ -470,7 +470,10 @@ class Path:
         tol = check_tolerance(tolerance)
         if style.width == 0.0 or self.verbs.size == 0:
             return Path()
-        verts, starts = outline_arrays(self.verbs, self.points, style, tol)
+        try:
+            verts, starts = outline_arrays(self.verbs, self.points, style, tol, dash)
+        except ValueError as exc:
+            raise ValueError(f"Path.stroked: {exc}") from None
         verbs = []
         for a, b in zip(starts[:-1].tolist(), starts[1:].tolist()):
             if b - a >= 2:

@@ -29,6 +29,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .kernels import outline as _outline
 from .kernels import stroke as _k
 from .kernels.hairline import HAIRLINE_CAP_EXTENSION
 
@@ -42,6 +43,11 @@ MAX_DASHES = 1_000_000
 
 #: Widest accepted stroke, in user units (as MAX_COORDINATE for points).
 MAX_WIDTH = 1e15
+
+#: Most vertices of one stroke's outline (2^23: 128 MiB); its flattened,
+#: dashed centre line may have half as many.  A stroke that would need more
+#: is refused before it is built (see kernels/outline.py).
+MAX_OUTLINE_VERTICES = _outline.MAX_OUTLINE_VERTICES
 
 #: How far outside the canvas (device pixels, beyond the stroke's reach)
 #: curves are still flattened finely; see kernels/fill.py CULL_MARGIN.
@@ -202,19 +208,33 @@ def hairline_color(rgba: tuple[float, float, float, float], coverage: float):
     return r, g, b, int(coverage * a8 + 0.5) / 255.0
 
 
+def refusal(refused: int, amount: float, dash) -> str:
+    """Why the stroke pipeline refused a stroke (its refusal code and amount,
+    kernels/outline.py; ``dash`` the pattern as given), for a ValueError."""
+    if refused == _outline.REFUSED_DASHES:
+        return (f"dash pattern {list(dash)!r} would make about {amount:.3g} dashes, "
+                f"over the limit of {MAX_DASHES}")
+    part = "flattened centre line" if refused == _outline.REFUSED_CENTRE else "outline"
+    budget = MAX_OUTLINE_VERTICES // (2 if refused == _outline.REFUSED_CENTRE else 1)
+    return (f"the stroke's {part} would have at least {amount:.3g} vertices, over the budget "
+            f"of {budget} (bezraster.stroke.MAX_OUTLINE_VERTICES); a larger tolerance, a "
+            f"narrower pen or fewer dashes make fewer")
+
+
 def outline_arrays(verbs: np.ndarray, points: np.ndarray, style: StrokeStyle,
-                   tolerance: float) -> tuple[np.ndarray, np.ndarray]:
+                   tolerance: float, dash=None) -> tuple[np.ndarray, np.ndarray]:
     """The stroke outline polygons of a path (user space, nothing culled):
-    (vertices (n, 2), contour_starts).  Raises ValueError for too many dashes."""
+    (vertices (n, 2), contour_starts).  Raises ValueError for too many
+    dashes (``dash``: the pattern as given, for the message) or an outline
+    over the budget."""
     from .kernels.fill import stroke_outline
     no_clip = np.array([-np.inf, -np.inf, np.inf, np.inf])
-    verts, starts, dashes = stroke_outline(
+    verts, starts, refused, amount = stroke_outline(
         verbs, points, tolerance, no_clip, 0.5 * style.width, style.join, style.cap,
         style.miter_limit, style.dash, style.dash_phase, float(MAX_DASHES), False, 0.0,
-        np.array(_IDENTITY))
-    if dashes > 0:
-        raise ValueError(f"dash pattern would make about {dashes:.3g} dashes, over the limit "
-                         f"of {MAX_DASHES}")
+        np.array(_IDENTITY), MAX_OUTLINE_VERTICES)
+    if refused:
+        raise ValueError(refusal(refused, amount, dash))
     return verts, starts
 
 

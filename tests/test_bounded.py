@@ -192,7 +192,7 @@ def test_bands_make_the_one_pass_coverage(contours, band, keep, evenodd, antiali
         verts, starts, 40.0, 30.0, evenodd, antialias, keep, bound, band,
         np.zeros((1, 1), dtype=np.uint32), 0, True, np.zeros(0))
     if not done:  # handed back: one pass over the kept cells, as the pipeline does
-        assert keep > 0
+        assert kept.shape[0] <= keep
         pos, cov, _ = fill.resolved_spans(verts, starts, kept, 40.0, 30.0, evenodd,
                                           antialias, np.zeros(0))
     assert np.abs(spans_mask(pos, cov, 40.0, 30.0) - expected).max() < 1e-12
@@ -251,3 +251,50 @@ canvas.stroke(br.Path.from_svg("{FAR_CURVE.format(s=scale)}"), "black", dash=[4,
 """, limit)
     assert_bounded(result, "refused")
     assert "dashes, over the limit" in result["message"]
+
+
+# --- outlines within a budget ---------------------------------------------
+
+def test_path_stroked_far_off_is_refused_by_the_budget(limit):
+    """Path.stroked has no canvas to cull to: flattening 1e12 px of curve to
+    0.01 px is 12 million vertices (11 s and 2.8 GB before).  Refused once
+    the centre line passes half the outline budget."""
+    result = run_limited("""
+br.Path().move_to(10, 10).cubic_to(1e12, 0, 0, 1e12, 50, 50).stroked(1)
+""", limit)
+    assert_bounded(result, "refused")
+    assert result["message"].startswith("Path.stroked: the stroke's flattened centre line")
+    assert "MAX_OUTLINE_VERTICES" in result["message"]
+
+
+MILLION = """
+canvas = br.Canvas(100, 100)
+canvas.stroke(br.Path.from_svg("M 0 50 L 100 50"), "black", width=100, cap="{cap}",
+              dash=[0.0002, 0.0002])
+"""
+
+
+def test_a_quarter_million_round_capped_dashes_are_refused_in_closed_form(limit):
+    """250,000 dashes (allowed: under a million) with round caps of radius
+    50 (out of memory before): each dash is two vertices a side and two
+    half circles of ceil(pi / (2 acos(1 - 0.01 / 50))) = 79 chords, 160
+    vertices, 4e7 in all; refused from that count, before any is made."""
+    result = run_limited(MILLION.format(cap="round"), limit)
+    assert_bounded(result, "refused")
+    chords = math.ceil(math.pi / (2 * math.acos(1 - 0.01 / 50)))
+    assert chords == 79
+    assert f"outline would have at least {250_000 * (4 + 2 * (chords - 1)):.3g} vertices" in \
+        result["message"]
+
+
+def test_a_quarter_million_butt_dashes_are_drawn(limit):
+    """The same dashes with butt caps: a million outline vertices, within
+    the budget, and 50 million cells, drawn in bands.  On and off are equal
+    and the period divides a pixel: every pixel is half covered (alpha
+    127.5, Skia's quantization gives 128)."""
+    result = run_limited(MILLION.format(cap="butt") + """
+alpha = canvas.to_array()[..., 3].astype(int)
+return [int(alpha.min()), int(alpha.max())]
+""", limit)
+    assert_bounded(result, "drawn")
+    assert 127 <= result["value"][0] <= result["value"][1] <= 128

@@ -17,9 +17,8 @@ from .composite import composite_spans
 from .dash import dash_count, dash_polylines
 from .exact import exact_cells
 from .flatten import flatten_path_measured, flatten_path_sized
+from .outline import REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_outline
 from .scan import cell_bound, cells_of, cells_to_spans
-from .hairline import hairline_polylines_sized
-from .stroke import stroke_polylines_sized
 
 #: Paths with more cells than this keep plain accumulation even where they
 #: overlap: the exact cut costs O(k^2) in the pieces k of a row, and paths
@@ -147,59 +146,69 @@ def _map_points(verts, matrix):
 
 @kernel
 def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern, phase,
-                   max_dashes, hairline, extend, matrix):
+                   max_dashes, hairline, extend, matrix, budget):
     """Outline polygons of a stroked path, in device space.
 
     The path is flattened, dashed and stroked in user space (so the pen is
     transformed with the path), then mapped by ``matrix``; hairlines are
-    made in device space.  Returns (vertices, contour_starts, dashes): when
-    the dash pattern would make more than ``max_dashes`` dashes nothing is
-    built and ``dashes`` is that count, else it is 0.
+    made in device space.  Returns (vertices, contour_starts, refused,
+    amount): refused is 0, or a code of kernels/outline.py (nothing built):
+    REFUSED_DASHES when the pattern would make more than ``max_dashes``
+    dashes (amount: how many), REFUSED_CENTRE or REFUSED_OUTLINE when the
+    centre line or the outline would be over ``budget`` vertices (amount:
+    at least how many).
     """
     # Tangent stubs orient caps and joins; a hairline has neither (Skia draws
     # its segments, chords included, as they come).  Culled pieces keep
     # their arc lengths for the dashes (kernels/dash.py).
     dashed = pattern.shape[0] > 0
-    verts, starts, corner, closed, lengths, _ = flatten_path_measured(
-        verbs, points, tol, clip, not hairline, dashed, -1)
+    verts, starts, corner, closed, lengths, ok = flatten_path_measured(
+        verbs, points, tol, clip, not hairline, dashed, budget // 2)
+    if not ok:
+        return np.empty((0, 2)), np.zeros(1, dtype=np.int64), REFUSED_CENTRE, budget // 2 + 1.0
     begin = starts[:-1]
     end = starts[1:]
     if dashed:
         dashes = dash_count(verts, starts, closed, pattern, lengths)
         if dashes > max_dashes:
-            return np.empty((0, 2)), np.zeros(1, dtype=np.int64), dashes
+            return np.empty((0, 2)), np.zeros(1, dtype=np.int64), REFUSED_DASHES, dashes
         verts, corner, begin, end = dash_polylines(verts, starts, corner, closed, pattern,
                                                    phase, dashes, lengths)
         closed = np.zeros(begin.shape[0], dtype=np.uint8)
+        if verts.shape[0] > budget // 2:
+            return (np.empty((0, 2)), np.zeros(1, dtype=np.int64), REFUSED_CENTRE,
+                    float(verts.shape[0]))
     if hairline:
         verts = _map_points(verts.copy(), matrix)
-        outline, ostarts = hairline_polylines_sized(verts, begin, end, closed, extend)
-        return outline, ostarts, 0.0
-    outline, ostarts = stroke_polylines_sized(verts, corner, begin, end, closed, r, join,
-                                              cap, miter_limit, tol)
-    return _map_points(outline, matrix), ostarts, 0.0
+    outline, ostarts, over = bounded_outline(verts, corner, begin, end, closed, r, join, cap,
+                                             miter_limit, tol, hairline, extend, budget)
+    if over > 0:
+        return outline, ostarts, REFUSED_OUTLINE, float(over)
+    if hairline:
+        return outline, ostarts, 0, 0.0
+    return _map_points(outline, matrix), ostarts, 0, 0.0
 
 
 @kernel
 def stroke_path(pixels, verbs, points, limit, tol, clip, r, join, cap, miter_limit,
-                pattern, phase, max_dashes, hairline, extend, matrix, antialias, color,
-                scratch):
+                pattern, phase, max_dashes, hairline, extend, matrix, budget, antialias,
+                color, scratch):
     """Stroke a path into ``pixels`` (see stroke_outline and fill_path).
 
-    Returns (bad, dashes, scratch): bad as in fill_path; dashes > 0 when
-    the dash pattern was refused (nothing drawn).
+    Returns (bad, refused, amount, scratch): bad as in fill_path; refused
+    and amount as in stroke_outline (when refused, nothing is drawn).
     """
     bad = first_bad_point(points, limit)
     if bad >= 0:
-        return bad, 0.0, scratch
-    outline, starts, dashes = stroke_outline(verbs, points, tol, clip, r, join, cap,
-                                             miter_limit, pattern, phase, max_dashes,
-                                             hairline, extend, matrix)
-    if dashes > 0.0:
-        return -1, dashes, scratch
+        return bad, 0, 0.0, scratch
+    outline, starts, refused, amount = stroke_outline(verbs, points, tol, clip, r, join, cap,
+                                                      miter_limit, pattern, phase, max_dashes,
+                                                      hairline, extend, matrix, budget)
+    if refused:
+        return -1, refused, amount, scratch
     # Parts of an outline often overlap (subpaths, dashes, loops): where they
     # do inside a pixel, accumulation would add their areas (resolved_spans).
     _, _, scratch = draw_polygons(outline, starts, float(pixels.shape[1]),
                                   float(pixels.shape[0]), False, antialias, pixels, color,
                                   False, scratch)
-    return -1, 0.0, scratch
+    return -1, 0, 0.0, scratch
