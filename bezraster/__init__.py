@@ -17,6 +17,7 @@ from . import timing
 from .canvas import Canvas
 from .color import parse_color
 from .flatten import DEFAULT_TOLERANCE
+from .paint import BLEND_MODES, LinearGradient, RadialGradient
 from .raster import coverage_mask
 from .scene import render
 from .svg import UnsupportedSVGWarning, render_svg
@@ -25,7 +26,8 @@ from .svg import UnsupportedSVGWarning, render_svg
 from . import figures
 
 __all__ = [
-    "Bezier", "Canvas", "DEFAULT_TOLERANCE", "Path", "PathPen", "UnsupportedSVGWarning",
+    "BLEND_MODES", "Bezier", "Canvas", "DEFAULT_TOLERANCE", "LinearGradient", "Path",
+    "PathPen", "RadialGradient", "UnsupportedSVGWarning",
     "classify_cubic", "coverage_mask", "figures", "measure_text", "parse_color", "render",
     "render_svg", "text_path", "text_width", "timing",
 ]

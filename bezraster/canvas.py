@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import sys
 import threading
+from contextlib import contextmanager
 from functools import lru_cache
 
 import numpy as np
@@ -19,6 +20,8 @@ from .color import parse_color
 from .flatten import check_tolerance
 from .kernels.composite import premultiplied_color
 from .kernels.fill import fill_path, stroke_path
+from . import layers as _layers
+from .paint import Gradient
 from .path import check_matrix
 from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule, path_arrays
 from .stroke import MAX_DASHES, hairline_color, prepare_stroke
@@ -48,6 +51,11 @@ def _check_size(width, height) -> tuple[int, int]:
 class Canvas:
     """A width x height RGBA image; ``background=None`` is transparent."""
 
+    # Drawing state (bezraster/layers.py): no clip, no layer.  While both
+    # hold, a flat colour drawn with blend "normal" takes the fast path.
+    _clip = None
+    _layers = ()
+
     def __init__(self, width: int, height: int, background=None):
         self.width, self.height = _check_size(width, height)
         self._pixels = np.zeros((self.height, self.width), dtype=np.uint32)
@@ -58,14 +66,20 @@ class Canvas:
         return f"Canvas({self.width}, {self.height})"
 
     def fill(self, path, color, fill_rule: str = "nonzero", antialias: bool = True,
-             tolerance: float | None = None, transform=None) -> "Canvas":
+             tolerance: float | None = None, transform=None, blend: str = "normal") -> "Canvas":
         """Fill ``path`` with ``color``; returns self.
 
         Every contour is closed implicitly.  ``tolerance`` is the flatness
         tolerance in pixels (None: bezraster.flatten.DEFAULT_TOLERANCE).
         ``transform`` (a, b, c, d, e, f), SVG order, maps the path to device
-        pixels; None: the path is in device pixels already.
+        pixels; None: the path is in device pixels already.  ``color`` may
+        also be a gradient (bezraster.paint, mapped by ``transform`` too);
+        ``blend`` is a W3C blend mode (bezraster.paint.BLEND_MODES).
         """
+        if blend != "normal" or self._clip is not None or self._layers \
+                or isinstance(color, Gradient):
+            _layers.fill(self, path, color, fill_rule, antialias, tolerance, transform, blend)
+            return self
         premul = _premultiplied(color)
         evenodd = check_fill_rule(fill_rule)
         tol = check_tolerance(tolerance)
@@ -85,14 +99,20 @@ class Canvas:
     def stroke(self, path, color, width: float = 1.0, join: str = "miter", cap: str = "butt",
                miter_limit: float = 4.0, dash=None, dash_offset: float = 0.0,
                antialias: bool = True, tolerance: float | None = None,
-               transform=None) -> "Canvas":
+               transform=None, blend: str = "normal") -> "Canvas":
         """Stroke ``path`` with ``color``; returns self.
 
         Style arguments as in bezraster.stroke (SVG semantics; width 0 is a
         one-pixel hairline).  ``transform`` maps the path *and the pen* to
         device pixels (a non-uniform scale makes the stroke thicker one way);
-        ``tolerance`` is in device pixels whatever the transform.
+        ``tolerance`` is in device pixels whatever the transform.  ``color``
+        and ``blend`` as in fill.
         """
+        if blend != "normal" or self._clip is not None or self._layers \
+                or isinstance(color, Gradient):
+            _layers.stroke(self, path, color, width, join, cap, miter_limit, dash, dash_offset,
+                           antialias, tolerance, transform, blend)
+            return self
         style, plan = prepare_stroke(width, join, cap, miter_limit, dash, dash_offset,
                                      tolerance, transform, self.width, self.height, antialias)
         verbs, points = path_arrays(path, "Canvas.stroke")
@@ -116,6 +136,62 @@ class Canvas:
             raise ValueError(f"Canvas.stroke: dash pattern {list(dash)!r} would make about "
                              f"{dashes:.3g} dashes, over the limit of {MAX_DASHES}")
         return self
+
+    # ------------------------------------------- clips and layers (layers.py)
+    def clip(self, path, fill_rule: str = "nonzero", antialias: bool = True,
+             tolerance: float | None = None, transform=None) -> "Canvas":
+        """Intersect the clip with ``path``: later drawing is multiplied by
+        its exact area coverage (its aliased one when ``antialias`` is
+        False) until the enclosing ``saved()`` or ``layer()`` ends; returns
+        self.  Arguments as in fill."""
+        _layers.clip(self, path, fill_rule, antialias, tolerance, transform)
+        return self
+
+    @contextmanager
+    def saved(self):
+        """``with canvas.saved():`` restores the clip on exit."""
+        clip = self._clip
+        try:
+            yield self
+        finally:
+            self._clip = clip
+
+    @contextmanager
+    def layer(self, opacity: float = 1.0, blend: str = "normal", mask=None,
+              mask_mode: str = "luminance"):
+        """``with canvas.layer(...):`` draws into an isolated group that is
+        composited on exit with ``opacity`` (0..1), ``blend`` (as in fill)
+        and ``mask``: None, a Path in device pixels (its coverage), or a
+        Canvas aligned with this one whose luminance, or alpha with
+        ``mask_mode="alpha"``, multiplies the group.  The clip set inside
+        ends with it; if the block raises, the group is dropped."""
+        layer = _layers.begin_layer(self, opacity, blend, mask, mask_mode)
+        try:
+            yield self
+        except BaseException:
+            self._layers = self._layers[:self._layers.index(layer)]
+            self._clip = layer.clip
+            raise
+        _layers.end_layer(self, layer)
+
+    @classmethod
+    def from_array(cls, array, premultiplied: bool = False) -> "Canvas":
+        """A canvas holding ``array``: (H, W, 4) RGBA or (H, W, 3) RGB, uint8
+        or floats in 0..1, straight unless ``premultiplied``.  A C-contiguous
+        writable (H, W, 4) uint8 premultiplied array is drawn onto in place
+        (the canvas shares its memory); anything else is converted (a copy)."""
+        pixels = _pixels_from_array(array, premultiplied)
+        canvas = cls.__new__(cls)
+        canvas.width, canvas.height = _check_size(pixels.shape[1], pixels.shape[0])
+        canvas._pixels = pixels
+        return canvas
+
+    def _repr_png_(self) -> bytes:
+        """PNG bytes, so that Jupyter shows a canvas as an image."""
+        import io
+        buffer = io.BytesIO()
+        self.to_image().save(buffer, format="PNG")
+        return buffer.getvalue()
 
     def to_premultiplied(self) -> np.ndarray:
         """(H, W, 4) uint8 premultiplied RGBA view of the pixels (no copy)."""
@@ -148,6 +224,39 @@ class Canvas:
             info.add_text("bezraster:tolerance", repr(check_tolerance(tolerance)))
         write_atomically(filename, lambda fh: self.to_image().save(
             fh, format="PNG", pnginfo=info, compress_level=6), suffix=".png")
+
+
+def _pixels_from_array(array, premultiplied: bool) -> np.ndarray:
+    """The (H, W) uint32 premultiplied pixels of Canvas.from_array's input."""
+    if not isinstance(array, np.ndarray):
+        raise TypeError(f"Canvas.from_array: expected a numpy array, got {type(array).__name__}")
+    if array.ndim != 3 or array.shape[2] not in (3, 4):
+        raise ValueError(f"Canvas.from_array: expected an (H, W, 4) or (H, W, 3) array, "
+                         f"got shape {array.shape}")
+    _check_size(array.shape[1], array.shape[0])
+    if array.dtype == np.uint8:
+        if premultiplied and (array[..., :3] > array[..., 3:]).any():
+            raise ValueError("Canvas.from_array: a premultiplied color channel exceeds its alpha")
+        if (premultiplied and array.shape[2] == 4 and array.flags.c_contiguous
+                and array.flags.writeable):
+            return array.view(np.uint32).reshape(array.shape[:2])  # drawn onto in place
+        rgba = array.astype(np.int64)
+    elif np.issubdtype(array.dtype, np.floating):
+        if not (np.isfinite(array).all() and array.min() >= 0.0 and array.max() <= 1.0):
+            raise ValueError("Canvas.from_array: float values must be finite and in 0..1")
+        rgba = np.floor(array * 255.0 + 0.5).astype(np.int64)
+    else:
+        raise TypeError(f"Canvas.from_array: expected uint8 or float values, got {array.dtype}")
+    if rgba.shape[2] == 3:
+        rgba = np.concatenate([rgba, np.full(rgba.shape[:2] + (1,), 255)], axis=2)
+    if premultiplied:
+        if (rgba[..., :3] > rgba[..., 3:]).any():
+            raise ValueError("Canvas.from_array: a premultiplied color channel exceeds its alpha")
+    else:  # Skia's premultiplication of 8-bit values
+        rgba[..., :3] = (rgba[..., :3] * rgba[..., 3:] + 127) // 255
+    rgba = rgba.astype(np.uint32)
+    return np.ascontiguousarray(rgba[..., 0] | (rgba[..., 1] << 8) | (rgba[..., 2] << 16)
+                                | (rgba[..., 3] << 24))
 
 
 def _check_device_reach(points, plan, where: str) -> None:
