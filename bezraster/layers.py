@@ -333,12 +333,12 @@ def _mask_map(layer: Layer, box) -> Clip:
     common = _intersect(box, (0, 0, source.width, source.height))
     if common is not None:
         cx0, cy0, cx1, cy1 = common
-        px = source.to_premultiplied()[cy0:cy1, cx0:cx1].astype(np.float32) / 255.0
+        px = source.to_premultiplied()[cy0:cy1, cx0:cx1].astype(np.float64)
         if layer.mask_mode == "alpha":
             values = px[..., 3]
         else:
             values = 0.2126 * px[..., 0] + 0.7152 * px[..., 1] + 0.0722 * px[..., 2]
-        out[cy0 - y0:cy1 - y0, cx0 - x0:cx1 - x0] = values
+        out[cy0 - y0:cy1 - y0, cx0 - x0:cx1 - x0] = values / 255.0
     return Clip(out, x0, y0)
 
 

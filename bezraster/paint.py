@@ -280,7 +280,7 @@ class RadialGradient(Gradient):
         if abs(a) <= 1e-9 * (dx * dx + dy * dy + dr * dr):
             a = 0.0  # the focal circle touches the circle: t is linear in the point
         params[6:13] = (fx, fy, self.focal_radius, dx, dy, dr, a)
-        return _k.SHADER_RADIAL
+        return _k.SHADER_RADIAL if dx == dy == 0.0 else _k.SHADER_CONICAL
 
 
 def is_paint_object(value) -> bool:

@@ -16,19 +16,25 @@ Arithmetic follows Skia's raster pipeline (measured against skia-python,
 docs/paint.md), which runs in one of two precisions:
 
 * "lowp" (8-bit integer lanes) for source-over and the modes whose Skia
-  formula exists in 8 bits (multiply, screen, overlay, darken, lighten,
-  hard-light, difference, exclusion).  A gradient colour is interpolated
+  formula exists in 8 bits (multiply, overlay, darken, lighten, hard-light,
+  difference, exclusion, and screen, whose product Skia divides exactly),
+  with a flat colour, a linear or a concentric
+  radial gradient, or an image.  A gradient colour is interpolated
   in float, unpremultiplied, rounded to 8 bits, then premultiplied with an
   exact division by 255; division elsewhere is Skia's (v + 255) >> 8.
   Coverage scales the source for source-over and interpolates between the
   destination and the blended colour for the other modes.
-* "highp" (float) for the rest (color-dodge, color-burn, soft-light and
-  the non-separable hue, saturation, color, luminosity): colours stay float
-  until the result is rounded to 8 bits.
+* "highp" (float) for the rest: the other modes (color-dodge,
+  color-burn, soft-light and the non-separable hue, saturation, color,
+  luminosity), and any mode with a radial gradient whose circles are not
+  concentric (Skia's two-point conical stages exist in float only).
+  Colours stay float until the result is rounded to 8 bits, and coverage
+  interpolates between the destination and the blended colour.
 
 A flat colour drawn with source-over keeps the arithmetic of
 composite.py (Skia's solid-colour blitter), so a clipped or layered flat
-fill matches an unclipped one wherever the clip is fully open.
+fill matches an unclipped one wherever the clip is fully open; a layer
+composited with source-over uses Skia's sprite blitter (SkBlendARGB32).
 """
 
 from __future__ import annotations
@@ -46,6 +52,7 @@ SHADER_SOLID = 0
 SHADER_LINEAR = 1
 SHADER_RADIAL = 2
 SHADER_IMAGE = 3
+SHADER_CONICAL = 4  # a radial gradient whose circles are not concentric: float only
 
 SPREAD_PAD = 0
 SPREAD_REFLECT = 1
@@ -54,14 +61,14 @@ SPREAD_REPEAT = 2
 # Blend mode codes: the 8-bit ("lowp") ones first, then the float ones.
 BLEND_NORMAL = 0
 BLEND_MULTIPLY = 1
-BLEND_SCREEN = 2
-BLEND_OVERLAY = 3
-BLEND_DARKEN = 4
-BLEND_LIGHTEN = 5
-BLEND_HARD_LIGHT = 6
-BLEND_DIFFERENCE = 7
-BLEND_EXCLUSION = 8
-BLEND_COLOR_DODGE = 9
+BLEND_OVERLAY = 2
+BLEND_DARKEN = 3
+BLEND_LIGHTEN = 4
+BLEND_HARD_LIGHT = 5
+BLEND_DIFFERENCE = 6
+BLEND_EXCLUSION = 7
+BLEND_SCREEN = 8
+BLEND_COLOR_DODGE = 9  # the first float mode
 BLEND_COLOR_BURN = 10
 BLEND_SOFT_LIGHT = 11
 BLEND_HUE = 12
@@ -241,7 +248,7 @@ def _blend_channel_8bit(mode, s, d, sa, da):
     if mode == BLEND_MULTIPLY:
         return _div255(s * (255 - da) + d * (255 - sa) + s * d)
     if mode == BLEND_SCREEN:
-        return s + d - _div255(s * d)
+        return s + d - _div255_exact(s * d)
     if mode == BLEND_OVERLAY or mode == BLEND_HARD_LIGHT:
         dark = 2 * d <= da if mode == BLEND_OVERLAY else 2 * s <= sa
         both = 2 * s * d if dark else sa * da - 2 * (sa - s) * (da - d)
@@ -293,6 +300,24 @@ def _blend_8bit(d, c8, sr, sg, sb, sa, mode):
 @kernel(inline=True)
 def _blend_channel_float(mode, s, d, sa, da):
     """One colour channel of a separable float blend (Skia's highp formulas)."""
+    if mode == BLEND_NORMAL:
+        return s + d * (1.0 - sa)
+    if mode == BLEND_MULTIPLY:
+        return s * (1.0 - da) + d * (1.0 - sa) + s * d
+    if mode == BLEND_SCREEN:
+        return s + d - s * d
+    if mode == BLEND_OVERLAY or mode == BLEND_HARD_LIGHT:
+        dark = d + d <= da if mode == BLEND_OVERLAY else s + s <= sa
+        both = 2.0 * s * d if dark else sa * da - 2.0 * (da - d) * (sa - s)
+        return s * (1.0 - da) + d * (1.0 - sa) + both
+    if mode == BLEND_DARKEN:
+        return s + d - max(s * da, d * sa)
+    if mode == BLEND_LIGHTEN:
+        return s + d - min(s * da, d * sa)
+    if mode == BLEND_DIFFERENCE:
+        return s + d - 2.0 * min(s * da, d * sa)
+    if mode == BLEND_EXCLUSION:
+        return s + d - 2.0 * s * d
     if mode == BLEND_COLOR_DODGE:
         if d == 0.0:
             return s * (1.0 - da)
@@ -377,7 +402,7 @@ def _non_separable(mode, r, g, b, a, dr, dg, db, da):
 @kernel(inline=True)
 def _blend_float(d, c8, sr, sg, sb, sa, mode):
     """The new pixel for float source (premultiplied, 0..1) over pixel ``d``
-    at coverage c8, for the float modes."""
+    at coverage c8 (any mode)."""
     dr = (d & 255) / 255.0
     dg = ((d >> 8) & 255) / 255.0
     db = ((d >> 16) & 255) / 255.0
@@ -399,6 +424,21 @@ def _blend_float(d, c8, sr, sg, sb, sa, mode):
         b = db + (b - db) * c
         a = da + (a - da) * c
     return _pack(_to_8bit(r), _to_8bit(g), _to_8bit(b), _to_8bit(a))
+
+
+@kernel(inline=True)
+def _blend_argb32(src, dst, aa):
+    """Skia's SkBlendARGB32: premultiplied ``src`` at alpha aa (0..255) over
+    ``dst``, the sprite blitter that composites a layer with source-over."""
+    src = np.uint64(src)
+    dst = np.uint64(dst)
+    src_scale = np.uint64(aa + 1)
+    prod = np.uint64(0xFFFF) - (src >> np.uint64(24)) * src_scale
+    dst_scale = (prod + (prod >> np.uint64(8))) >> np.uint64(8)
+    mask = np.uint64(0xFF00FF)
+    rb = ((src & mask) * src_scale + (dst & mask) * dst_scale) >> np.uint64(8)
+    ag = ((src >> np.uint64(8)) & mask) * src_scale + ((dst >> np.uint64(8)) & mask) * dst_scale
+    return np.uint32((rb & mask) | (ag & np.uint64(0xFF00FF00)))
 
 
 # --------------------------------------------------------------- the kernel
@@ -423,7 +463,7 @@ def paint_spans(target, tx, ty, pos, cov, rx, ry, cmap, cx, cy, use_map, shader,
     th, tw = target.shape
     mh, mw = cmap.shape
     a8 = int(alpha * 255.0 + 0.5)
-    float_blend = blend >= FIRST_FLOAT_BLEND
+    float_blend = blend >= FIRST_FLOAT_BLEND or shader == SHADER_CONICAL
     solid_over = shader == SHADER_SOLID and blend == BLEND_NORMAL
     for k in range(pos.shape[0]):
         py = pos[k, 0] + ry
@@ -450,6 +490,16 @@ def paint_spans(target, tx, ty, pos, cov, rx, ry, cmap, cx, cy, use_map, shader,
                 src = np.uint64(solid) if c8 >= 255 else scale_pixel(solid, c8 + 1)
                 target[row, px - tx] = np.uint32(
                     src + scale_pixel(d, 256 - int(src >> np.uint64(24))))
+            elif shader == SHADER_IMAGE and blend == BLEND_NORMAL:
+                r = py - iy
+                col = px - ix
+                if 0 <= r < image.shape[0] and 0 <= col < image.shape[1]:
+                    p = int(image[r, col])
+                    if c8 < 255:  # a mask's destination-in, rounded
+                        p = int(_pack(int((p & 255) * c + 0.5), int(((p >> 8) & 255) * c + 0.5),
+                                      int(((p >> 16) & 255) * c + 0.5),
+                                      int(((p >> 24) & 255) * c + 0.5)))
+                    target[row, px - tx] = _blend_argb32(p, d, a8)
             elif float_blend:
                 sr, sg, sb, sa = _source_float(px, py, shader, solid, params, ts, fs, bs,
                                                spread, image, ix, iy, alpha)
