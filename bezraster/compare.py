@@ -167,6 +167,16 @@ def drawing(source: Source, scale: float | None = None, tolerance: float | None 
 
 
 def _scene_op(call):
+    if call.method == "group":
+        options = call.options
+        if options["clip"] is not None or options["mask"] is not None \
+                or options["blend"] != "normal":
+            raise ValueError(f"{call.where}: compare's reference renderers draw groups with "
+                             "opacity only (no clip, mask or blend mode yet)")
+        return Layer(options["opacity"], [_scene_op(child) for child in call.children])
+    if not isinstance(call.color, (str, tuple, list)) or "blend" in call.options:
+        raise ValueError(f"{call.where}: compare's reference renderers draw flat colours "
+                         "with normal blending only (no gradients or blend modes yet)")
     color = parse_color(call.color)
     options = dict(call.options)
     if call.method == "fill":

@@ -25,6 +25,15 @@ Rendering happens in two steps, and only the second touches pixels:
 ``scale`` multiplies everything: canvas size (rounded up), geometry, pen
 widths and dashes.  It is applied as one more transform, outside the
 shape's own: canvas = scale x transform x shape coordinates.
+
+Paint beyond flat colour (bezraster/paint.py, bezraster/layers.py): ``fill``
+and ``stroke`` may be gradient objects (in shape coordinates); a shape may
+have a ``blend`` mode and a ``clip``; an item with ``group`` holds items
+drawn together, with its own ``transform``, ``clip``, ``opacity``,
+``blend``, ``mask`` and ``isolate``.  A group becomes a "group" Call whose
+``children`` are drawn between Canvas.saved() and its end, or in a
+Canvas.layer() when it needs one (opacity < 1, a blend mode, a mask, or
+isolate); a clipped shape becomes such a group of its own calls.
 """
 
 from __future__ import annotations
@@ -38,6 +47,7 @@ from .bezier import Bezier
 from .canvas import MAX_PIXELS, MAX_SIDE, Canvas
 from .color import parse_color
 from .flatten import check_tolerance
+from .paint import LinearGradient, RadialGradient
 from .path import Path
 from .raster import MAX_COORDINATE
 from .scene_schema import SceneError, load, validate
@@ -48,12 +58,14 @@ IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
 
 @dataclass
 class Call:
-    """One drawing call: ``getattr(canvas, method)(path, color, **options)``."""
-    method: str          # "fill" or "stroke"
-    path: Path           # fill: canvas coordinates; stroke: shape coordinates
-    color: object
+    """One drawing call: ``getattr(canvas, method)(path, color, **options)``;
+    or, for method "group", ``children`` drawn in a group (see paint_group)."""
+    method: str          # "fill", "stroke" or "group"
+    path: Path | None    # fill: canvas coordinates; stroke: shape coordinates
+    color: object        # a color, or a bezraster.paint gradient
     options: dict = field(default_factory=dict)
     where: str = ""      # the shape's place, for error messages
+    children: list = field(default_factory=list)
 
 
 @dataclass
@@ -90,13 +102,20 @@ def paint(canvas, drawing: Plan, tolerance: float | None = None):
     SceneError naming the shape; the canvas is then half drawn and should
     be thrown away, as render does.
     """
-    for call in drawing.calls:
+    _paint_calls(canvas, drawing.calls, tolerance, drawing.source)
+    return canvas
+
+
+def _paint_calls(canvas, calls: list, tolerance, source) -> None:
+    for call in calls:
+        if call.method == "group":
+            paint_group(canvas, call, tolerance, source)
+            continue
         try:
             getattr(canvas, call.method)(call.path, call.color, tolerance=tolerance,
                                          **call.options)
         except ValueError as exc:
-            raise SceneError([f"{call.where}: {exc}"], drawing.source) from exc
-    return canvas
+            raise SceneError([f"{call.where}: {exc}"], source) from exc
 
 
 def plan(scene, scale: float | None = None, background=None) -> Plan:
@@ -104,6 +123,9 @@ def plan(scene, scale: float | None = None, background=None) -> Plan:
     extra_scale = _check_scale(scale)
     override = None if background is None else _override_background(background)
     doc, source = load(scene)
+    too_deep = _nesting_problem(doc)
+    if too_deep:
+        raise SceneError([too_deep], source)
     validate(doc, source)
     s = float(doc.get("scale", 1)) * extra_scale
     problems: list[str] = []
@@ -113,8 +135,9 @@ def plan(scene, scale: float | None = None, background=None) -> Plan:
     else:
         background = override
     calls: list[Call] = []
-    for i, shape in enumerate(doc["shapes"]):
-        calls.extend(_shape_calls(shape, f"shapes[{i}]", s, problems))
+    root = (s, 0.0, 0.0, s, 0.0, 0.0)
+    for i, item in enumerate(doc["shapes"]):
+        calls.extend(_item_calls(item, f"shapes[{i}]", root, problems))
     if problems:
         raise SceneError(problems, source)
     return Plan(width, height, background, calls, source)
@@ -173,30 +196,39 @@ def _paint(value, where: str, problems: list):
 
 
 # ---------------------------------------------------------------------- shapes
-def _shape_calls(shape: dict, where: str, s: float, problems: list) -> list[Call]:
-    """The fill and stroke calls of one shape (none if it has a problem)."""
+def _shape_calls(shape: dict, where: str, parent: tuple, problems: list) -> list[Call]:
+    """The fill and stroke calls of one shape (none if it has a problem);
+    ``parent`` maps the shape's parent coordinates to the canvas."""
     before = len(problems)
-    fill = _paint(shape.get("fill"), f"{where}.fill", problems)
-    stroke = _paint(shape.get("stroke"), f"{where}.stroke", problems)
-    matrix = _scaled(shape.get("transform", IDENTITY), s)
+    matrix = _compose(parent, shape.get("transform", IDENTITY))
+    fill = _shape_paint(shape.get("fill"), f"{where}.fill", problems, matrix)
+    stroke = _shape_paint(shape.get("stroke"), f"{where}.stroke", problems, IDENTITY)
     path = _geometry(shape, where, matrix, problems)
     if stroke is not None:
         _check_pen(shape, where, matrix, problems)
+    clip = _clip_spec(shape.get("clip"), f"{where}.clip", matrix, problems)
     if len(problems) > before or path is None:
         return []
+    blend = {} if shape.get("blend", "normal") == "normal" else {"blend": shape["blend"]}
     calls = []
     if fill is not None:
         device = path if matrix == IDENTITY else path.transformed(matrix)
         calls.append(Call("fill", device, fill,
-                          {"fill_rule": shape.get("fill_rule", "nonzero")}, where))
+                          {"fill_rule": shape.get("fill_rule", "nonzero"), **blend}, where))
     if stroke is not None:
-        calls.append(Call("stroke", path, stroke, _pen_options(shape, matrix), where))
+        calls.append(Call("stroke", path, stroke, {**_pen_options(shape, matrix), **blend},
+                          where))
+    if clip is not None and calls:
+        return [Call("group", None, None, _group_options(clip=clip), where, calls)]
     return calls
 
 
-def _scaled(transform, s: float) -> tuple:
-    """scale x transform, as an SVG matrix: every entry times s."""
-    return tuple(float(v) * s for v in transform)
+def _compose(m: tuple, n) -> tuple:
+    """The SVG matrix of m after n (a scale s as m gives every entry of n times s)."""
+    a, b, c, d, e, f = m
+    p, q, r, t, u, v = (float(x) for x in n)
+    return (a * p + c * q, b * p + d * q, a * r + c * t, b * r + d * t,
+            a * u + c * v + e, b * u + d * v + f)
 
 
 def _pen_options(shape: dict, matrix: tuple) -> dict:
@@ -314,6 +346,119 @@ def _out_of_range(point: np.ndarray, matrix: tuple) -> str:
     dx, dy = (float(v) for v in _device(point[None, :], matrix)[0])
     mapped = "" if (dx, dy) == (x, y) else f", at ({dx:g}, {dy:g}) on the canvas,"
     return f"({x:g}, {y:g}){mapped} is beyond the supported range of ±{MAX_COORDINATE:g}"
+
+
+# ------------------------------------------------ groups, clips, masks, gradients
+#: Deepest nesting of groups (and masks) in a scene.
+MAX_DEPTH = 64
+
+
+def _nesting_problem(doc) -> str | None:
+    """A problem line when groups or masks nest deeper than MAX_DEPTH (checked
+    before the schema, whose validator recurses), naming the top-level item."""
+    shapes = doc.get("shapes") if isinstance(doc, dict) else None
+    if not isinstance(shapes, list):
+        return None
+    for i, top in enumerate(shapes):
+        stack = [(top, 0)]
+        while stack:
+            item, depth = stack.pop()
+            if not isinstance(item, dict):
+                continue
+            if depth > MAX_DEPTH:
+                return f"shapes[{i}]: groups and masks nest deeper than {MAX_DEPTH} levels"
+            mask = item.get("mask")
+            for inner in (item.get("group"), mask.get("shapes") if isinstance(mask, dict) else None):
+                if isinstance(inner, list):
+                    stack.extend((child, depth + 1) for child in inner)
+    return None
+
+
+def _item_calls(item: dict, where: str, parent: tuple, problems: list) -> list[Call]:
+    if "group" in item:
+        return _group_calls(item, where, parent, problems)
+    return _shape_calls(item, where, parent, problems)
+
+
+def _group_options(opacity: float = 1.0, blend: str = "normal", isolate: bool = False,
+                   clip=None, mask=None) -> dict:
+    """A group call's options; "layer": whether it needs an isolated layer."""
+    layer = opacity < 1.0 or blend != "normal" or isolate or mask is not None
+    return {"layer": layer, "opacity": opacity, "blend": blend, "clip": clip, "mask": mask}
+
+
+def _group_calls(group: dict, where: str, parent: tuple, problems: list) -> list[Call]:
+    matrix = _compose(parent, group.get("transform", IDENTITY))
+    children: list[Call] = []
+    for j, item in enumerate(group["group"]):
+        children.extend(_item_calls(item, f"{where}.group[{j}]", matrix, problems))
+    clip = _clip_spec(group.get("clip"), f"{where}.clip", matrix, problems)
+    mask = None
+    if "mask" in group:
+        mask_calls: list[Call] = []
+        for j, item in enumerate(group["mask"]["shapes"]):
+            mask_calls.extend(_item_calls(item, f"{where}.mask.shapes[{j}]", matrix, problems))
+        mask = (mask_calls, group["mask"].get("mode", "luminance"))
+    options = _group_options(float(group.get("opacity", 1.0)), group.get("blend", "normal"),
+                             bool(group.get("isolate", False)), clip, mask)
+    return [Call("group", None, None, options, where, children)]
+
+
+def _clip_spec(clip, where: str, matrix: tuple, problems: list):
+    """(path on the canvas, fill rule, antialias) of a clip object, or None."""
+    if clip is None:
+        return None
+    cmatrix = _compose(matrix, clip.get("transform", IDENTITY))
+    path = _geometry(clip, where, cmatrix, problems)
+    if path is None:
+        return None
+    device = path if cmatrix == IDENTITY else path.transformed(cmatrix)
+    return device, clip.get("fill_rule", "nonzero"), bool(clip.get("antialias", True))
+
+
+def _shape_paint(value, where: str, problems: list, matrix: tuple):
+    """A colour (as _paint), or for a gradient object the gradient mapped by
+    ``matrix`` (shape coordinates to where the path is drawn)."""
+    if not isinstance(value, dict):
+        return _paint(value, where, problems)
+    own = value.get("transform", IDENTITY)
+    transform = None if matrix == IDENTITY and "transform" not in value else \
+        _compose(matrix, own)
+    stops = [tuple(stop) for stop in value["stops"]]
+    spread = value.get("spread", "pad")
+    try:
+        if value["type"] == "linear":
+            return LinearGradient(value["start"], value["end"], stops, spread, transform)
+        return RadialGradient(value["center"], value["radius"], stops, value.get("focal"),
+                              value.get("focal_radius", 0.0), spread, transform)
+    except (ValueError, TypeError) as exc:
+        message = str(exc).partition(": ")[2] or str(exc)
+        problems.append(f"{where}: {message}")
+        return None
+
+
+def paint_group(canvas, call: Call, tolerance, source=None) -> None:
+    """Draw a group call: in a layer (opacity, blend, mask) when it needs
+    one, else between saved() and its end; its clip first."""
+    options = call.options
+    mask = mode = None
+    if options["mask"] is not None:
+        mask_calls, mode = options["mask"]
+        mask = type(canvas)(canvas.width, canvas.height)
+        _paint_calls(mask, mask_calls, tolerance, source)
+    if options["layer"]:
+        scope = canvas.layer(options["opacity"], options["blend"], mask, mode or "luminance")
+    else:
+        scope = canvas.saved()
+    with scope:
+        if options["clip"] is not None:
+            path, fill_rule, antialias = options["clip"]
+            try:
+                canvas.clip(path, fill_rule=fill_rule, antialias=antialias,
+                            tolerance=tolerance)
+            except ValueError as exc:
+                raise SceneError([f"{call.where}.clip: {exc}"], source) from exc
+        _paint_calls(canvas, call.children, tolerance, source)
 
 
 __all__ = ["Call", "Plan", "SceneError", "paint", "plan", "render"]
