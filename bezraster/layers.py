@@ -51,18 +51,26 @@ _NO_INTERVALS = (np.zeros(1), np.zeros((1, 4)), np.zeros((1, 4)))
 
 
 class Clip(NamedTuple):
-    """Coverage multipliers (float32, (h, w)) of the device box at (x0, y0)."""
-    mask: np.ndarray
+    """Coverage multipliers (float32, (h, w)) of the device box at (x0, y0);
+    ``mask`` None: fully open within the box (a layer's view of the clip it
+    began under, which applies when the layer is composited)."""
+    mask: np.ndarray | None
     x0: int
     y0: int
+    x1: int
+    y1: int
 
     @property
     def box(self) -> tuple[int, int, int, int]:
-        h, w = self.mask.shape
-        return self.x0, self.y0, self.x0 + w, self.y0 + h
+        return self.x0, self.y0, self.x1, self.y1
 
 
-EMPTY_CLIP = Clip(np.zeros((0, 0), dtype=np.float32), 0, 0)
+def _clip_of(mask: np.ndarray, x0: int, y0: int) -> Clip:
+    h, w = mask.shape
+    return Clip(mask, x0, y0, x0 + w, y0 + h)
+
+
+EMPTY_CLIP = Clip(None, 0, 0, 0, 0)
 
 
 def _intersect(a, b):
@@ -142,7 +150,7 @@ def _sample(clip: Clip, box) -> np.ndarray:
     common = _intersect(box, clip.box)
     if common is not None:
         cx0, cy0, cx1, cy1 = common
-        out[cy0 - y0:cy1 - y0, cx0 - x0:cx1 - x0] = \
+        out[cy0 - y0:cy1 - y0, cx0 - x0:cx1 - x0] = 1.0 if clip.mask is None else \
             clip.mask[cy0 - clip.y0:cy1 - clip.y0, cx0 - clip.x0:cx1 - clip.x0]
     return out
 
@@ -156,9 +164,10 @@ def paint_spans(canvas, pos, cov, rx: int, ry: int, source, blend: int, alpha: f
         return
     target, tx, ty = _target(canvas, pos, rx, ry)
     cmap = canvas._clip if coverage is None else coverage
-    mask, cx, cy = (_NO_MAP, 0, 0) if cmap is None else cmap
+    use_map = cmap is not None and cmap.mask is not None
+    mask, cx, cy = (cmap.mask, cmap.x0, cmap.y0) if use_map else (_NO_MAP, 0, 0)
     _k.paint_spans(target, int(tx), int(ty), pos, cov, int(rx), int(ry), mask, int(cx),
-                   int(cy), cmap is not None, source.shader, int(source.solid), source.params,
+                   int(cy), use_map, source.shader, int(source.solid), source.params,
                    source.ts, source.fs, source.bs, source.spread, image, int(ix), int(iy),
                    float(alpha), blend)
 
@@ -271,7 +280,7 @@ def _coverage_map(verbs, points, box, evenodd, antialias, tol) -> Clip:
     ey1 = int(pos[:, 0].max()) + box[1] + 1
     mask = np.zeros((ey1 - ey0, ex1 - ex0), dtype=np.float32)
     _k.spans_to_map(mask, ex0, ey0, pos, cov, int(box[0]), int(box[1]))
-    return Clip(mask, ex0, ey0)
+    return _clip_of(mask, ex0, ey0)
 
 
 def clip(canvas, path, fill_rule, antialias, tolerance, transform) -> None:
@@ -285,8 +294,9 @@ def clip(canvas, path, fill_rule, antialias, tolerance, transform) -> None:
         canvas._clip = EMPTY_CLIP
         return
     new = _coverage_map(verbs, points, box, evenodd, bool(antialias), tol)
-    if canvas._clip is not None and new.mask.size:
-        new.mask[...] *= _sample(canvas._clip, new.box)
+    old = canvas._clip
+    if old is not None and old.mask is not None and new.mask is not None:
+        new.mask[...] *= _sample(old, new.box)
     canvas._clip = new
 
 
@@ -313,9 +323,14 @@ def _check_mask(mask, mask_mode, where: str):
 def begin_layer(canvas, opacity, blend, mask, mask_mode) -> Layer:
     """Push a new layer (see Canvas.layer)."""
     where = "Canvas.layer"
-    layer = Layer(raster_box(canvas), _opacity(opacity, where), check_blend(blend, where),
+    box = raster_box(canvas)
+    layer = Layer(box, _opacity(opacity, where), check_blend(blend, where),
                   _check_mask(mask, mask_mode, where), mask_mode, canvas._clip)
     canvas._layers = (*canvas._layers, layer)
+    # Inside, the clip it began under only bounds the drawing: its coverage
+    # applies once, when the layer is composited (as Skia's layers do).
+    if canvas._clip is not None:
+        canvas._clip = EMPTY_CLIP if box is None else Clip(None, *box)
     return layer
 
 
@@ -324,9 +339,9 @@ def _mask_map(layer: Layer, box) -> Clip:
     if isinstance(layer.mask, tuple):
         verbs, points = layer.mask
         if verbs.size == 0 or _outside(points, box):
-            return Clip(np.zeros((box[3] - box[1], box[2] - box[0]), np.float32), *box[:2])
+            return _clip_of(np.zeros((box[3] - box[1], box[2] - box[0]), np.float32), *box[:2])
         cut = _coverage_map(verbs, points, box, False, True, check_tolerance(None))
-        return Clip(_sample(cut, box), *box[:2])
+        return _clip_of(_sample(cut, box), *box[:2])
     x0, y0, x1, y1 = box
     out = np.zeros((y1 - y0, x1 - x0), dtype=np.float32)
     source = layer.mask
@@ -339,7 +354,7 @@ def _mask_map(layer: Layer, box) -> Clip:
         else:
             values = 0.2126 * px[..., 0] + 0.7152 * px[..., 1] + 0.0722 * px[..., 2]
         out[cy0 - y0:cy1 - y0, cx0 - x0:cx1 - x0] = values / 255.0
-    return Clip(out, x0, y0)
+    return _clip_of(out, x0, y0)
 
 
 def end_layer(canvas, layer: Layer) -> None:
@@ -356,7 +371,7 @@ def end_layer(canvas, layer: Layer) -> None:
         if canvas._clip is not None:
             coverage.mask[...] *= _sample(canvas._clip, box)
     elif canvas._clip is not None:
-        coverage = Clip(_sample(canvas._clip, box), box[0], box[1])
+        coverage = _clip_of(_sample(canvas._clip, box), box[0], box[1])
     x0, y0, x1, y1 = box
     rows = np.arange(y0, y1, dtype=np.int64)
     pos = np.column_stack([rows, np.full_like(rows, x0), np.full_like(rows, x1)])
