@@ -4,10 +4,9 @@
     python goldens/generate_paint.py NAME ...     # some cases
 
 Each <name>.json gets <name>.png (Skia's render, straight RGBA8) and
-<name>.edges.png (where geometry edges are: pixels whose 3x3 neighbourhood
-is not constant in the anti-aliased coverage of some path of the scene,
-each fill, stroke, clip and mask shape drawn alone in white), both with the
-scene's SHA-1 like generate.py's references.
+<name>.exact.png (the ideal image, goldens/paint_oracle.py: exact area
+coverage, closed-form shading, float compositing), both with the scene's
+SHA-1 like generate.py's references.
 
 No bezraster here (see generate.py): shapes, strokes, colours and
 transforms through generate.py's helpers, and the paint keys straight onto
@@ -164,49 +163,6 @@ def render_scene(sc: dict) -> np.ndarray:
     return g.read_straight_rgba(surface)
 
 
-# --- edges ---------------------------------------------------------------------------
-
-def geometries(items: list, matrix: skia.Matrix):
-    """(matrix, path, paint) of every fill, stroke, clip and mask shape, each
-    to be drawn alone in white."""
-    for item in items:
-        m = skia.Matrix.Concat(matrix, g.skia_matrix(item.get("transform", [1, 0, 0, 1, 0, 0])))
-        if "clip" in item:
-            yield m, clip_path(item["clip"]), skia.Paint(
-                AntiAlias=bool(item["clip"].get("antialias", True)))
-        if "group" in item:
-            yield from geometries(item["group"], m)
-            if "mask" in item:
-                yield from geometries(item["mask"]["shapes"], m)
-        else:
-            if item.get("fill") is not None:
-                yield m, g.shape_path(item), g.fill_paint("#fff")
-            if item.get("stroke") is not None:
-                yield m, g.shape_path(item), g.stroke_paint({**item, "stroke": "#fff"})
-
-
-def edge_map(sc: dict) -> np.ndarray:
-    """Boolean (height, width): pixels at a geometry edge."""
-    w, h = int(sc["width"]), int(sc["height"])
-    edges = np.zeros((h, w), dtype=bool)
-    for matrix, path, paint in geometries(sc["shapes"], skia.Matrix()):
-        surface = skia.Surface(w, h)
-        canvas = surface.getCanvas()
-        canvas.clear(skia.Color4f(0, 0, 0, 0))
-        canvas.setMatrix(matrix)
-        canvas.drawPath(path, paint)
-        alpha = g.read_straight_rgba(surface)[..., 3].astype(int)
-        padded = np.pad(alpha, 1, mode="edge")
-        windows = np.lib.stride_tricks.sliding_window_view(padded, (3, 3))
-        edges |= windows.max(axis=(2, 3)) != windows.min(axis=(2, 3))
-    return edges
-
-
-def save_edges(edges: np.ndarray, filename: Path, sc: dict) -> None:
-    g.save_png(np.repeat((edges * 255).astype(np.uint8)[..., None], 4, axis=2), filename, sc,
-               f"goldens/generate_paint.py (skia-python {skia.__version__})")
-
-
 def case_files(names) -> list[Path]:
     if not names:
         return sorted(CASES_DIR.glob("*.json"))
@@ -225,7 +181,11 @@ def main(argv=None) -> int:
     for f in files:
         sc = json.loads(f.read_text())
         g.save_png(render_scene(sc), f.with_suffix(".png"), sc, f"skia-python {skia.__version__}")
-        save_edges(edge_map(sc), f.with_name(f.stem + ".edges.png"), sc)
+        import paint_oracle
+        g.save_png(g.straight_rgba8(paint_oracle.render_exact_cached(f.stem, sc)),
+                   f.with_name(f.stem + ".exact.png"), sc,
+                   f"goldens/paint_oracle.py (shapely {paint_oracle.oracle.shapely.__version__}, "
+                   f"FLAT_TOL {paint_oracle.oracle.FLAT_TOL})")
     print(f"skia-python {skia.__version__}: {len(files)} paint goldens in {CASES_DIR}")
     return 0
 

@@ -11,8 +11,8 @@ word after `paint_` is the kind, which goldens/README.md reports by:
 - `linear`, `radial`: every spread method (pad, reflect, repeat), several
   stops with translucent colours and hard stops, gradient and shape
   transforms, focal points inside, on and outside the circle, a focal
-  radius; `gradient`: gradients on dashed strokes and on a transparent
-  canvas;
+  radius; `gradient`: gradients on strokes (dashed polygon, a circle, a
+  curve with round caps) and on a transparent canvas;
 - `clip`: anti-aliased and aliased clips, nested clips under both fill
   rules, clips under transforms, a clip on one shape;
 - `layer`: group opacity over overlapping shapes, nested groups, a clipped
@@ -21,6 +21,10 @@ word after `paint_` is the kind, which goldens/README.md reports by:
 - `blend`: each of the 16 blend modes, on a flat fill, a gradient fill and
   a stroke, and on a group, over a gradient backdrop that is translucent in
   places (so every mode sees partial destination alpha).
+
+Hard stops and repeat seams are kept off pixel centres: at a centre that
+lies exactly on one, which side it takes is decided by the last bit of
+rounding, differently in every renderer.
 """
 
 from __future__ import annotations
@@ -139,8 +143,10 @@ def gradient_cases() -> dict:
          "fill": radial((0, 0), 20, spread="reflect", transform=[2.2, 0.5, -0.3, 0.9, 64, 48])},
     ])
     cases["paint_gradient_stroke"] = scene([
-        {"path": circle(64, 48, 32), "stroke": linear((30, 20), (100, 80), spread="repeat"),
-         "stroke_width": 9, "dash": [30, 9]},
+        {"path": "M 14 14 L 114 14 L 64 70 Z", "stroke": linear((30, 20), (100, 80), spread="repeat"),
+         "stroke_width": 9, "line_join": "round", "dash": [30, 9]},
+        {"path": circle(64, 36, 14), "stroke": radial((64, 36), 16, spread="reflect"),
+         "stroke_width": 6},
         {"path": "M 10 86 C 40 60 90 100 120 70",
          "stroke": radial((64, 80), 30, HARD, "reflect"), "stroke_width": 5, "line_cap": "round"},
     ])
@@ -176,7 +182,7 @@ def clip_cases() -> dict:
     ])
     cases["paint_clip_transformed"] = scene([
         {"group": [
-            {"path": rect(-60, -40, 120, 80), "fill": linear((-60, 0), (60, 0), HARD, "reflect")},
+            {"path": rect(-60, -40, 120, 80), "fill": linear((-60.3, 0), (59.9, 0), HARD, "reflect")},
             {"path": circle(0, 0, 10), "fill": "#00000080"},
         ], "transform": [0.85, 0.35, -0.35, 0.85, 64, 48],
          "clip": {"path": rect(-25, -25, 50, 50), "transform": [1, 0, 0.5, 1, 0, 0]}},

@@ -1,31 +1,27 @@
 """Paint goldens: bezraster's render of goldens/cases/paint/*.json against Skia's.
 
 Used by tests/test_paint_goldens.py and goldens/measure_paint.py (which
-measured the bounds below; tables in goldens/README.md, "Paint").
+measured the bounds below; tables in goldens/README.md, "Paint goldens").
 
 References beside each scene (goldens/generate_paint.py): <name>.png, Skia's
-render, and <name>.edges.png, the pixels at a geometry edge (every fill,
-stroke, clip and mask shape of the scene drawn alone by Skia; a pixel whose
-3x3 neighbourhood of coverage is not constant).
+render, and <name>.exact.png, the ideal image (goldens/paint_oracle.py:
+exact area coverage of every fill, stroke and clip, shading from the
+definitions, float compositing with the W3C formulas).
 
-The fill goldens hold bezraster to Skia's own error against exact area
-coverage (golden_support.py). Paint adds no geometry of its own: its cases
-check shading (gradient colour, every spread), blending arithmetic, and how
-clip, mask and layer coverage combine, so the metric separates the two:
+The metric is the fill goldens' (golden_support.py): per pixel and
+premultiplied channel, the excess of |bezraster - Skia| over Skia's own
+error |Skia - exact|, so that bezraster may differ from Skia where Skia is
+off the ideal (its anti-aliasing at edges, its 8-bit rounding) and nowhere
+else.  Bounds (TOLERANCE), from the measurement in goldens/README.md:
 
-- interior_max: the largest |bezraster - Skia| (premultiplied channel,
-  1/255) away from edges, where no anti-aliasing is involved and both
-  renderers compute the same colour from the same inputs. "Away from
-  edges": not an edge pixel, nor next to one, nor next to a jump of more
-  than JUMP in Skia's own image (a hard stop, a repeat seam, where one
-  pixel's position decides the colour).
-- edge_mean: the mean |bezraster - Skia| over edge pixels, where the two
-  anti-aliasing methods legitimately differ (Skia is off the exact area by
-  up to 80/255 at single pixels, goldens/README.md) but only by a few
-  levels on average; a clip or mask moved by half a pixel moves every edge
-  pixel by about half its contrast.
-- psnr over all pixels and channels: the summary figure (issue target:
-  worst >= 34 dB).
+- excess_max <= 6: legit renders score at most 4 (one 8-bit step of
+  rounding each in Skia, bezraster and the stored exact image, plus the
+  occasional second step of a blend formula); every wrong render whose own
+  ideal image differs from the case's by more than 6 scores 7 or more.
+- excess_mean <= 0.3: 2.5 times the largest legit mean (0.12).
+
+PSNR against Skia over all pixels is reported too (the issue's target is a
+worst case of at least 34 dB; test_paint_goldens checks it).
 """
 
 from __future__ import annotations
@@ -33,7 +29,6 @@ from __future__ import annotations
 import copy
 import json
 import math
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -44,23 +39,18 @@ import golden_support as gs
 CASES_DIR = gs.REPO / "goldens" / "cases" / "paint"
 GENERATOR = gs.REPO / "goldens" / "generate_paint.py"
 
-#: A step in Skia's image larger than this (1/255, premultiplied channel,
-#: between 4-neighbours) is a discontinuity of the paint itself.
-JUMP = 24
-
-
-@dataclass(frozen=True)
-class Tolerance:
-    interior_max: int = 3
-    edge_mean: float = 12.0
-    psnr: float = 34.0
-
-
-TOLERANCE = Tolerance()
+TOLERANCE = gs.Tolerance(excess_max=6, excess_mean=0.3)
+#: The issue's target for the worst case.
+PSNR_TARGET = 34.0
 
 
 def case_names() -> list[str]:
     return sorted(p.stem for p in CASES_DIR.glob("*.json"))
+
+
+def case_kind(name: str) -> str:
+    """paint_<kind>_...: linear, radial, gradient, clip, layer, mask, blend."""
+    return name.split("_")[1]
 
 
 def load_scene(name: str) -> dict:
@@ -68,7 +58,7 @@ def load_scene(name: str) -> dict:
 
 
 def load_reference(name: str, which: str = "") -> np.ndarray:
-    """<name>.png (Skia) or <name>.edges.png, refused when missing or stale."""
+    """<name>.png (Skia) or <name>.exact.png, refused when missing or stale."""
     f = CASES_DIR / (f"{name}.{which}.png" if which else f"{name}.png")
     if not f.exists():
         raise gs.StaleReference(f"{f.name} is missing: run python goldens/generate_paint.py {name}")
@@ -81,60 +71,26 @@ def load_reference(name: str, which: str = "") -> np.ndarray:
     return rgba
 
 
-def _dilate(mask: np.ndarray) -> np.ndarray:
-    padded = np.pad(mask, 1)
-    out = np.zeros_like(mask)
-    for dy in (0, 1, 2):
-        for dx in (0, 1, 2):
-            out |= padded[dy:dy + mask.shape[0], dx:dx + mask.shape[1]]
-    return out
-
-
-def regions(golden: np.ndarray, edges_png: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(edge pixels, interior pixels) of a case."""
-    edges = edges_png[..., 0] > 127
-    skia = gs.premultiply(golden)
-    jumps = np.zeros(edges.shape, dtype=bool)
-    dx = np.abs(np.diff(skia, axis=1)).max(axis=-1) > JUMP
-    dy = np.abs(np.diff(skia, axis=0)).max(axis=-1) > JUMP
-    jumps[:, 1:] |= dx
-    jumps[:, :-1] |= dx
-    jumps[1:, :] |= dy
-    jumps[:-1, :] |= dy
-    return edges, ~_dilate(edges | jumps)
-
-
-@dataclass(frozen=True)
-class Measure:
-    interior_max: int
-    edge_mean: float
-    psnr: float
-    interior_pixels: int
-    edge_pixels: int
+def load_references(name: str) -> gs.References:
+    exact = load_reference(name, "exact")
+    return gs.References(load_reference(name), exact, exact)
 
 
 def psnr(a: np.ndarray, b: np.ndarray) -> float:
+    """Over all pixels and premultiplied channels, in dB."""
     mse = float(((gs.premultiply(a) - gs.premultiply(b)) ** 2).mean())
     return math.inf if mse == 0 else 10.0 * math.log10(255.0 ** 2 / mse)
 
 
-def measure(golden: np.ndarray, edges_png: np.ndarray, actual: np.ndarray) -> Measure:
-    edges, interior = regions(golden, edges_png)
-    diff = gs.pixel_diff(golden, actual)
-    return Measure(int(diff[interior].max(initial=0)),
-                   float(diff[edges].mean()) if edges.any() else 0.0,
-                   psnr(golden, actual), int(interior.sum()), int(edges.sum()))
-
-
-def violations(m: Measure, tol: Tolerance = TOLERANCE) -> list[str]:
-    bad = []
-    if m.interior_max > tol.interior_max:
-        bad.append(f"interior max {m.interior_max} > {tol.interior_max}")
-    if m.edge_mean > tol.edge_mean:
-        bad.append(f"edge mean {m.edge_mean:.2f} > {tol.edge_mean}")
-    if m.psnr < tol.psnr:
-        bad.append(f"PSNR {m.psnr:.1f} dB < {tol.psnr}")
-    return bad
+def dilate(mask: np.ndarray) -> np.ndarray:
+    """A boolean image grown by one pixel in each of the 8 directions."""
+    h, w = mask.shape
+    padded = np.pad(mask, 1)
+    out = np.zeros_like(mask)
+    for dy in range(3):
+        for dx in range(3):
+            out |= padded[dy:dy + h, dx:dx + w]
+    return out
 
 
 def render_actual(scene: dict) -> np.ndarray:
@@ -142,12 +98,13 @@ def render_actual(scene: dict) -> np.ndarray:
     return br.render(scene).to_array()
 
 
-def compare(name: str, scene: dict | None = None) -> tuple[Measure, list[str], np.ndarray]:
-    """(measure, violations, bezraster's image) of a case, or of ``scene``
-    (a changed version of it) against the case's references."""
+def compare(name: str, scene: dict | None = None):
+    """(metrics, violations, references, bezraster's image) of a case, or of
+    ``scene`` (a changed version of it) against the case's references."""
+    refs = load_references(name)
     actual = render_actual(load_scene(name) if scene is None else scene)
-    m = measure(load_reference(name), load_reference(name, "edges"), actual)
-    return m, violations(m), actual
+    m = gs.measure(refs, actual, model_allowance=False)
+    return m, gs.violations(m, TOLERANCE), refs, actual
 
 
 # --- wrong renders ----------------------------------------------------------------------
@@ -272,3 +229,13 @@ WRONG = {
     "mask mode swapped": mask_other_mode,
     "mask shifted 0.5,0.5": mask_shifted,
 }
+
+
+def render_skia(scene: dict) -> np.ndarray:
+    """Skia's straight RGBA8 render of a paint scene (goldens/generate_paint.py)."""
+    import sys
+    goldens = str(gs.REPO / "goldens")
+    if goldens not in sys.path:
+        sys.path.append(goldens)
+    from generate_paint import render_scene
+    return render_scene(scene)
