@@ -25,6 +25,8 @@ _EXPORTS = {
     "Canvas": "canvas", "parse_color": "color", "DEFAULT_TOLERANCE": "flatten",
     "coverage_mask": "raster", "render": "scene", "UnsupportedSVGWarning": "svg",
     "render_svg": "svg",
+    # Paint beyond flat colour.
+    "BLEND_MODES": "paint", "LinearGradient": "paint", "RadialGradient": "paint",
     # Many inputs, on this machine or a Dask cluster (dask is imported only then).
     "render_many": "many",
     # Explanatory figures (br.figures.anatomy(...), ...).
@@ -59,6 +61,7 @@ if TYPE_CHECKING:  # what static checkers and IDEs see; nothing is imported at r
     from .color import parse_color
     from .flatten import DEFAULT_TOLERANCE
     from .many import render_many
+    from .paint import BLEND_MODES, LinearGradient, RadialGradient
     from .path import Path
     from .pen import PathPen
     from .raster import coverage_mask
