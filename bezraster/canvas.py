@@ -108,7 +108,7 @@ class Canvas:
             self._pixels, verbs, points, MAX_COORDINATE, plan.tolerance, plan.clip,
             plan.radius, style.join, style.cap, style.miter_limit, style.dash,
             style.dash_phase, float(MAX_DASHES), plan.hairline, plan.extend, plan.matrix,
-            MAX_OUTLINE_VERTICES, bool(antialias), premul, _scratch())
+            MAX_OUTLINE_VERTICES, plan.corners, bool(antialias), premul, _scratch())
         _keep_scratch(scratch)
         if bad >= 0:
             raise bad_point_error(points, bad, "Canvas.stroke")

@@ -54,6 +54,7 @@ MAX_OUTLINE_VERTICES = _outline.MAX_OUTLINE_VERTICES
 CULL_MARGIN = 2.0
 
 _NO_DASH = np.zeros(0)
+_NO_CORNERS = np.zeros((0, 2))  # no canvas: the pen is not bounded
 _IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
 
 
@@ -148,6 +149,7 @@ class StrokePlan(NamedTuple):
     coverage: float       # alpha scale of a hairline (1 for true strokes)
     extend: float         # hairline cap extension, device pixels (kernels/hairline.py)
     matrix: np.ndarray    # user to device
+    corners: np.ndarray   # the canvas's corners (grown by CULL_MARGIN) in user space
 
 
 def _fast_len(x: float, y: float) -> float:
@@ -180,8 +182,20 @@ def plan_stroke(style: StrokeStyle, matrix, tolerance: float, width: int, height
     extend = float(HAIRLINE_CAP_EXTENSION[style.cap]) if hairline else 0.0
     reach = 1.0 if hairline else 0.5 * w * s * max(style.miter_limit, math.sqrt(2.0))
     clip = _user_clip(a, b, c, d, e, f, det, width, height, reach + CULL_MARGIN)
+    corners = _user_corners(a, b, c, d, e, f, det, width, height, CULL_MARGIN)
     return StrokePlan(tolerance / s, clip, 0.5 * w, hairline, coverage, extend,
-                      np.array((a, b, c, d, e, f), dtype=np.float64))
+                      np.array((a, b, c, d, e, f), dtype=np.float64), corners)
+
+
+def _user_corners(a, b, c, d, e, f, det, width, height, margin) -> np.ndarray:
+    """The corners of the device box grown by ``margin``, mapped back to
+    user space: (4, 2)."""
+    corners = []
+    for x in (-margin, width + margin):
+        for y in (-margin, height + margin):
+            x0, y0 = x - e, y - f
+            corners.append(((d * x0 - c * y0) / det, (-b * x0 + a * y0) / det))
+    return np.array(corners)
 
 
 def _user_clip(a, b, c, d, e, f, det, width, height, margin) -> np.ndarray:
@@ -189,15 +203,8 @@ def _user_clip(a, b, c, d, e, f, det, width, height, margin) -> np.ndarray:
     bounding box).  Curves beyond it are culled, dashed ones too: the
     dashes that follow a culled curve are placed by its arc length
     (kernels/dash.py)."""
-    xs = (-margin, width + margin)
-    ys = (-margin, height + margin)
-    ux, uy = [], []
-    for x in xs:
-        for y in ys:
-            x0, y0 = x - e, y - f
-            ux.append((d * x0 - c * y0) / det)
-            uy.append((-b * x0 + a * y0) / det)
-    return np.array([min(ux), min(uy), max(ux), max(uy)])
+    corners = _user_corners(a, b, c, d, e, f, det, width, height, margin)
+    return np.concatenate((corners.min(axis=0), corners.max(axis=0)))
 
 
 def hairline_color(rgba: tuple[float, float, float, float], coverage: float):
@@ -232,7 +239,7 @@ def outline_arrays(verbs: np.ndarray, points: np.ndarray, style: StrokeStyle,
     verts, starts, refused, amount = stroke_outline(
         verbs, points, tolerance, no_clip, 0.5 * style.width, style.join, style.cap,
         style.miter_limit, style.dash, style.dash_phase, float(MAX_DASHES), False, 0.0,
-        np.array(_IDENTITY), MAX_OUTLINE_VERTICES)
+        np.array(_IDENTITY), MAX_OUTLINE_VERTICES, _NO_CORNERS)
     if refused:
         raise ValueError(refusal(refused, amount, dash))
     return verts, starts

@@ -298,3 +298,106 @@ return [int(alpha.min()), int(alpha.max())]
 """, limit)
     assert_bounded(result, "drawn")
     assert 127 <= result["value"][0] <= result["value"][1] <= 128
+
+
+# --- very wide pens: bounded by the canvas's reach -------------------------
+
+@pytest.mark.parametrize("width", [1e12, 1e14])
+def test_a_pen_wider_than_everything_covers_the_canvas(limit, width):
+    """The issue's reproducer: a circle of radius 20 stroked 1e12 wide (out
+    of memory in 1 s before; 1e14: 8.9 s and 2.5 GB).  Every canvas point is
+    within the pen of the circle: every pixel is covered."""
+    result = run_limited(f"""
+canvas = br.Canvas(64, 64)
+canvas.stroke(br.Path.circle(32, 32, 20), "black", width={width!r})
+alpha = canvas.to_array()[..., 3]
+return [int(alpha.min()), int(alpha.max())]
+""", limit)
+    assert_bounded(result, "drawn")
+    assert result["value"] == [255, 255]
+
+
+def covered_by(points, segments, r, cone=None):
+    """For each point: inside the union of the segments' rectangles (butt
+    ends, half-width r), or of the cone (apex, direction a, direction b)
+    between two rays, which is what a miter or bevel of a pen far wider
+    than the canvas covers near its corner."""
+    inside = np.zeros(len(points), dtype=bool)
+    for (x0, y0), (x1, y1) in segments:
+        d = np.array([x1 - x0, y1 - y0], dtype=float)
+        length = np.hypot(*d)
+        d /= length
+        rel = points - (x0, y0)
+        along = rel @ d
+        across = rel @ (-d[1], d[0])
+        inside |= (along >= 0) & (along <= length) & (np.abs(across) <= r)
+    if cone is not None:
+        apex, a, b = (np.asarray(v, dtype=float) for v in cone)
+        rel = points - apex
+        cross = lambda u, v: u[..., 0] * v[1] - u[..., 1] * v[0]
+        inside |= (cross(rel, a) * cross(a, b) <= 0) & (cross(rel, b) * cross(b, a) <= 0)
+    return inside
+
+
+def pixel_truth(width, height, segments, r, cone=None):
+    """Pixels wholly inside (True), wholly outside (False), or crossed by the
+    boundary (None): corners tested with covered_by."""
+    ys, xs = np.mgrid[0:height + 1, 0:width + 1]
+    at = covered_by(np.column_stack([xs.ravel(), ys.ravel()]).astype(float), segments, r,
+                    cone).reshape(height + 1, width + 1)
+    full = at[:-1, :-1] & at[1:, :-1] & at[:-1, 1:] & at[1:, 1:]
+    empty = ~(at[:-1, :-1] | at[1:, :-1] | at[:-1, 1:] | at[1:, 1:])
+    return full, empty
+
+
+@pytest.mark.parametrize("join", ["miter", "bevel", "round"])
+@pytest.mark.parametrize("width", [1e6, 1e12])
+def test_wide_pens_on_open_paths_are_exact(width, join):
+    """Pens that do not cover everything.  A butt-capped segment is a strip;
+    a corner adds the cone between its normals on the outer side (miter,
+    bevel and round alike, seen from a canvas the pen dwarfs).  Pixels
+    wholly inside must be full and pixels wholly outside empty; pixels the
+    boundary crosses are not judged (the strip's edges are pixel-aligned,
+    the cone's are not).  The corner turns 15 degrees between long
+    segments: at sharper corners, with a pen wider than its segments, the
+    stroker itself (kernels/stroke.py) loses area whatever the bound."""
+    canvas = br.Canvas(64, 64)
+    canvas.stroke(br.Path.from_svg("M 20 32 L 44 32"), "black", width=width, join=join)
+    alpha = canvas.to_array()[..., 3]
+    full, empty = pixel_truth(64, 64, [((20, 32), (44, 32))], width / 2)
+    assert (alpha[full] == 255).all() and (alpha[empty] == 0).all()
+    assert full.sum() == 24 * 64
+    corner = [(-100, 32), (32, 32), (164, 67)]
+    canvas = br.Canvas(64, 64)
+    canvas.stroke(br.Path.from_svg("M -100 32 L 32 32 L 164 67"), "black", width=width,
+                  join=join)
+    alpha = canvas.to_array()[..., 3]
+    a, b = (132.0, 0.0), (132.0, 35.0)  # the segments' directions
+    normals = ((a[1], -a[0]), (b[1], -b[0]))  # towards the outer side
+    full, empty = pixel_truth(64, 64, list(zip(corner, corner[1:])), width / 2,
+                              (corner[1], *normals))
+    assert (alpha[full] == 255).all() and (alpha[empty] == 0).all()
+    assert full.sum() > 60 * 64 - 1 and empty.sum() == 0
+
+
+@pytest.mark.parametrize("join", ["miter", "bevel", "round"])
+def test_a_bounded_pen_reaches_past_every_join(join):
+    """The bounded pen (kernels/outline.py) is at least D / c: D the largest
+    distance from the path's control box to the canvas corners, c the
+    narrowest join's reach over the pen, cos(t / 2) for a bevel of turn t
+    (here 126.9 degrees: 0.447), 1 for miters within the limit and round
+    joins; a bound without c leaves the bevel's far edge inside the
+    canvas."""
+    from bezraster.kernels import outline
+    path = br.Path.from_svg("M 20 20 L 44 32 L 20 44")
+    canvas_corners = np.array([(-2.0, -2.0), (-2.0, 66.0), (66.0, -2.0), (66.0, 66.0)])
+    verts = np.array([(20.0, 20.0), (44.0, 32.0), (20.0, 44.0)])
+    corner = np.ones(3, dtype=np.uint8)
+    joins = {"miter": 0, "round": 1, "bevel": 2}
+    r = outline.bounded_pen(path.points, canvas_corners, verts, corner, np.array([0]),
+                            np.array([3]), np.zeros(1, dtype=np.uint8), 1e12, joins[join],
+                            4.0, 0.01)
+    reach = math.hypot(66 - 20, 66 - 20)
+    c = math.sin(math.atan2(12, 24)) if join == "bevel" else 1.0  # cos(t / 2)
+    assert round(c, 3) == (0.447 if join == "bevel" else 1.0)
+    assert reach / c <= r <= 2.0 * reach / c + 1e-9

@@ -17,7 +17,8 @@ from .composite import composite_spans
 from .dash import dash_count, dash_polylines
 from .exact import exact_cells
 from .flatten import flatten_path_measured, flatten_path_sized
-from .outline import REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_outline
+from .outline import (REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_outline,
+                      bounded_pen)
 from .scan import cell_bound, cells_of, cells_to_spans
 
 #: Paths with more cells than this keep plain accumulation even where they
@@ -146,7 +147,7 @@ def _map_points(verts, matrix):
 
 @kernel
 def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern, phase,
-                   max_dashes, hairline, extend, matrix, budget):
+                   max_dashes, hairline, extend, matrix, budget, corners):
     """Outline polygons of a stroked path, in device space.
 
     The path is flattened, dashed and stroked in user space (so the pen is
@@ -156,7 +157,8 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
     REFUSED_DASHES when the pattern would make more than ``max_dashes``
     dashes (amount: how many), REFUSED_CENTRE or REFUSED_OUTLINE when the
     centre line or the outline would be over ``budget`` vertices (amount:
-    at least how many).
+    at least how many).  ``corners``: the canvas's corners in user space,
+    to bound pens far wider than it (kernels/outline.py), or none.
     """
     # Tangent stubs orient caps and joins; a hairline has neither (Skia draws
     # its segments, chords included, as they come).  Culled pieces keep
@@ -180,6 +182,9 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
                     float(verts.shape[0]))
     if hairline:
         verts = _map_points(verts.copy(), matrix)
+    else:
+        r = bounded_pen(points, corners, verts, corner, begin, end, closed, r, join,
+                        miter_limit, tol)
     outline, ostarts, over = bounded_outline(verts, corner, begin, end, closed, r, join, cap,
                                              miter_limit, tol, hairline, extend, budget)
     if over > 0:
@@ -191,8 +196,8 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
 
 @kernel
 def stroke_path(pixels, verbs, points, limit, tol, clip, r, join, cap, miter_limit,
-                pattern, phase, max_dashes, hairline, extend, matrix, budget, antialias,
-                color, scratch):
+                pattern, phase, max_dashes, hairline, extend, matrix, budget, corners,
+                antialias, color, scratch):
     """Stroke a path into ``pixels`` (see stroke_outline and fill_path).
 
     Returns (bad, refused, amount, scratch): bad as in fill_path; refused
@@ -203,7 +208,8 @@ def stroke_path(pixels, verbs, points, limit, tol, clip, r, join, cap, miter_lim
         return bad, 0, 0.0, scratch
     outline, starts, refused, amount = stroke_outline(verbs, points, tol, clip, r, join, cap,
                                                       miter_limit, pattern, phase, max_dashes,
-                                                      hairline, extend, matrix, budget)
+                                                      hairline, extend, matrix, budget,
+                                                      corners)
     if refused:
         return -1, refused, amount, scratch
     # Parts of an outline often overlap (subpaths, dashes, loops): where they

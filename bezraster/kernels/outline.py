@@ -18,6 +18,21 @@ stroke that would need more is refused before it is built, cheaply:
 
 The bound of step 2 is what makes a million round-capped dashes cost
 milliseconds to refuse instead of minutes to count.
+
+Pens wider than the canvas
+--------------------------
+A stroke is the union of pieces each anchored at a point P of the path and
+scaled by the pen radius r from P: the normal segment P +- r n, the join
+at a corner (a sector, a miter's kite, a bevel's triangle) and the caps.
+If every canvas point lies within D of every path point, a piece cut down
+to the ball of radius D around P is the same for every r' >= D / c, c the
+piece's smallest radial extent over r: 1 for normal segments, sectors,
+kites (their far edges are tangent to the unit circle) and caps, cos(t/2)
+for a bevel of turn t (and a miter beyond its limit).  So inside the
+canvas the stroke with r' = min(r, PEN_SAFETY D / c) is the stroke with
+r: a pen of 1e12 around a circle of radius 20 is drawn as one of about 150,
+which covers the canvas just the same (bounded_pen).  D is measured from
+the control points' box to the canvas corners, both in user space.
 """
 
 from __future__ import annotations
@@ -28,10 +43,14 @@ import numpy as np
 
 from ._jit import kernel
 from .hairline import hairline_polylines
-from .stroke import CAP_ROUND, JOIN_ROUND, arc_steps, stroke_polylines
+from .stroke import CAP_ROUND, JOIN_MITER, JOIN_ROUND, arc_steps, stroke_polylines
 
 #: Most vertices of one stroke's outline (float64 pairs: 128 MiB).
 MAX_OUTLINE_VERTICES = 1 << 23
+
+#: How much wider than needed a bounded pen is (module notes): a margin for
+#: join directions taken from other vertices than bounded_pen's.
+PEN_SAFETY = 2.0
 
 #: Refusal codes of the stroke pipeline (fill.stroke_outline).
 REFUSED_DASHES = 1    # the pattern would make over max_dashes dashes
@@ -48,14 +67,22 @@ def _turn(ax, ay, bx, by, cx, cy):
 
 
 @kernel
-def _polyline_lower_bound(verts, corner, a, b, closed, r, join, cap, tol, eps, idx):
-    """Outline vertices polyline verts[a:b] makes at least (module notes)."""
+def _distinct(verts, a, b, eps, idx):
+    """Indices of verts[a:b] without repeats within eps (the stroker merges
+    those) into idx; returns their count."""
     m = 0
-    for i in range(a, b):  # distinct vertices, as the stroker merges them
+    for i in range(a, b):
         if m == 0 or (abs(verts[i, 0] - verts[idx[m - 1], 0]) > eps
                       or abs(verts[i, 1] - verts[idx[m - 1], 1]) > eps):
             idx[m] = i
             m += 1
+    return m
+
+
+@kernel
+def _polyline_lower_bound(verts, corner, a, b, closed, r, join, cap, tol, eps, idx):
+    """Outline vertices polyline verts[a:b] makes at least (module notes)."""
+    m = _distinct(verts, a, b, eps, idx)
     if m == 1:
         dot = cap == CAP_ROUND and (closed or b - a > 1)
         return arc_steps(2.0 * math.pi, r, tol) if dot else 0
@@ -119,3 +146,64 @@ def bounded_outline(verts, corner, begin, end, closed, r, join, cap, limit, tol,
             return out[:n], starts[:nc + 1], 0
         size = max(size, n)
         contours = max(contours, nc + 1)
+
+
+@kernel
+def _canvas_reach(points, corners):
+    """Largest distance from the box of ``points`` to the ``corners``."""
+    x0 = y0 = math.inf
+    x1 = y1 = -math.inf
+    for i in range(points.shape[0]):
+        x0 = min(x0, points[i, 0])
+        x1 = max(x1, points[i, 0])
+        y0 = min(y0, points[i, 1])
+        y1 = max(y1, points[i, 1])
+    reach = 0.0
+    for k in range(corners.shape[0]):
+        cx, cy = corners[k, 0], corners[k, 1]
+        reach = max(reach, math.hypot(max(abs(cx - x0), abs(cx - x1)),
+                                      max(abs(cy - y0), abs(cy - y1))))
+    return reach
+
+
+@kernel
+def _narrowest_join(verts, corner, begin, end, closed, join, limit, eps):
+    """The smallest cos(t / 2) over the bevels (and miters beyond the limit)
+    of these polylines, t the turn; 1 when there are none."""
+    idx = np.empty(verts.shape[0] + 1, dtype=np.int64)
+    c = 1.0
+    for i in range(begin.shape[0]):
+        m = _distinct(verts, begin[i], end[i], eps, idx)
+        is_closed = closed[i] != 0
+        first, last = (0, m) if is_closed else (1, m - 1)
+        for k in range(first, last):
+            v = idx[k]
+            if not (corner[v] or k == 0):
+                continue  # inside a flattened curve: a round join
+            p = idx[k - 1] if k > 0 else idx[m - 1]
+            q = idx[k + 1] if k + 1 < m else idx[0]
+            theta = _turn(verts[p, 0], verts[p, 1], verts[v, 0], verts[v, 1], verts[q, 0],
+                          verts[q, 1])
+            cos_half = math.cos(0.5 * theta)
+            if cos_half <= 1e-12:
+                continue  # a full turn back: the bevel has no area
+            if join == JOIN_MITER and limit > 1.0 and cos_half * limit >= 1.0:
+                continue
+            c = min(c, cos_half)
+    return c
+
+
+@kernel
+def bounded_pen(points, corners, verts, corner, begin, end, closed, r, join, limit, tol):
+    """The pen radius to build the outline with (module notes): r, or less
+    when r is far wider than the canvas ``corners`` (user space; none: r)
+    are from the path's control ``points``."""
+    if corners.shape[0] == 0:
+        return r
+    reach = _canvas_reach(points, corners)
+    if r <= PEN_SAFETY * reach:
+        return r
+    c = 1.0
+    if join != JOIN_ROUND:
+        c = _narrowest_join(verts, corner, begin, end, closed, join, limit, tol * 1e-3)
+    return min(r, PEN_SAFETY * reach / c)
