@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -30,10 +31,11 @@ HEAVY = ("numba", "bezraster.canvas", "bezraster.kernels", "bezraster.figures",
          "jsonschema", "PIL", "fontTools", "skia")
 
 
-def _python(code: str, env: dict | None = None, check: bool = True):
-    """Run ``code`` in a fresh interpreter from the repository root."""
-    full_env = {**os.environ, "PYTHONPATH": ROOT, **(env or {})}
-    proc = subprocess.run([sys.executable, "-c", textwrap.dedent(code)], cwd=ROOT,
+def _python(code: str, env: dict | None = None, check: bool = True, root: str = ROOT):
+    """Run ``code`` in a fresh interpreter, importing bezraster from ``root``."""
+    full_env = {**os.environ, "PYTHONPATH": str(root), **(env or {})}
+    full_env = {k: v for k, v in full_env.items() if v is not None}  # None: unset
+    proc = subprocess.run([sys.executable, "-c", textwrap.dedent(code)], cwd=root,
                           env=full_env, capture_output=True, text=True, timeout=900)
     if check:
         assert proc.returncode == 0, proc.stderr[-3000:]
@@ -155,6 +157,33 @@ def test_a_short_compile_shows_no_notice(tmp_path):
     quick = _python(NOTICE_PROBE.format(after=1e9), {"NUMBA_CACHE_DIR": str(tmp_path)})
     assert json.loads(quick.stdout)["compiles"] >= 2
     assert _jit.NOTICE not in quick.stderr
+
+
+@needs_jit
+def test_kernels_compiled_at_build_time_are_used_elsewhere(tmp_path):
+    # setup.py compiles into the built package's kernels/_prebuilt; installed
+    # somewhere else (numba names its cache after the source folder), an
+    # empty cache starts from those kernels and nothing compiles.
+    def copy_package(into):
+        shutil.copytree(os.path.join(ROOT, "bezraster"), into / "bezraster",
+                        ignore=shutil.ignore_patterns("__pycache__", "_prebuilt"))
+    build, site = tmp_path / "build", tmp_path / "site"
+    copy_package(build)
+    prebuilt = build / "bezraster" / "kernels" / "_prebuilt"
+    built = _python(NOTICE_PROBE.format(after=1e9), {"NUMBA_CACHE_DIR": str(prebuilt)},
+                    root=build)
+    assert json.loads(built.stdout)["compiles"] >= 2
+    copy_package(site)
+    shutil.copytree(prebuilt, site / "bezraster" / "kernels" / "_prebuilt")
+    installed = _python(NOTICE_PROBE.format(after=1e9), {"NUMBA_CACHE_DIR": None}, root=site)
+    assert json.loads(installed.stdout)["compiles"] == 0, installed.stderr
+    assert list((site / "bezraster" / "kernels" / "__pycache__").glob("bezraster-kernels-*"))
+    # Sources that differ from the build's: the copy is not taken, kernels compile.
+    fill = site / "bezraster" / "kernels" / "fill.py"
+    fill.write_text(fill.read_text() + "\n# edited\n")
+    shutil.rmtree(site / "bezraster" / "kernels" / "__pycache__")
+    edited = _python(NOTICE_PROBE.format(after=1e9), {"NUMBA_CACHE_DIR": None}, root=site)
+    assert json.loads(edited.stdout)["compiles"] >= 2
 
 
 # Everything the public API draws with, in the types real calls pass.

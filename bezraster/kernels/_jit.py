@@ -17,7 +17,8 @@ The base directory is ``NUMBA_CACHE_DIR`` when set, else the package's own
 ``kernels/__pycache__`` when writable, else a per-user cache directory.
 When none is writable (a read-only install with a read-only home),
 compiling without a cache is the fallback: slower starts, but import never
-fails.
+fails.  A wheel built by setup.py carries the kernels compiled at build
+time (``kernels/_prebuilt``); an empty cache starts as a copy of them.
 
 Under ``NUMBA_DISABLE_JIT=1`` numba returns the plain Python functions, which
 is how CI keeps the kernels honest as ordinary Python.
@@ -33,6 +34,7 @@ import time
 from pathlib import Path
 
 import numba
+import numba.core.caching
 import numba.core.config
 import numba.core.event
 from numba.core import types
@@ -40,6 +42,8 @@ from numba.core.registry import CPUDispatcher
 
 _HERE = Path(__file__).parent
 _PREFIX = "bezraster-kernels-"
+#: Kernels compiled when the wheel was built (setup.py), absent otherwise.
+_PREBUILT = _HERE / "_prebuilt"
 
 
 def _writable(folder: Path) -> bool:
@@ -67,8 +71,35 @@ def _cache_dir() -> str | None:
             for old in base.glob(_PREFIX + "*"):  # other source versions
                 if old.name != _PREFIX + digest:
                     shutil.rmtree(old, ignore_errors=True)
+            _adopt_prebuilt(base / (_PREFIX + digest))
             return str(base / (_PREFIX + digest))
     return None
+
+
+def _adopt_prebuilt(target: Path) -> None:
+    """Start an empty cache from the kernels compiled when the wheel was
+    built (see setup.py), if it holds them for these sources.
+
+    numba files a function's cache under a name made from its source
+    folder's path, which differs between the build and the install, so the
+    files are copied under this install's name.  numba still checks its
+    version, the CPU and each function's source before using an entry.
+    """
+    source = _PREBUILT / target.name
+    if target.exists() or target.parent == _PREBUILT or not source.is_dir():
+        return
+    folders = [d for d in source.iterdir() if d.is_dir()]
+    locator = getattr(numba.core.caching, "UserProvidedCacheLocator", None) or \
+        getattr(numba.core.caching, "_UserProvidedCacheLocator", None)
+    if len(folders) != 1 or locator is None:
+        return
+    subpath = locator.get_suitable_cache_subpath(str(_HERE / "fill.py"))
+    staging = target.parent / f".{target.name}.{os.getpid()}"  # complete, then renamed
+    try:
+        shutil.copytree(folders[0], staging / subpath)
+        os.rename(staging, target)
+    except OSError:  # another process was quicker, or no room: compile as usual
+        shutil.rmtree(staging, ignore_errors=True)
 
 
 _CACHE_DIR = None if numba.core.config.DISABLE_JIT else _cache_dir()
