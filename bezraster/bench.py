@@ -557,5 +557,10 @@ def main(argv=None) -> int:
     return 0
 
 
+# The paint scenes: h, i, j (a gradient, a clip, a layer).
+from .bench_paint import register as _register_paint_scenes  # noqa: E402
+
+_register_paint_scenes(SCENES)
+
 if __name__ == "__main__":
     sys.exit(main())

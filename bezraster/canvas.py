@@ -171,6 +171,7 @@ class Canvas:
         except BaseException:
             self._layers = self._layers[:self._layers.index(layer)]
             self._clip = layer.clip
+            layer.release()
             raise
         _layers.end_layer(self, layer)
 

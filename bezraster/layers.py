@@ -7,18 +7,20 @@ is in effect.  Paths go through the same scan conversion (coverage spans),
 then kernels/paint.py paints the spans.
 
 Clip.  ``Canvas.clip(path)`` multiplies the current clip by the path's exact
-area coverage (as Skia's anti-aliased clips multiply coverage): a float32
-coverage map over the clip's bounding box, never the canvas.  Paths drawn
-while it holds are scan converted on a raster of that box only (the path
-translated to its corner), so their cost is bounded by the box, and a path
-whose control points lie wholly outside it does no raster work at all.
+area coverage (as Skia's anti-aliased clips multiply coverage), kept as
+sorted coverage runs (kernels/paint.py): memory grows with the clip's edges
+and rows, never with the canvas.  Paths drawn while it holds are scan
+converted on a raster of its bounding box only (the path translated to its
+corner), so their cost is bounded by the box, and a path whose control
+points lie wholly outside it does no raster work at all.
 ``Canvas.saved()`` restores the clip on exit.
 
 Layer.  ``Canvas.layer(...)`` starts an isolated group: a transparent
 buffer that later drawing goes into.  It grows with what is drawn (at least
-doubling a side when it grows, so growing costs amortised linear time), up
-to the clip's box at the layer's start: memory follows the drawn extent,
-not the canvas.  On exit it is composited onto what is below with its
+doubling a side when it grows, so growing costs amortised linear time; to
+all of the limit once it would hold a quarter of it), up to the clip's box
+at the layer's start: memory follows the drawn extent (at most 4 times its
+area), not the canvas.  On exit it is composited onto what is below with its
 opacity, blend mode and mask, through the clip of its start; the clip set
 inside it ends with it.  A mask is a Path (its coverage) or a Canvas
 (luminance: 0.2126 R + 0.7152 G + 0.0722 B of its premultiplied pixels, as
@@ -29,48 +31,58 @@ canvas.
 from __future__ import annotations
 
 import math
+import threading
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
 
+from . import canvas as _canvas  # partly initialised here (it imports us): used at call time
 from .flatten import check_tolerance
 from .kernels import fill as _fill
 from .kernels import paint as _k
 from .paint import Source, check_blend, source_of
 from .path import check_matrix
-from .raster import MAX_COORDINATE, bad_point_error, check_device_points, check_fill_rule, \
-    path_arrays
+from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule, path_arrays
 from .stroke import MAX_DASHES, prepare_stroke
 
 MASK_MODES = ("luminance", "alpha")
 
-_NO_MAP = np.zeros((0, 0), dtype=np.float32)
+_NO_RUNS = (np.zeros((0, 3), dtype=np.int64), np.zeros(0), np.zeros(1, dtype=np.int64))
 _NO_IMAGE = np.zeros((0, 0), dtype=np.uint32)
 _NO_PARAMS = np.zeros(_k.N_PARAMS)
 _NO_INTERVALS = (np.zeros(1), np.zeros((1, 4)), np.zeros((1, 4)))
 
 
 class Clip(NamedTuple):
-    """Coverage multipliers (float32, (h, w)) of the device box at (x0, y0);
-    ``mask`` None: fully open within the box (a layer's view of the clip it
-    began under, which applies when the layer is composited)."""
-    mask: np.ndarray | None
-    x0: int
-    y0: int
-    x1: int
-    y1: int
+    """Coverage as sorted runs (kernels/paint.py): device positions (m, 3)
+    (row, x0, x1), coverage (m,), and ``rows[r]``, the first run of device
+    row y0 + r; ``box`` bounds them.  ``pos`` None: fully open within the box
+    (a layer's view of the clip it began under, which applies when the layer
+    is composited)."""
+    pos: np.ndarray | None
+    cov: np.ndarray | None
+    rows: np.ndarray | None
+    box: tuple
 
     @property
-    def box(self) -> tuple[int, int, int, int]:
-        return self.x0, self.y0, self.x1, self.y1
+    def y0(self) -> int:
+        return self.box[1]
 
 
-def _clip_of(mask: np.ndarray, x0: int, y0: int) -> Clip:
-    h, w = mask.shape
-    return Clip(mask, x0, y0, x0 + w, y0 + h)
+EMPTY_CLIP = Clip(None, None, None, (0, 0, 0, 0))
 
 
-EMPTY_CLIP = Clip(None, 0, 0, 0, 0)
+def _clip_of(pos: np.ndarray, cov: np.ndarray) -> Clip:
+    """The Clip of sorted device runs (EMPTY_CLIP when there are none)."""
+    if pos.shape[0] == 0:
+        return EMPTY_CLIP
+    box = (int(pos[:, 1].min()), int(pos[0, 0]), int(pos[:, 2].max()), int(pos[-1, 0]) + 1)
+    return Clip(pos, cov, _k.row_index(pos), box)
+
+
+def _open(box) -> Clip:
+    return EMPTY_CLIP if box is None else Clip(None, None, None, box)
 
 
 def _intersect(a, b):
@@ -78,6 +90,10 @@ def _intersect(a, b):
     x0, y0 = max(a[0], b[0]), max(a[1], b[1])
     x1, y1 = min(a[2], b[2]), min(a[3], b[3])
     return (x0, y0, x1, y1) if x1 > x0 and y1 > y0 else None
+
+
+def _area(box) -> int:
+    return (box[2] - box[0]) * (box[3] - box[1])
 
 
 class Layer:
@@ -115,11 +131,55 @@ class Layer:
                 if grown[hi] > old[hi]:
                     grown[hi] = max(grown[hi], old[hi] + size)
             box = _intersect(grown, self.limit)
-        pixels = np.zeros((box[3] - box[1], box[2] - box[0]), dtype=np.uint32)
+            if 4 * _area(box) > _area(self.limit):  # near the limit: one last growth
+                box = self.limit
+        pixels = _take_buffer(box[3] - box[1], box[2] - box[0])
         if old is not None:
             pixels[old[1] - box[1]:old[3] - box[1], old[0] - box[0]:old[2] - box[0]] = \
                 self.pixels
+            _give_back(self.pixels)
         self.pixels, self.x0, self.y0 = pixels, box[0], box[1]
+
+    def release(self) -> None:
+        """Hand the buffer back to the pool (the layer is done)."""
+        if self.pixels.size:
+            _give_back(self.pixels)
+        self.pixels = np.zeros((0, 0), dtype=np.uint32)
+
+
+# Layer buffers are reused, cleared, within a thread: fresh memory costs a
+# page fault per 4 KiB on first touch, several times the cost of clearing it
+# (canvas.py keeps its sweep buffer for the same reason).  Buffers over
+# POOL_KEEP_BYTES are not kept, nor more than POOL_SIZE.
+POOL_KEEP_BYTES = 64 << 20
+POOL_SIZE = 4
+_pool = threading.local()
+
+
+def _take_buffer(h: int, w: int) -> np.ndarray:
+    """An all-zero (h, w) uint32 array, from the pool when one is big enough."""
+    free = getattr(_pool, "free", None) or []
+    for i, flat in enumerate(free):
+        if h * w <= flat.size <= 4 * h * w:
+            del free[i]
+            pixels = flat[:h * w].reshape(h, w)
+            pixels.fill(0)
+            return pixels
+    return np.zeros((h, w), dtype=np.uint32)
+
+
+def _give_back(pixels: np.ndarray) -> None:
+    flat = pixels.base if pixels.base is not None else pixels.reshape(-1)
+    while flat.base is not None:  # the whole allocation, not a view of it
+        flat = flat.base
+    if flat.nbytes > POOL_KEEP_BYTES:
+        return
+    free = getattr(_pool, "free", None)
+    if free is None:
+        free = _pool.free = []
+    if len(free) >= POOL_SIZE:
+        free.pop(0)
+    free.append(flat.reshape(-1))
 
 
 # ----------------------------------------------------------------- the state
@@ -138,82 +198,107 @@ def _target(canvas, pos: np.ndarray, rx: int, ry: int):
     if not canvas._layers:
         return canvas._pixels, 0, 0
     layer = canvas._layers[-1]
-    layer.include((int(pos[:, 1].min()) + rx, int(pos[:, 0].min()) + ry,
-                   int(pos[:, 2].max()) + rx, int(pos[:, 0].max()) + ry + 1))
+    x0, y0, x1, y1 = _k.span_box(pos)
+    layer.include((int(x0) + rx, int(y0) + ry, int(x1) + rx, int(y1) + ry))
     return layer.pixels, layer.x0, layer.y0
 
 
-def _sample(clip: Clip, box) -> np.ndarray:
-    """The clip's coverage over ``box`` (zero outside the clip's own box)."""
-    x0, y0, x1, y1 = box
-    out = np.zeros((y1 - y0, x1 - x0), dtype=np.float32)
-    common = _intersect(box, clip.box)
-    if common is not None:
-        cx0, cy0, cx1, cy1 = common
-        out[cy0 - y0:cy1 - y0, cx0 - x0:cx1 - x0] = 1.0 if clip.mask is None else \
-            clip.mask[cy0 - clip.y0:cy1 - clip.y0, cx0 - clip.x0:cx1 - clip.x0]
-    return out
+def _empty(clip: Clip) -> bool:
+    x0, y0, x1, y1 = clip.box
+    return x1 <= x0 or y1 <= y0
+
+
+def _times(a: Clip, b: Clip | None) -> Clip:
+    """The product of clip ``a`` and the clip ``b`` it is drawn within (None:
+    no clip; open: a, which was made within b's box)."""
+    if b is None:
+        return a
+    if _empty(a) or _empty(b):
+        return EMPTY_CLIP
+    if a.pos is None or b.pos is None:
+        return b if a.pos is None else a
+    pos, cov = _k.intersect_runs(a.pos, a.cov, a.rows, a.y0, b.pos, b.cov, b.rows, b.y0)
+    return _clip_of(pos, cov)
+
+
+def _current_target(canvas):
+    """(pixels, x0, y0) of where drawing goes now, without growing it."""
+    if not canvas._layers:
+        return canvas._pixels, 0, 0
+    layer = canvas._layers[-1]
+    return layer.pixels, layer.x0, layer.y0
+
+
+def _clip_args(clip):
+    """(use runs, (positions, coverage, row index), first row) for the kernels."""
+    if clip is None or clip.pos is None:
+        return False, _NO_RUNS, 0
+    return True, (clip.pos, clip.cov, clip.rows), int(clip.y0)
 
 
 def paint_spans(canvas, pos, cov, rx: int, ry: int, source, blend: int, alpha: float = 1.0,
                 image=_NO_IMAGE, ix: int = 0, iy: int = 0, coverage=None) -> None:
     """Paint spans (raster coordinates, device = raster + (rx, ry)) with
     ``source`` through the canvas's clip, or through ``coverage`` (a Clip)
-    when given, into the current target."""
+    when given, into the current target (grown to hold them)."""
     if pos.shape[0] == 0:
         return
     target, tx, ty = _target(canvas, pos, rx, ry)
-    cmap = canvas._clip if coverage is None else coverage
-    use_map = cmap is not None and cmap.mask is not None
-    mask, cx, cy = (cmap.mask, cmap.x0, cmap.y0) if use_map else (_NO_MAP, 0, 0)
-    _k.paint_spans(target, int(tx), int(ty), pos, cov, int(rx), int(ry), mask, int(cx),
-                   int(cy), use_map, source.shader, int(source.solid), source.params,
-                   source.ts, source.fs, source.bs, source.spread, image, int(ix), int(iy),
-                   float(alpha), blend)
-
-
-def _scratch():
-    from .canvas import _scratch
-    return _scratch()
-
-
-def _keep(scratch) -> None:
-    from .canvas import _keep_scratch
-    _keep_scratch(scratch)
+    runs, (cpos, ccov, crows), cy = _clip_args(canvas._clip if coverage is None else coverage)
+    _k.paint_spans(target, int(tx), int(ty), pos, cov, int(rx), int(ry), cpos, ccov, crows, cy,
+                   runs, source.shader, int(source.solid), source.params, source.ts, source.fs,
+                   source.bs, source.spread, image, int(ix), int(iy), float(alpha), blend)
 
 
 # ------------------------------------------------------------------ fills
-def _device_path(path, transform, where):
-    """(verbs, points, matrix) of a path mapped to device space, checked."""
+def _device_path(path, transform, where, box):
+    """(verbs, points, matrix, outside) of a path mapped to device space,
+    checked; outside: it lies wholly outside ``box`` (or box is None)."""
     matrix = None
     if transform is not None:
         path_arrays(path, where)  # a TypeError naming us for a non-path
         matrix = check_matrix(f"{where}: transform", transform)
         path = path.transformed(matrix)
     verbs, points = path_arrays(path, where)
-    check_device_points(points, where)
-    return verbs, points, matrix
+    x0, y0, x1, y1 = box or (0, 0, 0, 0)
+    bad, outside = _k.points_outside(points, MAX_COORDINATE, float(x0), float(y0), float(x1),
+                                     float(y1))
+    if bad >= 0:
+        raise bad_point_error(points, bad, where)
+    return verbs, points, matrix, bool(outside) or box is None
 
 
 def _outside(points: np.ndarray, box) -> bool:
     """True when every control point (so the whole curve) lies outside ``box``
-    on one side."""
-    lo = points.min(axis=0)
-    hi = points.max(axis=0)
-    return bool(hi[0] <= box[0] or hi[1] <= box[1] or lo[0] >= box[2] or lo[1] >= box[3])
+    on one side (points already checked)."""
+    x0, y0, x1, y1 = box
+    return bool(_k.points_outside(points, math.inf, float(x0), float(y0), float(x1),
+                                  float(y1))[1])
 
 
 def fill_spans_in(verbs, points, box, evenodd: bool, antialias: bool, tol: float):
     """Spans of a device-space path scan converted on the raster of ``box``
     (raster coordinates: device minus the box's corner)."""
     x0, y0, x1, y1 = box
-    if x0 or y0:
-        points = points - (float(x0), float(y0))
-        points.flags.writeable = False  # the kernels' usual argument type
+    points = _translated(points, x0, y0)
     pos, cov, scratch = _fill.path_spans(verbs, points, float(x1 - x0), float(y1 - y0), tol,
-                                         evenodd, antialias, _scratch())
-    _keep(scratch)
+                                         evenodd, antialias, _canvas._scratch())
+    _canvas._keep_scratch(scratch)
     return pos, cov
+
+
+def _translated(points: np.ndarray, x0: int, y0: int) -> np.ndarray:
+    """points - (x0, y0), read-only (the kernels' usual argument type)."""
+    if not (x0 or y0):
+        return points
+    out = np.subtract(points, _offset(x0, y0))
+    out.flags.writeable = False
+    return out
+
+
+@lru_cache(maxsize=64)
+def _offset(x0: int, y0: int) -> np.ndarray:
+    return np.array([float(x0), float(y0)])
 
 
 def fill(canvas, path, paint, fill_rule, antialias, tolerance, transform, blend) -> None:
@@ -222,13 +307,30 @@ def fill(canvas, path, paint, fill_rule, antialias, tolerance, transform, blend)
     mode = check_blend(blend, where)
     evenodd = check_fill_rule(fill_rule)
     tol = check_tolerance(tolerance)
-    verbs, points, matrix = _device_path(path, transform, where)
+    matrix = None
+    if transform is not None:
+        path_arrays(path, where)  # a TypeError naming us for a non-path
+        matrix = check_matrix(f"{where}: transform", transform)
+        path = path.transformed(matrix)
+    verbs, points = path_arrays(path, where)
     source = source_of(paint, matrix, where)
-    box = raster_box(canvas)
-    if verbs.size == 0 or source is None or box is None or _outside(points, box):
+    box = raster_box(canvas) or (0, 0, 0, 0)  # an empty raster still checks the points
+    if verbs.size == 0 or source is None:
         return
-    pos, cov = fill_spans_in(verbs, points, box, evenodd, bool(antialias), tol)
-    paint_spans(canvas, pos, cov, box[0], box[1], source, mode)
+    x0, y0, x1, y1 = box
+    raster = _translated(points, x0, y0)
+    target, tx, ty = _current_target(canvas)
+    runs, (cpos, ccov, crows), cy = _clip_args(canvas._clip)
+    code, pos, cov, scratch = _k.fill_paint(
+        target, int(tx), int(ty), verbs, raster, float(x1 - x0), float(y1 - y0), int(x0),
+        int(y0), MAX_COORDINATE, tol, evenodd, bool(antialias), _canvas._scratch(), cpos, ccov,
+        crows, cy, runs, source.shader, int(source.solid), source.params, source.ts, source.fs,
+        source.bs, source.spread, _NO_IMAGE, 0, 0, 1.0, mode)
+    _canvas._keep_scratch(scratch)
+    if code >= 0:
+        raise bad_point_error(points, code, where)
+    if code == _k.GROW:
+        paint_spans(canvas, pos, cov, x0, y0, source, mode)
 
 
 def stroke(canvas, path, paint, width, join, cap, miter_limit, dash, dash_offset, antialias,
@@ -257,8 +359,8 @@ def stroke(canvas, path, paint, width, join, cap, miter_limit, dash, dash_offset
         verbs, points, MAX_COORDINATE, plan.tolerance, plan.clip, plan.radius, style.join,
         style.cap, style.miter_limit, style.dash, style.dash_phase, float(MAX_DASHES),
         plan.hairline, plan.extend, plan.matrix, float(x1 - x0), float(y1 - y0),
-        bool(antialias), _scratch())
-    _keep(scratch)
+        bool(antialias), _canvas._scratch())
+    _canvas._keep_scratch(scratch)
     if bad >= 0:
         raise bad_point_error(points, bad, where)
     if dashes > 0:
@@ -269,18 +371,11 @@ def stroke(canvas, path, paint, width, join, cap, miter_limit, dash, dash_offset
 
 
 # ------------------------------------------------------------------- clips
-def _coverage_map(verbs, points, box, evenodd, antialias, tol) -> Clip:
-    """The path's coverage over ``box`` as a Clip cut to its spans' extent."""
+def _coverage_runs(verbs, points, box, evenodd, antialias, tol) -> Clip:
+    """The path's coverage, scan converted within ``box``, as a Clip."""
     pos, cov = fill_spans_in(verbs, points, box, evenodd, antialias, tol)
-    if pos.shape[0] == 0:
-        return EMPTY_CLIP
-    ex0 = int(pos[:, 1].min()) + box[0]
-    ey0 = int(pos[:, 0].min()) + box[1]
-    ex1 = int(pos[:, 2].max()) + box[0]
-    ey1 = int(pos[:, 0].max()) + box[1] + 1
-    mask = np.zeros((ey1 - ey0, ex1 - ex0), dtype=np.float32)
-    _k.spans_to_map(mask, ex0, ey0, pos, cov, int(box[0]), int(box[1]))
-    return _clip_of(mask, ex0, ey0)
+    runs, run_cov, _, _ = _k.runs_from_spans(pos, cov, int(box[0]), int(box[1]))
+    return _clip_of(runs, run_cov)
 
 
 def clip(canvas, path, fill_rule, antialias, tolerance, transform) -> None:
@@ -288,16 +383,13 @@ def clip(canvas, path, fill_rule, antialias, tolerance, transform) -> None:
     where = "Canvas.clip"
     evenodd = check_fill_rule(fill_rule)
     tol = check_tolerance(tolerance)
-    verbs, points, _ = _device_path(path, transform, where)
     box = raster_box(canvas)
-    if box is None or verbs.size == 0 or _outside(points, box):
+    verbs, points, _, outside = _device_path(path, transform, where, box)
+    if verbs.size == 0 or outside:
         canvas._clip = EMPTY_CLIP
         return
-    new = _coverage_map(verbs, points, box, evenodd, bool(antialias), tol)
-    old = canvas._clip
-    if old is not None and old.mask is not None and new.mask is not None:
-        new.mask[...] *= _sample(old, new.box)
-    canvas._clip = new
+    new = _coverage_runs(verbs, points, box, evenodd, bool(antialias), tol)
+    canvas._clip = _times(new, canvas._clip)
 
 
 # ------------------------------------------------------------------ layers
@@ -315,8 +407,7 @@ def _check_mask(mask, mask_mode, where: str):
         raise ValueError(f"{where}: mask_mode must be 'luminance' or 'alpha', got {mask_mode!r}")
     if mask is None or isinstance(mask, Canvas):
         return mask
-    verbs, points = path_arrays(mask, f"{where}: mask")  # TypeError: neither
-    check_device_points(points, f"{where}: mask")
+    verbs, points, _, _ = _device_path(mask, None, f"{where}: mask", None)
     return verbs, points
 
 
@@ -330,48 +421,50 @@ def begin_layer(canvas, opacity, blend, mask, mask_mode) -> Layer:
     # Inside, the clip it began under only bounds the drawing: its coverage
     # applies once, when the layer is composited (as Skia's layers do).
     if canvas._clip is not None:
-        canvas._clip = EMPTY_CLIP if box is None else Clip(None, *box)
+        canvas._clip = _open(box)
     return layer
 
 
-def _mask_map(layer: Layer, box) -> Clip:
-    """The layer's mask over ``box``."""
+def _mask_runs(layer: Layer, box) -> Clip:
+    """The layer's mask over ``box`` as a Clip."""
     if isinstance(layer.mask, tuple):
         verbs, points = layer.mask
         if verbs.size == 0 or _outside(points, box):
-            return _clip_of(np.zeros((box[3] - box[1], box[2] - box[0]), np.float32), *box[:2])
-        cut = _coverage_map(verbs, points, box, False, True, check_tolerance(None))
-        return _clip_of(_sample(cut, box), *box[:2])
-    x0, y0, x1, y1 = box
-    out = np.zeros((y1 - y0, x1 - x0), dtype=np.float32)
+            return EMPTY_CLIP
+        return _coverage_runs(verbs, points, box, False, True, check_tolerance(None))
     source = layer.mask
     common = _intersect(box, (0, 0, source.width, source.height))
-    if common is not None:
-        cx0, cy0, cx1, cy1 = common
-        px = source.to_premultiplied()[cy0:cy1, cx0:cx1].astype(np.float64)
-        if layer.mask_mode == "alpha":
-            values = px[..., 3]
-        else:
-            values = 0.2126 * px[..., 0] + 0.7152 * px[..., 1] + 0.0722 * px[..., 2]
-        out[cy0 - y0:cy1 - y0, cx0 - x0:cx1 - x0] = values / 255.0
-    return _clip_of(out, x0, y0)
+    if common is None:
+        return EMPTY_CLIP
+    x0, y0, x1, y1 = common
+    px = source.to_premultiplied()[y0:y1, x0:x1].astype(np.float64)
+    if layer.mask_mode == "alpha":
+        values = px[..., 3] / 255.0
+    else:
+        values = (0.2126 * px[..., 0] + 0.7152 * px[..., 1] + 0.0722 * px[..., 2]) / 255.0
+    return _clip_of(*_k.runs_from_map(values, x0, y0))
 
 
 def end_layer(canvas, layer: Layer) -> None:
     """Pop ``layer`` (the top one) and composite it onto what is below."""
     canvas._layers = canvas._layers[:-1]
     canvas._clip = layer.clip
+    try:
+        _composite(canvas, layer)
+    finally:
+        layer.release()
+
+
+def _composite(canvas, layer: Layer) -> None:
     bounds = raster_box(canvas)
     box = None if layer.box is None or bounds is None else _intersect(layer.box, bounds)
     if box is None:
         return
-    coverage = None
+    coverage = canvas._clip
     if layer.mask is not None:
-        coverage = _mask_map(layer, box)
-        if canvas._clip is not None:
-            coverage.mask[...] *= _sample(canvas._clip, box)
-    elif canvas._clip is not None:
-        coverage = _clip_of(_sample(canvas._clip, box), box[0], box[1])
+        coverage = _times(_mask_runs(layer, box), coverage)
+        if _empty(coverage):
+            return  # nothing of the mask shows
     x0, y0, x1, y1 = box
     rows = np.arange(y0, y1, dtype=np.int64)
     pos = np.column_stack([rows, np.full_like(rows, x0), np.full_like(rows, x1)])

@@ -32,23 +32,25 @@ This module checks and converts; kernels/paint.py draws.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
 
 from .color import parse_color
+from .kernels import blend as _b
 from .kernels import paint as _k
 from .kernels.composite import premultiplied_color
 from .path import check_matrix
 
 BLEND_MODES = {
-    "normal": _k.BLEND_NORMAL, "multiply": _k.BLEND_MULTIPLY, "screen": _k.BLEND_SCREEN,
-    "overlay": _k.BLEND_OVERLAY, "darken": _k.BLEND_DARKEN, "lighten": _k.BLEND_LIGHTEN,
-    "color-dodge": _k.BLEND_COLOR_DODGE, "color-burn": _k.BLEND_COLOR_BURN,
-    "hard-light": _k.BLEND_HARD_LIGHT, "soft-light": _k.BLEND_SOFT_LIGHT,
-    "difference": _k.BLEND_DIFFERENCE, "exclusion": _k.BLEND_EXCLUSION,
-    "hue": _k.BLEND_HUE, "saturation": _k.BLEND_SATURATION, "color": _k.BLEND_COLOR,
-    "luminosity": _k.BLEND_LUMINOSITY,
+    "normal": _b.BLEND_NORMAL, "multiply": _b.BLEND_MULTIPLY, "screen": _b.BLEND_SCREEN,
+    "overlay": _b.BLEND_OVERLAY, "darken": _b.BLEND_DARKEN, "lighten": _b.BLEND_LIGHTEN,
+    "color-dodge": _b.BLEND_COLOR_DODGE, "color-burn": _b.BLEND_COLOR_BURN,
+    "hard-light": _b.BLEND_HARD_LIGHT, "soft-light": _b.BLEND_SOFT_LIGHT,
+    "difference": _b.BLEND_DIFFERENCE, "exclusion": _b.BLEND_EXCLUSION,
+    "hue": _b.BLEND_HUE, "saturation": _b.BLEND_SATURATION, "color": _b.BLEND_COLOR,
+    "luminosity": _b.BLEND_LUMINOSITY,
 }
 
 SPREADS = {"pad": _k.SPREAD_PAD, "reflect": _k.SPREAD_REFLECT, "repeat": _k.SPREAD_REPEAT}
@@ -294,13 +296,31 @@ def source_of(paint, matrix, where: str, coverage: float = 1.0) -> Source | None
     if isinstance(paint, Gradient):
         return paint.source(matrix)
     try:
-        rgba = parse_color(paint)
+        return _solid_cached(paint, coverage)
+    except ValueError as exc:
+        raise ValueError(f"{where}: {exc}") from None
+    except TypeError as exc:
+        if "unhashable" not in str(exc):
+            raise TypeError(f"{where}: {exc}") from None
+    try:  # a list or an array: parsed each time
+        return _solid(paint, coverage)
     except (TypeError, ValueError) as exc:
         raise type(exc)(f"{where}: {exc}") from None
+
+
+def _solid(paint, coverage: float) -> Source:
+    rgba = parse_color(paint)
     if coverage < 1.0:
         from .stroke import hairline_color
         rgba = hairline_color(rgba, coverage)
     return solid_source(rgba)
+
+
+@lru_cache(maxsize=1024)
+def _solid_cached(paint, coverage: float) -> Source:
+    """_solid by value: thousands of shapes in one colour make one Source (its
+    arrays are never written)."""
+    return _solid(paint, coverage)
 
 
 __all__ = ["BLEND_MODES", "Gradient", "LinearGradient", "RadialGradient", "SPREADS",
