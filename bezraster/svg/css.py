@@ -6,6 +6,9 @@ attribute selectors, ``:first-child``, ``:not()``) against the tree, with
 their specificity.  Each element's declared values then come from, lowest
 priority first (SVG 2, "Presentation attributes"; CSS Cascade 4):
 
+``@media`` rules apply when their query list holds for a screen; other
+at-rules are reported and skipped.
+
 1. presentation attributes (``fill="red"``), as author rules of specificity
    zero that precede every style sheet;
 2. style sheet rules, by specificity, then by order in the document;
@@ -55,28 +58,39 @@ class Cascade:
     def _style_sheets(self, root: ET.Element):
         """A Matcher of every rule of the document's ``<style>`` elements
         (None without any)."""
-        matcher, count = cssselect2.Matcher(), 0
+        matcher = cssselect2.Matcher()
+        count = 0
         for el in root.iter():
             if local(el.tag) != "style" or (el.get("type") or "text/css").strip() != "text/css":
                 continue
-            css = "".join(el.itertext())
-            for rule in tinycss2.parse_stylesheet(css, skip_comments=True,
-                                                  skip_whitespace=True):
-                if rule.type == "at-rule":
-                    self.report.add(f"CSS @{rule.lower_at_keyword} rule")
-                    continue
-                if rule.type != "qualified-rule":
-                    continue  # a parse error: CSS skips the rule
-                declarations = _declarations(rule.content)
-                try:
-                    selectors = cssselect2.compile_selector_list(rule.prelude)
-                except cssselect2.SelectorError:
-                    continue  # CSS drops a rule whose selector it cannot read
-                for selector in selectors:
-                    if selector.pseudo_element is None:
-                        matcher.add_selector(selector, declarations)
-                        count += 1
+            rules = tinycss2.parse_stylesheet("".join(el.itertext()), skip_comments=True,
+                                              skip_whitespace=True)
+            count += self._add_rules(matcher, rules)
         return matcher if count else None
+
+    def _add_rules(self, matcher, rules) -> int:
+        count = 0
+        for rule in rules:
+            if rule.type == "at-rule":
+                if rule.lower_at_keyword == "media" and rule.content is not None:
+                    if _for_the_screen(rule.prelude):
+                        count += self._add_rules(matcher, tinycss2.parse_rule_list(
+                            rule.content, skip_comments=True, skip_whitespace=True))
+                else:
+                    self.report.add(f"CSS @{rule.lower_at_keyword} rule")
+                continue
+            if rule.type != "qualified-rule":
+                continue  # a parse error: CSS skips the rule
+            declarations = _declarations(rule.content)
+            try:
+                selectors = cssselect2.compile_selector_list(rule.prelude)
+            except cssselect2.SelectorError:
+                continue  # CSS drops a rule whose selector it cannot read
+            for selector in selectors:
+                if selector.pseudo_element is None:
+                    matcher.add_selector(selector, declarations)
+                    count += 1
+        return count
 
     # ------------------------------------------------------------ cascade
 
@@ -98,6 +112,21 @@ class Cascade:
                 if weight == important:
                     _set(values, name, text)
         return values
+
+
+def _for_the_screen(prelude) -> bool:
+    """Whether an @media query list holds for a screen: a query holds when
+    its media type is all or screen (or none), "not" reversing it; media
+    features (min-width, ...) are not evaluated, and hold."""
+    text = tinycss2.serialize(prelude).strip().lower()
+    for query in (text.split(",") if text else ["all"]):
+        words = query.replace("(", " (").split()
+        negated = bool(words) and words[0] == "not"
+        words = words[1:] if negated or (words and words[0] == "only") else words
+        kind = words[0] if words and not words[0].startswith("(") else "all"
+        if (kind in ("all", "screen")) != negated:
+            return True
+    return False
 
 
 def _declarations(tokens) -> list[tuple[str, str, bool]]:

@@ -6,7 +6,8 @@
 - circle: ``r`` zero or negative: not rendered.
 - ellipse: a missing ``rx``/``ry`` takes the other's value (SVG 2's auto);
   zero or negative: not rendered.
-- polyline/polygon: an odd coordinate is dropped (drawn up to the error).
+- polyline/polygon: drawn up to the first error in ``points`` (an odd
+  coordinate is dropped).
 - path: data parsed once per element, however often ``use`` draws it, by
   bezraster's own parser (which agrees with Skia's); an error draws the
   path up to it and is reported.
@@ -72,10 +73,10 @@ class Geometry:
 
     def points(self, el: ET.Element, closed: bool) -> tuple[Path, list[int]]:
         """(outline, command ends) of a polyline or polygon."""
-        values = parse_numbers(el.get("points"))
-        if len(values) % 2:
-            self.report.add("odd number of coordinates in points (drawn up to the error)")
-            values = values[:-1]
+        values, whole = parse_numbers(el.get("points"))
+        if not whole or len(values) % 2:
+            self.report.add("an error in points (drawn up to it)")
+            values = values[:len(values) // 2 * 2]
         path, ends = Path(), []
         for i in range(0, len(values), 2):
             (path.line_to if i else path.move_to)(values[i], values[i + 1])

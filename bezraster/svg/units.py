@@ -36,7 +36,6 @@ FONT_STEPS = {"larger": 1.2, "smaller": 1.0 / 1.2}
 
 NUMBER = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
 _LENGTH = re.compile(rf"^[ \t\r\n\f]*({NUMBER})([a-zA-Z]*|%)[ \t\r\n\f]*$")
-_NUMBERS = re.compile(NUMBER)
 
 
 class Length(NamedTuple):
@@ -73,9 +72,21 @@ def parse_length(text, percent: bool = True) -> Length | None:
     return Length(value, unit)
 
 
-def parse_numbers(text: str) -> list[float]:
-    """The numbers of a list such as a polyline's points ("1,2 3-4")."""
-    return [float(v) for v in _NUMBERS.findall(text or "")]
+_LIST_ITEM = re.compile(rf"[ \t\r\n\f]*({NUMBER})[ \t\r\n\f]*,?")
+
+
+def parse_numbers(text: str) -> tuple[list[float], bool]:
+    """(the numbers of a list such as a polyline's points, "1,2 3-4", up to
+    the first thing that is not one; whether the whole text was read)."""
+    text = text or ""
+    out, pos, end = [], 0, len(text.rstrip(" \t\r\n\f"))
+    while pos < end:
+        m = _LIST_ITEM.match(text, pos)
+        if not m:
+            return out, False
+        out.append(float(m.group(1)))
+        pos = m.end()
+    return out, True
 
 
 def to_px(length: Length | None, font_px: float, viewport: Viewport | None = None,

@@ -133,8 +133,8 @@ def parse_view_box(text: str | None):
     negative width or height is an error: as if there were no viewBox)."""
     if text is None or not text.strip():
         return None
-    vb = parse_numbers(text)
-    if len(vb) != 4 or not all(map(math.isfinite, vb)) or vb[2] < 0 or vb[3] < 0:
+    vb, whole = parse_numbers(text)
+    if not whole or len(vb) != 4 or not all(map(math.isfinite, vb)) or vb[2] < 0 or vb[3] < 0:
         return None
     return vb
 

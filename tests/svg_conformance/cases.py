@@ -91,6 +91,10 @@ case("currentcolor_inherits_as_keyword", css,
      doc('<g fill="currentColor" color="red"><rect color="#008000" x="10" y="10" width="40" '
          'height="40"/></g>'), PLAIN,
      note="CSS Color 4: currentColor computes to itself and is resolved per element")
+case("media_rules_for_the_screen", css,
+     doc('<style>@media print { rect { fill: red } } @media screen, print { .a { fill: #008000 }'
+         ' } @media not screen { .a { fill: blue } }</style>'
+         '<rect class="a" x="10" y="10" width="40" height="40" fill="red"/>'), PLAIN)
 case("comments_and_cdata_in_style", css,
      doc('<style><![CDATA[ /* a comment */ rect { fill: #008000 } ]]></style>'
          '<rect x="10" y="10" width="40" height="40" fill="red"/>'), PLAIN)
@@ -191,6 +195,8 @@ case("ellipse_negative_radius_not_rendered", shapes,
      square('fill="#008000"', '<ellipse cx="30" cy="30" rx="-20" ry="20" fill="red"/>'), PLAIN)
 case("polyline_odd_coordinate_dropped", shapes,
      doc('<polygon points="10 10 50 10 50 50 10 50 30" fill="#008000"/>'), PLAIN)
+case("points_drawn_up_to_the_error", shapes,
+     doc('<polygon points="10 10 50 10 50 50 10 50 x 0,0 60,0" fill="#008000"/>'), PLAIN)
 case("line_missing_coordinates_are_zero", shapes,
      doc('<line x2="60" stroke="#008000" stroke-width="20" transform="translate(0 30)"/>'),
      doc('<rect x="0" y="20" width="60" height="20" fill="#008000"/>'))
