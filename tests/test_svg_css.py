@@ -210,3 +210,25 @@ def test_marker_vertices_of_an_open_and_a_closed_subpath():
     got = [(round(x, 6), round(y, 6), round(a % 360, 6)) for x, y, a in vertices(path, ends)]
     assert got[:4] == [(0, 0, 0), (10, 0, 0), (10, 10, 180), (0, 10, 180)]  # the arc: one
     assert got[4:] == [(20, 0, 292.5), (30, 0, 45), (30, 10, 157.5), (20, 0, 292.5)]
+
+
+@pytest.mark.parametrize("shape,bounds", [
+    ("inset(10%)", (14, 22, 46, 54)),                     # 10% of 40 wide, of 40 tall
+    ("inset(5px 10px)", (20, 23, 40, 53)),
+    ("circle(10px at left top)", (0, 8, 20, 28)),
+    ("circle(closest-side at 30px 10px) view-box", (20, 0, 40, 20)),
+    ("ellipse(20% 10% at 50% 50%)", (22, 34, 38, 42)),
+    ("polygon(evenodd, 0 0, 100% 0, 0 100%)", (10, 18, 50, 58)),
+    ("path('M 0 0 L 5 5 L 0 5 Z')", (10, 18, 15, 23)),
+])
+def test_css_basic_shapes_in_their_reference_box(shape, bounds):
+    group, = items(f'<rect x="10" y="18" width="40" height="40" style="clip-path: {shape}"/>')
+    (clip,) = group.clip.shapes
+    assert clip.path.bounds() == pytest.approx(bounds, abs=1e-9)
+    assert clip.fill_rule == ("evenodd" if "evenodd" in shape else "nonzero")
+
+
+def test_invalid_basic_shapes_are_dropped_declarations():
+    for shape in ("circle(-5px)", "inset()", "polygon(1px)", "star(5)", "circle(1px) bogus-box"):
+        (shape_item,) = items(f'<rect width="4" height="4" style="clip-path: {shape}"/>')
+        assert isinstance(shape_item, SVGShape), shape  # no clip: as if not given

@@ -7,7 +7,8 @@ each child with its ``clip-rule`` and its own ``clip-path``, the union
 intersected with the clipPath's own ``clip-path``.  Children that are
 hidden (``visibility``) or not displayed contribute nothing; a clipPath
 without children clips everything away.  A reference to nothing, or to
-what is not a clipPath, is as if clip-path were not given; a clipPath
+what is not a clipPath, is as if clip-path were not given (CSS basic
+shapes: basic_shapes.py); a clipPath
 that refers back to itself (directly or not) is an error, and the element
 is not drawn.
 
@@ -23,6 +24,7 @@ from __future__ import annotations
 import math
 
 from ..path import Path
+from . import basic_shapes
 from .display import ClipPath, ClipShape, Mask, SVGGroup, SVGShape
 from .geometry import SHAPES
 from .guard import conditions_hold, href, local, local_id
@@ -59,6 +61,9 @@ class Masking:
 
     def clip_of(self, el, style, matrix, items):
         """(ClipPath or None, whether the element is drawn at all)."""
+        ref = style["clip-path"]
+        if ref is not None and ref.ref is None and ref.other is not None:
+            return self.basic_shape(ref.other, style, matrix, items)
         target, drawn = self._target(style, "clip-path", "clipPath", el)
         if target is None:
             return None, drawn
@@ -119,6 +124,21 @@ class Masking:
             return []
         antialias = shape_style["shape-rendering"] not in ("crispEdges", "optimizeSpeed")
         return [ClipShape(path, m, shape_style["clip-rule"], antialias, own_clip)]
+
+    def basic_shape(self, text, style, matrix, items):
+        """(ClipPath, drawn) of a CSS basic shape in its reference box."""
+        function, kind = basic_shapes.parse(text)
+        if kind == "view":
+            box = (0.0, 0.0, style.viewport.width, style.viewport.height)
+        else:
+            box = bounding_box(items, matrix)
+            if box is None:
+                return None, False
+            if kind == "stroke" and style.paint("stroke").kind != "none":
+                grow = style.px("stroke-width") / 2
+                box = (box[0] - grow, box[1] - grow, box[2] + grow, box[3] + grow)
+        path, rule = basic_shapes.outline(function, box, style.font_px)
+        return ClipPath((ClipShape(path, matrix, rule),), element=f"clip-path: {text}"), True
 
     def rect_clip(self, x, y, w, h, matrix, items) -> ClipPath | None:
         """A viewport's clip, None when the content lies inside it anyway."""

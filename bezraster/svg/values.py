@@ -151,6 +151,15 @@ def reference(text: str):
     return INVALID
 
 
+def clip_reference(text: str):
+    """clip-path: as ``reference``, and CSS basic shapes (basic_shapes.py)."""
+    value = reference(text)
+    if isinstance(value, Reference) and value.ref is None and value.other is not None:
+        from .basic_shapes import parse
+        return value if parse(value.other) is not None else INVALID
+    return value
+
+
 def paint_order(text: str):
     words = text.strip().lower().split()
     if words == ["normal"]:
@@ -204,7 +213,7 @@ PROPERTIES: dict[str, Property] = {
     "display": Property(False, "inline", any_ident),
     "opacity": Property(False, 1.0, alpha),
     "font-size": Property(True, "medium", font_size),
-    "clip-path": Property(False, None, reference),
+    "clip-path": Property(False, None, clip_reference),
     "clip-rule": Property(True, "nonzero", keywords("nonzero", "evenodd")),
     "mask": Property(False, None, reference),
     "mask-type": Property(False, "luminance", keywords("luminance", "alpha")),

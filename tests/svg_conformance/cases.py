@@ -559,6 +559,16 @@ case("self_recursive_clip_path_not_drawn", masking,
      square('fill="#008000"', '<clipPath id="c" clip-path="url(#c)"><rect width="60" '
                               'height="60"/></clipPath><rect width="60" height="60" '
                               'fill="red" clip-path="url(#c)"/>'), PLAIN)
+case("clip_path_css_circle", masking,
+     doc('<rect x="10" y="10" width="40" height="40" fill="#008000" '
+         'style="clip-path: circle(40%)"/>'),
+     doc('<circle cx="30" cy="30" r="16" fill="#008000"/>'), needs=("clip",),
+     note="40% of the box's normalized diagonal (40)")
+case("clip_path_css_inset_and_polygon", masking,
+     doc('<rect width="60" height="60" fill="#008000" style="clip-path: inset(10px 10px 30px)"/>'
+         '<rect width="60" height="60" fill="#008000" '
+         'style="clip-path: polygon(10px 30px, 50px 30px, 50px 50px, 10px 50px)"/>'), PLAIN,
+     needs=("clip",))
 case("mask_luminance_white_and_black", masking,
      doc('<mask id="m" maskUnits="userSpaceOnUse" x="0" y="0" width="60" height="60">'
          '<rect width="60" height="60" fill="black"/>'
