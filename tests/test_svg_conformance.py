@@ -1,9 +1,10 @@
 """The SVG conformance cases (tests/svg_conformance/): each small document
 tests one rule; bezraster's image must meet the issue's criterion against
 the expected image (harness.py).  A case whose rule needs a Canvas
-capability this bezraster lacks (gradients, clip, layers) is an expected
-failure, strict: it must fail now, and it turns into an error the day the
-capability lands, to be made a plain test.
+capability this bezraster lacks (gradients, clip, layers) is a strict
+expected failure (it must fail); where the Canvas has the capability, the
+case is a plain test, so the cases check the paint API's wiring as soon as
+it is there, with no edit here.
 ``python tests/svg_conformance/run.py`` prints the per-category scores of
 bezraster and skia.SVGDOM.
 """
