@@ -44,6 +44,8 @@ UNSUPPORTED_CONTENT = {"text", "image", "foreignObject"}
 ANIMATIONS = {"animate", "animateTransform", "animateMotion", "animateColor", "set", "mpath"}
 #: What a <switch> may choose.
 GRAPHICS = SHAPES | UNSUPPORTED_CONTENT | {"g", "svg", "use", "switch", "a"}
+
+
 def describe(el: ET.Element) -> str:
     tag = local(el.tag) or el.tag
     return f"<{tag} id={el.get('id')!r}>" if el.get("id") else f"<{tag}>"
@@ -276,7 +278,10 @@ class Converter:
                          MappingProxyType(stroke_style),
                          style["vector-effect"] == "non-scaling-stroke",
                          style["shape-rendering"] not in ("crispEdges", "optimizeSpeed"), element)
-        _check_numbers(shape, self.report.name)
+        problem = _bad_number(shape)
+        if problem is not None:
+            self.report.add(f"{element}: {problem} (skipped)")
+            return None
         return shape
 
     def _dashes(self, style: Style):
@@ -337,18 +342,16 @@ def _folded(item, opacity: float, blend: str):
                    blend=blend)
 
 
-def _check_numbers(shape: SVGShape, name: str) -> None:
+def _bad_number(shape: SVGShape) -> str | None:
     """The display list's one boundary: every number that reaches the drawing
-    code is a finite float, or the element is refused by name."""
+    code is a finite float; else what is not (the element is skipped)."""
     style = shape.stroke_style
     values = (*shape.transform, style["width"], style["miter_limit"], style["dash_offset"],
               *(style["dash"] or ()))
     if all(isinstance(v, float) and math.isfinite(v) for v in values):
-        return
+        return None
     numbers = [(f"transform[{i}]", v) for i, v in enumerate(shape.transform)]
     numbers += [(f"stroke {key}", style[key]) for key in ("width", "miter_limit", "dash_offset")]
     numbers += [(f"stroke dash[{i}]", v) for i, v in enumerate(style["dash"] or ())]
-    for what, value in numbers:
-        if not isinstance(value, float) or not math.isfinite(value):
-            raise ValueError(f"{name}: {shape.element}: {what} is {value!r}, not a finite number "
-                             "of px")
+    return next(f"{what} is {value!r}, not a finite number of px" for what, value in numbers
+                if not isinstance(value, float) or not math.isfinite(value))
