@@ -91,6 +91,10 @@ case("currentcolor_inherits_as_keyword", css,
      doc('<g fill="currentColor" color="red"><rect color="#008000" x="10" y="10" width="40" '
          'height="40"/></g>'), PLAIN,
      note="CSS Color 4: currentColor computes to itself and is resolved per element")
+case("media_rules_for_the_screen", css,
+     doc('<style>@media print { rect { fill: red } } @media screen, print { .a { fill: #008000 }'
+         ' } @media not screen { .a { fill: blue } }</style>'
+         '<rect class="a" x="10" y="10" width="40" height="40" fill="red"/>'), PLAIN)
 case("comments_and_cdata_in_style", css,
      doc('<style><![CDATA[ /* a comment */ rect { fill: #008000 } ]]></style>'
          '<rect x="10" y="10" width="40" height="40" fill="red"/>'), PLAIN)
@@ -191,6 +195,8 @@ case("ellipse_negative_radius_not_rendered", shapes,
      square('fill="#008000"', '<ellipse cx="30" cy="30" rx="-20" ry="20" fill="red"/>'), PLAIN)
 case("polyline_odd_coordinate_dropped", shapes,
      doc('<polygon points="10 10 50 10 50 50 10 50 30" fill="#008000"/>'), PLAIN)
+case("points_drawn_up_to_the_error", shapes,
+     doc('<polygon points="10 10 50 10 50 50 10 50 x 0,0 60,0" fill="#008000"/>'), PLAIN)
 case("line_missing_coordinates_are_zero", shapes,
      doc('<line x2="60" stroke="#008000" stroke-width="20" transform="translate(0 30)"/>'),
      doc('<rect x="0" y="20" width="60" height="20" fill="#008000"/>'))
@@ -553,6 +559,16 @@ case("self_recursive_clip_path_not_drawn", masking,
      square('fill="#008000"', '<clipPath id="c" clip-path="url(#c)"><rect width="60" '
                               'height="60"/></clipPath><rect width="60" height="60" '
                               'fill="red" clip-path="url(#c)"/>'), PLAIN)
+case("clip_path_css_circle", masking,
+     doc('<rect x="10" y="10" width="40" height="40" fill="#008000" '
+         'style="clip-path: circle(40%)"/>'),
+     doc('<circle cx="30" cy="30" r="16" fill="#008000"/>'), needs=("clip",),
+     note="40% of the box's normalized diagonal (40)")
+case("clip_path_css_inset_and_polygon", masking,
+     doc('<rect width="60" height="60" fill="#008000" style="clip-path: inset(10px 10px 30px)"/>'
+         '<rect width="60" height="60" fill="#008000" '
+         'style="clip-path: polygon(10px 30px, 50px 30px, 50px 50px, 10px 50px)"/>'), PLAIN,
+     needs=("clip",))
 case("mask_luminance_white_and_black", masking,
      doc('<mask id="m" maskUnits="userSpaceOnUse" x="0" y="0" width="60" height="60">'
          '<rect width="60" height="60" fill="black"/>'
