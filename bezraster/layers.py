@@ -358,7 +358,8 @@ def stroke(canvas, path, paint, width, join, cap, miter_limit, dash, dash_offset
     bad, refused, amount, pos, cov, scratch = _k.stroke_spans(
         verbs, points, MAX_COORDINATE, plan.tolerance, plan.clip, plan.radius, style.join,
         style.cap, style.miter_limit, style.dash, style.dash_phase, float(MAX_DASHES),
-        plan.hairline, plan.extend, plan.matrix, MAX_OUTLINE_VERTICES, float(x1 - x0),
+        plan.hairline, plan.extend, plan.matrix, MAX_OUTLINE_VERTICES, plan.corners,
+        float(x1 - x0),
         float(y1 - y0), bool(antialias), _canvas._scratch())
     _canvas._keep_scratch(scratch)
     if bad >= 0:

@@ -575,8 +575,8 @@ def fill_paint(target, tx, ty, verbs, points, width, height, rx, ry, limit, tol,
 # ---------------------------------------------------------------- strokes
 @kernel
 def stroke_spans(verbs, points, limit, tol, clip, r, join, cap, miter_limit, pattern, phase,
-                 max_dashes, hairline, extend, matrix, budget, width, height, antialias,
-                 scratch):
+                 max_dashes, hairline, extend, matrix, budget, corners, width, height,
+                 antialias, scratch):
     """Coverage spans of a stroked path on a width x height raster (the
     outline as fill.stroke_path makes it; nothing composited).
 
@@ -589,7 +589,8 @@ def stroke_spans(verbs, points, limit, tol, clip, r, join, cap, miter_limit, pat
         return bad, 0, 0.0, no_pos, np.empty(0), scratch
     outline, starts, refused, amount = stroke_outline(verbs, points, tol, clip, r, join, cap,
                                                       miter_limit, pattern, phase, max_dashes,
-                                                      hairline, extend, matrix, budget)
+                                                      hairline, extend, matrix, budget,
+                                                      corners)
     if refused:
         return -1, refused, amount, no_pos, np.empty(0), scratch
     pos, cov, scratch = draw_polygons(outline, starts, width, height, False, antialias,
