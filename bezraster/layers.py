@@ -251,14 +251,19 @@ def paint_spans(canvas, pos, cov, rx: int, ry: int, source, blend: int, alpha: f
 
 
 # ------------------------------------------------------------------ fills
+def _mapped(path, transform, where):
+    """(path in device space, matrix or None), the transform checked."""
+    if transform is None:
+        return path, None
+    path_arrays(path, where)  # a TypeError naming us for a non-path
+    matrix = check_matrix(f"{where}: transform", transform)
+    return path.transformed(matrix), matrix
+
+
 def _device_path(path, transform, where, box):
     """(verbs, points, matrix, outside) of a path mapped to device space,
     checked; outside: it lies wholly outside ``box`` (or box is None)."""
-    matrix = None
-    if transform is not None:
-        path_arrays(path, where)  # a TypeError naming us for a non-path
-        matrix = check_matrix(f"{where}: transform", transform)
-        path = path.transformed(matrix)
+    path, matrix = _mapped(path, transform, where)
     verbs, points = path_arrays(path, where)
     x0, y0, x1, y1 = box or (0, 0, 0, 0)
     bad, outside = _k.points_outside(points, MAX_COORDINATE, float(x0), float(y0), float(x1),
@@ -307,11 +312,7 @@ def fill(canvas, path, paint, fill_rule, antialias, tolerance, transform, blend)
     mode = check_blend(blend, where)
     evenodd = check_fill_rule(fill_rule)
     tol = check_tolerance(tolerance)
-    matrix = None
-    if transform is not None:
-        path_arrays(path, where)  # a TypeError naming us for a non-path
-        matrix = check_matrix(f"{where}: transform", transform)
-        path = path.transformed(matrix)
+    path, matrix = _mapped(path, transform, where)
     verbs, points = path_arrays(path, where)
     source = source_of(paint, matrix, where)
     box = raster_box(canvas) or (0, 0, 0, 0)  # an empty raster still checks the points

@@ -368,7 +368,8 @@ def _nesting_problem(doc) -> str | None:
             if depth > MAX_DEPTH:
                 return f"shapes[{i}]: groups and masks nest deeper than {MAX_DEPTH} levels"
             mask = item.get("mask")
-            for inner in (item.get("group"), mask.get("shapes") if isinstance(mask, dict) else None):
+            shown = mask.get("shapes") if isinstance(mask, dict) else None
+            for inner in (item.get("group"), shown):
                 if isinstance(inner, list):
                     stack.extend((child, depth + 1) for child in inner)
     return None

@@ -393,10 +393,10 @@ def png_scene_sha1(filename: Path) -> str | None:
 
 # --- command line ----------------------------------------------------------------------
 
-def case_files(names) -> list[Path]:
+def case_files(names, cases_dir: Path = CASES_DIR) -> list[Path]:
     if not names:
-        return sorted(CASES_DIR.glob("*.json"))
-    files = [CASES_DIR / f"{n.removesuffix('.json')}.json" for n in names]
+        return sorted(cases_dir.glob("*.json"))
+    files = [cases_dir / f"{n.removesuffix('.json')}.json" for n in names]
     missing = [str(f) for f in files if not f.exists()]
     if missing:
         raise SystemExit(f"no such case: {', '.join(missing)}")

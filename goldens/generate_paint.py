@@ -74,8 +74,8 @@ def shader(grad: dict):
     local = g.skia_matrix(grad["transform"]) if "transform" in grad else None
     tile = TILE[grad.get("spread", "pad")]
     if grad["type"] == "linear":
-        return skia.GradientShader.MakeLinear([skia.Point(*grad["start"]), skia.Point(*grad["end"])],
-                                             colors, offsets, tile, 0, local)
+        ends = [skia.Point(*grad["start"]), skia.Point(*grad["end"])]
+        return skia.GradientShader.MakeLinear(ends, colors, offsets, tile, 0, local)
     focal = grad.get("focal", grad["center"])
     return skia.GradientShader.MakeTwoPointConical(
         skia.Point(*focal), float(grad.get("focal_radius", 0.0)), skia.Point(*grad["center"]),
@@ -163,21 +163,11 @@ def render_scene(sc: dict) -> np.ndarray:
     return g.read_straight_rgba(surface)
 
 
-def case_files(names) -> list[Path]:
-    if not names:
-        return sorted(CASES_DIR.glob("*.json"))
-    files = [CASES_DIR / f"{n.removesuffix('.json')}.json" for n in names]
-    missing = [str(f) for f in files if not f.exists()]
-    if missing:
-        raise SystemExit(f"no such case: {', '.join(missing)}")
-    return files
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("cases", nargs="*", help="case names (default: all)")
     args = ap.parse_args(argv)
-    files = case_files(args.cases)
+    files = g.case_files(args.cases, CASES_DIR)
     for f in files:
         sc = json.loads(f.read_text())
         g.save_png(render_scene(sc), f.with_suffix(".png"), sc, f"skia-python {skia.__version__}")

@@ -34,6 +34,8 @@ import math
 import sys
 from pathlib import Path
 
+from make_cases import to_json  # noqa: E402  (one shape per line, as the fill cases)
+
 CASES_DIR = Path(__file__).resolve().parent / "cases" / "paint"
 W, H = 128, 96
 
@@ -122,7 +124,8 @@ def gradient_cases() -> dict:
         ])
     cases["paint_linear_transformed"] = scene([
         {"path": rect(4, 4, 120, 88),
-         "fill": linear((0, 0), (30, 0), spread="reflect", transform=[0.8, 0.6, -0.9, 1.2, 40, 10])},
+         "fill": linear((0, 0), (30, 0), spread="reflect",
+                        transform=[0.8, 0.6, -0.9, 1.2, 40, 10])},
         {"path": star(64, 48, 40, 18, 6), "fill": linear((-30, 0), (30, 0), HARD, "repeat"),
          "transform": [0.9, 0.45, -0.45, 0.9, 64, 48]},
     ])
@@ -143,7 +146,8 @@ def gradient_cases() -> dict:
          "fill": radial((0, 0), 20, spread="reflect", transform=[2.2, 0.5, -0.3, 0.9, 64, 48])},
     ])
     cases["paint_gradient_stroke"] = scene([
-        {"path": "M 14 14 L 114 14 L 64 70 Z", "stroke": linear((30, 20), (100, 80), spread="repeat"),
+        {"path": "M 14 14 L 114 14 L 64 70 Z",
+         "stroke": linear((30, 20), (100, 80), spread="repeat"),
          "stroke_width": 9, "line_join": "round", "dash": [30, 9]},
         {"path": circle(64, 36, 14), "stroke": radial((64, 36), 16, spread="reflect"),
          "stroke_width": 6},
@@ -152,7 +156,8 @@ def gradient_cases() -> dict:
     ])
     cases["paint_gradient_on_transparent"] = scene([
         {"path": circle(64, 48, 40), "fill": linear((24, 0), (104, 0), STOPS, "reflect")},
-        {"path": rect(20, 30, 88, 36), "fill": radial((64, 48), 30, [[0, "#ffffff00"], [1, "#00008080"]])},
+        {"path": rect(20, 30, 88, 36),
+         "fill": radial((64, 48), 30, [[0, "#ffffff00"], [1, "#00008080"]])},
     ], background=None)
     return cases
 
@@ -182,7 +187,8 @@ def clip_cases() -> dict:
     ])
     cases["paint_clip_transformed"] = scene([
         {"group": [
-            {"path": rect(-60, -40, 120, 80), "fill": linear((-60.3, 0), (59.9, 0), HARD, "reflect")},
+            {"path": rect(-60, -40, 120, 80),
+             "fill": linear((-60.3, 0), (59.9, 0), HARD, "reflect")},
             {"path": circle(0, 0, 10), "fill": "#00000080"},
         ], "transform": [0.85, 0.35, -0.35, 0.85, 64, 48],
          "clip": {"path": rect(-25, -25, 50, 50), "transform": [1, 0, 0.5, 1, 0, 0]}},
@@ -262,12 +268,6 @@ def blend_cases() -> dict:
 
 def all_cases() -> dict:
     return {**gradient_cases(), **clip_cases(), **layer_cases(), **blend_cases()}
-
-
-def to_json(sc: dict) -> str:
-    head = ",\n".join(f" {json.dumps(k)}: {json.dumps(v)}" for k, v in sc.items() if k != "shapes")
-    shapes = ",\n".join("  " + json.dumps(shape) for shape in sc["shapes"])
-    return "{\n" + head + ',\n "shapes": [\n' + shapes + "\n ]\n}\n"
 
 
 def main() -> int:

@@ -11,6 +11,7 @@ never the canvas.
 
 from __future__ import annotations
 
+import re
 import resource
 
 import numpy as np
@@ -299,7 +300,7 @@ def test_from_array_accepts_rgb_and_floats():
     (np.zeros((0, 4, 4), dtype=np.uint8), "height"),
 ])
 def test_from_array_refuses_bad_input(array, message):
-    with pytest.raises((TypeError, ValueError), match=message.replace("(", r"\(").replace(")", r"\)")):
+    with pytest.raises((TypeError, ValueError), match=re.escape(message)):
         br.Canvas.from_array(array)
 
 

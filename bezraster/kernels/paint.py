@@ -197,7 +197,8 @@ def _shade_float(fbuf, x0, x1, py, shader, solid, params, ts, fs, bs, spread, im
         for i in range(n):
             r = py - iy
             col = x0 + i - ix
-            p = np.int64(image[r, col]) if 0 <= r < image.shape[0] and 0 <= col < image.shape[1] else 0
+            inside = 0 <= r < image.shape[0] and 0 <= col < image.shape[1]
+            p = np.int64(image[r, col]) if inside else 0
             fbuf[i, 0] = (p & 255) * k
             fbuf[i, 1] = ((p >> 8) & 255) * k
             fbuf[i, 2] = ((p >> 16) & 255) * k
