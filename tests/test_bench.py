@@ -102,3 +102,12 @@ def test_cold_start_snippets_run():
     for code in (bench.COLD_BEZRASTER, bench.COLD_SKIA):
         row = bench._child(code, None)
         assert row["wall_s"] > row["import_s"] > 0 and row["render_s"] > 0
+
+
+@pytest.mark.parametrize("name", ["h", "i", "j"])
+def test_paint_scenes_draw_the_same_picture_on_both_sides(name):
+    """The gradient, clip and layer scenes: both renderers do the same work
+    (edges differ by anti-aliasing method, interiors agree)."""
+    ours, theirs = _images(bench.SCENES[name]())
+    assert np.abs(ours - theirs).mean() < 0.5
+    assert (ours[..., :3] != 255).mean() > 0.3  # something covers a third of the page
