@@ -1,10 +1,7 @@
 """The SVG conformance cases (tests/svg_conformance/): each small document
 tests one rule; bezraster's image must meet the issue's criterion against
-the expected image (harness.py).  A case whose rule needs a Canvas
-capability this bezraster lacks (gradients, clip, layers) is a strict
-expected failure (it must fail); where the Canvas has the capability, the
-case is a plain test, so the cases check the paint API's wiring as soon as
-it is there, with no edit here.
+the expected image (harness.py); the cases of gradients, patterns, clips,
+masks and blend modes check the reader's wiring to the Canvas paint API.
 ``python tests/svg_conformance/run.py`` prints the per-category scores of
 bezraster and skia.SVGDOM.
 """
@@ -21,19 +18,10 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "svg_conformance"))
 pytest.importorskip("skia", reason="the expected images are drawn by skia.SVGDOM")
 
 from cases import CASES, PLAIN  # noqa: E402
-from harness import capabilities, expected, judge, render_bezraster  # noqa: E402
-
-HAVE = capabilities()
+from harness import expected, judge, render_bezraster  # noqa: E402
 
 
-def _param(case):
-    missing = sorted(set(case.needs) - HAVE)
-    marks = [pytest.mark.xfail(strict=True, reason=f"needs Canvas {', '.join(missing)}")] \
-        if missing else []
-    return pytest.param(case, id=f"{case.category}/{case.name}", marks=marks)
-
-
-@pytest.mark.parametrize("case", [_param(c) for c in CASES])
+@pytest.mark.parametrize("case", [pytest.param(c, id=f"{c.category}/{c.name}") for c in CASES])
 def test_case(case):
     ok, why = judge(case, render_bezraster(case.svg))
     assert ok, why

@@ -27,7 +27,7 @@ from .display import (ClipPath, ClipShape, LinearGradientPaint, Mask, RadialGrad
                       SVGDocument, SVGGroup, SVGShape)
 from .guard import MAX_BYTES, MAX_DEPTH, MAX_ELEMENTS, check_expansion, id_map, parse_xml, \
     read_source
-from .play import composite_layer, play
+from .play import play
 from .report import Report, UnsupportedSVGWarning
 from .style import Style
 from .units import Viewport
@@ -79,12 +79,6 @@ def parse_svg(svg, width: int | None = None, height: int | None = None, *,
                        (vp_w, vp_h))
 
 
-def draw_items(canvas: Canvas, items, tolerance: float | None = None) -> None:
-    """Draw a display list on a canvas (what it cannot draw is left out)."""
-    play(canvas, items, tolerance)
-
-
 __all__ = ["ClipPath", "ClipShape", "LinearGradientPaint", "MAX_BYTES", "MAX_DEPTH",
            "MAX_ELEMENTS", "Mask", "RadialGradientPaint", "SVGDocument", "SVGGroup", "SVGShape",
-           "UnsupportedSVGWarning", "composite_layer", "draw_items", "parse_svg", "play",
-           "render_svg"]
+           "UnsupportedSVGWarning", "parse_svg", "play", "render_svg"]

@@ -114,7 +114,6 @@ class SVGGroup:
     mask: Mask | None = None
     isolate: bool = False
     element: str = ""
-    clip_required: bool = False   # without its clip the content is wrong (pattern tiles)
 
     def is_plain(self) -> bool:
         """True when drawing the items directly gives the same picture."""

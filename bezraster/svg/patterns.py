@@ -15,8 +15,7 @@ The content is converted once and moved to each tile that meets the
 shape's box; each tile is clipped to its rectangle (overflow: hidden)
 when the content reaches past it; the group of tiles is clipped to the
 fill area, or to the stroke's outline for a stroke, and composited with
-the paint's opacity.  So a pattern needs the Canvas's clips: without them
-play.py reports it and draws nothing (``clip_required``).
+the paint's opacity.
 """
 
 from __future__ import annotations
@@ -92,8 +91,7 @@ class Patterns:
             if clip is not None:
                 moved = [SVGGroup(1.0, tuple(moved), clip=moved_clip(clip, shift))]
             items.extend(moved)
-        return SVGGroup(ref.opacity, tuple(items), clip=ClipPath((area,)), element=element,
-                        clip_required=True)
+        return SVGGroup(ref.opacity, tuple(items), clip=ClipPath((area,)), element=element)
 
     def _tile_range(self, box, to_device, matrix, x, y, w, h):
         """(i, j) of the tiles that meet the shape's box; None if too many."""

@@ -1,40 +1,24 @@
 """Drawing a display list on a Canvas: ``play``.
 
-Gradients, clips, layers and blend modes are drawn with the Canvas's own
-paint API where this bezraster has it (``bezraster.paint`` gradients,
-``Canvas.clip`` with ``Canvas.saved``, ``Canvas.layer``, ``blend=``);
-where it does not, what cannot be drawn is reported in the document's one
-warning and left out (a gradient paints nothing, a clip or mask is not
-applied, a blend mode is normal), and group opacity is composited here,
-in Skia's 8-bit arithmetic (``composite_layer``).
-
-Clips: a chain of clip paths of one shape each is a sequence of
-``Canvas.clip`` calls (each intersects the last); a clip path of several
-shapes (their union) is an alpha mask drawn from them, applied by a layer.
+Everything is drawn with the Canvas paint API: gradients are
+``bezraster.paint`` paints, blend modes ``blend=`` on a fill or stroke,
+groups ``Canvas.layer`` (opacity, blend, a mask canvas read by luminance or
+alpha), clips ``Canvas.clip`` inside ``Canvas.saved``.  A chain of clip
+paths of one shape each is a sequence of ``Canvas.clip`` calls (each
+intersects the last); a clip path of several shapes (their union) is an
+alpha mask drawn from them, applied by a layer.  A group's clip is set
+before its layer begins, so that the layer is clipped once, as it is
+composited.
 """
 
 from __future__ import annotations
 
-import inspect
 from contextlib import ExitStack, contextmanager
 
-import numpy as np
-
 from ..canvas import Canvas
+from ..paint import LinearGradient, RadialGradient
 from .display import GRADIENTS, ClipPath, LinearGradientPaint, SVGGroup
 from .report import Report
-
-
-def _capabilities() -> dict:
-    try:
-        from .. import paint
-        gradients = hasattr(paint, "LinearGradient") and hasattr(paint, "RadialGradient")
-    except ImportError:
-        paint, gradients = None, False
-    return {"gradients": paint if gradients else None,
-            "clip": hasattr(Canvas, "clip") and hasattr(Canvas, "saved"),
-            "layer": hasattr(Canvas, "layer"),
-            "blend": "blend" in inspect.signature(Canvas.fill).parameters}
 
 
 class Player:
@@ -44,7 +28,6 @@ class Player:
         self.width, self.height = width, height
         self.tolerance = tolerance
         self.report = report
-        self.can = _capabilities()
 
     def items(self, canvas: Canvas, items) -> None:
         for item in items:
@@ -59,40 +42,30 @@ class Player:
     # ------------------------------------------------------------ shapes
 
     def shape(self, canvas: Canvas, item) -> None:
-        blend = {}
-        if item.blend != "normal":
-            if self.can["blend"]:
-                blend = {"blend": item.blend}
-            else:
-                self.report.add(f"mix-blend-mode: {item.blend}")
-        aa = dict(antialias=item.antialias, tolerance=self.tolerance)
-        fill = self.paint(item.fill, "fill")
-        if fill is not None:
-            canvas.fill(item.path, fill, fill_rule=item.fill_rule, transform=item.transform,
-                        **aa, **blend)
-        stroke = self.paint(item.stroke, "stroke")
-        if stroke is not None:
-            style = dict(item.stroke_style, **aa, **blend)
+        common = dict(antialias=item.antialias, tolerance=self.tolerance, blend=item.blend)
+        if item.fill is not None:
+            canvas.fill(item.path, self.paint(item.fill), fill_rule=item.fill_rule,
+                        transform=item.transform, **common)
+        if item.stroke is not None:
+            style = dict(item.stroke_style, **common)
             if item.non_scaling_stroke:  # the pen is in device pixels
-                canvas.stroke(item.path.transformed(item.transform), stroke, **style)
+                canvas.stroke(item.path.transformed(item.transform), self.paint(item.stroke),
+                              **style)
             else:
-                canvas.stroke(item.path, stroke, transform=item.transform, **style)
+                canvas.stroke(item.path, self.paint(item.stroke), transform=item.transform,
+                              **style)
 
-    def paint(self, paint, what: str):
-        """The Canvas paint of a display list paint (None: nothing to draw)."""
-        if paint is None or not isinstance(paint, GRADIENTS):
+    @staticmethod
+    def paint(paint):
+        """The Canvas paint of a display list paint."""
+        if not isinstance(paint, GRADIENTS):
             return paint
-        kind = "linearGradient" if isinstance(paint, LinearGradientPaint) else "radialGradient"
-        module = self.can["gradients"]
-        if module is None:
-            self.report.add(f"{kind} ({what})")
-            return None
-        if kind == "linearGradient":
-            return module.LinearGradient(paint.start, paint.end, paint.stops,
-                                         spread=paint.spread, transform=paint.transform)
-        return module.RadialGradient(paint.center, paint.radius, paint.stops,
-                                     focal=paint.focal, focal_radius=paint.focal_radius,
-                                     spread=paint.spread, transform=paint.transform)
+        if isinstance(paint, LinearGradientPaint):
+            return LinearGradient(paint.start, paint.end, paint.stops, spread=paint.spread,
+                                  transform=paint.transform)
+        return RadialGradient(paint.center, paint.radius, paint.stops, focal=paint.focal,
+                              focal_radius=paint.focal_radius, spread=paint.spread,
+                              transform=paint.transform)
 
     # ------------------------------------------------------------ groups
 
@@ -102,42 +75,20 @@ class Player:
             return
         if group.clip is not None and _clips_everything(group.clip):
             return
-        if group.clip_required and not (self.can["clip"] and self.can["layer"]):
-            self.report.add(f"{group.element} (needs Canvas clips)")
-            return
         with ExitStack() as stack:
             stack.enter_context(self.clipped(canvas, group.clip))
-            mask = mode = None
-            if group.mask is not None:
-                if self.can["layer"]:
-                    mask, mode = self.mask_canvas(group.mask), group.mask.mode
-                else:
-                    self.report.add("mask (mask)")
-            blend = group.blend
-            if blend != "normal" and not self.can["layer"]:
-                self.report.add(f"mix-blend-mode: {blend}")
-                blend = "normal"
-            layered = group.opacity < 1.0 or blend != "normal" or mask is not None \
-                or group.isolate
-            if layered and self.can["layer"]:
-                kw = {} if mask is None else {"mask": mask, "mask_mode": mode}
-                with canvas.layer(opacity=group.opacity, blend=blend, **kw):
-                    self.items(canvas, group.items)
-            elif group.opacity < 1.0:
-                layer = Canvas(canvas.width, canvas.height)
-                self.items(layer, group.items)
-                composite_layer(canvas, layer, group.opacity)
-            else:
-                self.items(canvas, group.items)
+            if group.opacity < 1.0 or group.blend != "normal" or group.mask is not None \
+                    or group.isolate:
+                mask = {} if group.mask is None else {"mask": self.mask_canvas(group.mask),
+                                                      "mask_mode": group.mask.mode}
+                stack.enter_context(canvas.layer(opacity=group.opacity, blend=group.blend,
+                                                 **mask))
+            self.items(canvas, group.items)
 
     @contextmanager
     def clipped(self, canvas: Canvas, clip: ClipPath | None):
         """Everything drawn inside is clipped by ``clip``."""
         if clip is None:
-            yield
-            return
-        if not self.can["clip"] or not self.can["layer"]:
-            self.report.add("clipPath (clip-path)")
             yield
             return
         chain = _single_shape_chain(clip)
@@ -186,27 +137,10 @@ def _clips_everything(clip: ClipPath) -> bool:
 
 
 def play(canvas: Canvas, items, tolerance=None, report: Report | None = None) -> None:
-    """Draw display list ``items`` on ``canvas``; what this Canvas cannot draw
-    is added to ``report``."""
+    """Draw display list ``items`` on ``canvas``; a shape the Canvas refuses
+    (coordinates out of its range) is skipped and added to ``report``."""
     report = report if report is not None else Report("SVG document")
     Player(canvas.width, canvas.height, tolerance, report).items(canvas, items)
 
 
-def composite_layer(dst: Canvas, layer: Canvas, opacity: float) -> None:
-    """dst = layer x opacity over dst, on premultiplied RGBA8, in Skia's 8-bit
-    arithmetic (saveLayerAlpha, then restore): the layer scaled by
-    (alpha + 1) / 256 with alpha = round(255 opacity), then source-over with
-    the destination scaled by (256 - source alpha) / 256; measured equal to
-    Skia's result where a plain rounded product is off by one."""
-    src = layer.to_premultiplied()
-    covered = src[..., 3] > 0
-    if not covered.any():
-        return
-    scale = int(round(255 * opacity)) + 1
-    s = (src[covered].astype(np.uint32) * scale) >> 8
-    out = dst.to_premultiplied()
-    d = out[covered].astype(np.uint32)
-    out[covered] = np.minimum(s + ((d * (256 - s[:, 3:4])) >> 8), 255).astype(np.uint8)
-
-
-__all__ = ["Player", "composite_layer", "play"]
+__all__ = ["Player", "play"]

@@ -36,7 +36,7 @@ class Case:
     svg: str
     ref: str | None = None
     probes: tuple = ()      # ((x, y, (r, g, b)), ...) over white
-    needs: tuple = ()       # Canvas capabilities the rule needs (see capabilities())
+    needs: tuple = ()       # the Canvas paint API features the rule exercises
     note: str = ""
 
 
@@ -106,23 +106,3 @@ def judge(case: Case, image: np.ndarray, reference: np.ndarray | None = None) ->
         if (np.abs(value - np.array(rgb, dtype=np.float64)) > THRESHOLD).any():
             misses.append(f"({x}, {y}) is {tuple(int(round(v)) for v in value)}, expected {rgb}")
     return not misses, "; ".join(misses) or f"{len(case.probes)} probes match"
-
-
-def capabilities() -> set[str]:
-    """What this bezraster's Canvas can draw beyond flat fills and strokes."""
-    import inspect
-    from bezraster.canvas import Canvas
-    out = set()
-    try:
-        from bezraster import paint  # noqa: F401
-        if hasattr(paint, "LinearGradient"):
-            out.add("gradients")
-    except ImportError:
-        pass
-    if hasattr(Canvas, "clip") and hasattr(Canvas, "saved"):
-        out.add("clip")
-    if hasattr(Canvas, "layer"):
-        out.add("layer")
-    if "blend" in inspect.signature(Canvas.fill).parameters:
-        out.add("blend")
-    return out
