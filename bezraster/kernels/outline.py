@@ -125,12 +125,15 @@ def bounded_outline(verts, corner, begin, end, closed, r, join, cap, limit, tol,
     """The outline polygons (vertices, contour starts) of the polylines, as
     stroke.stroke_polylines (or hairline.hairline_polylines) make them, and
     0; or nothing and the vertex count found to be over ``budget``."""
+    lower = 0
     if not hairline:
         lower = outline_lower_bound(verts, corner, begin, end, closed, r, join, cap, tol,
                                     budget)
         if lower > budget:
             return np.empty((0, 2)), np.zeros(1, dtype=np.int64), lower
-    size = min((8 if hairline else 4) * verts.shape[0] + 64, budget)
+    # Sized by the lower bound when there is one (arcs of a wide pen), so
+    # that the stroker runs once rather than counting first.
+    size = min(max((8 if hairline else 4) * verts.shape[0] + 64, lower + lower // 8), budget)
     contours = 2 * begin.shape[0] + 2
     while True:
         out = np.empty((size, 2))
