@@ -131,33 +131,33 @@ def far_dashes(ya, yx, yc, out1, out2, scale, width, dash, relative, offset, cap
 
 def dash_pieces(points: np.ndarray, on: float, off: float, phase: float) -> list:
     """The dashes of an open polyline as lists of points (an independent
-    dasher: walk the segments, the pattern starting ``phase`` into on)."""
-    pieces, current = [], None
-    pos = phase % (on + off)
-    if pos < on:
-        current = [points[0]]
+    dasher: walk the segments through the pattern, which starts ``phase``
+    into it; a zero-length dash is two equal points, a dot)."""
+    pattern = (on, off)
+    i, rem, pos = 0, on, phase
+    while pos > 0:  # the interval the phase falls in
+        if pos < rem:
+            rem -= pos
+            break
+        pos -= rem
+        i ^= 1
+        rem = pattern[i]
+    pieces, current = [], [points[0]] if i == 0 else None
     for p, q in zip(points[:-1], points[1:]):
-        seg = float(np.hypot(*(q - p)))
-        done = 0.0
-        while True:
-            in_on = pos < on
-            left = (on - pos) if in_on else (on + off - pos)
-            if seg - done <= left:
-                pos += seg - done
-                if in_on:
-                    current.append(q)
-                break
-            done += left
+        seg, done = float(np.hypot(*(q - p))), 0.0
+        while seg - done > rem:
+            done += rem
             point = p + (q - p) * (done / seg)
-            if in_on:
-                current.append(point)
-                pieces.append(current)
-                current = None
-                pos = on
+            if i == 0:
+                pieces.append(current + [point])
             else:
                 current = [point]
-                pos = 0.0
-    if current is not None:
+            i ^= 1
+            rem = pattern[i]
+        rem -= seg - done
+        if i == 0:
+            current.append(q)
+    if i == 0:
         pieces.append(current)
     return pieces
 
@@ -183,11 +183,12 @@ def distances(points: np.ndarray, pieces: list) -> np.ndarray:
                        max_size=4),
        far=st.one_of(st.none(), st.tuples(st.floats(-1, 1), st.floats(-1, 1),
                                           st.floats(3, 12))),
-       log_width=st.floats(0, 13), dash=st.one_of(st.none(), st.tuples(
+       log_width=st.floats(0.2, 13), dash=st.one_of(st.none(), st.tuples(
            st.floats(0, 40), st.floats(0.5, 40), st.floats(0, 1))))
 def wide_pens(points, far, log_width, dash):
     """Round joins and caps: the stroke is every point within the pen's
-    radius r of the (dashed) polyline, exactly.  A pixel whose corners are
+    radius r of the (dashed) polyline, exactly (pens from 1.6: thinner
+    ones are hairlines).  A pixel whose corners are
     all within r - 0.02 of one segment (tol 0.01: arcs are chords inside
     the circle) must be full, one whose centre is over r + 0.72 from all of
     them empty.  Far polylines (a vertex out to 1e12) with a pen reaching

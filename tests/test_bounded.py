@@ -401,3 +401,19 @@ def test_a_bounded_pen_reaches_past_every_join(join):
     c = math.sin(math.atan2(12, 24)) if join == "bevel" else 1.0  # cos(t / 2)
     assert round(c, 3) == (0.447 if join == "bevel" else 1.0)
     assert reach / c <= r <= 2.0 * reach / c + 1e-9
+
+
+# --- fuzzers: far-off and huge geometry, in a memory-limited process --------
+
+@pytest.mark.parametrize("fuzzer", ["far_dashes", "wide_pens", "huge_strokes"])
+def test_fuzzers_keep_to_the_budgets(limit, fuzzer):
+    """tests/bounded_fuzz.py: each example within its CPU budget, the whole
+    run within the address-space limit, checked against a truth made
+    without culling or pen bounds where the shape is visible."""
+    result = run_limited(f"""
+sys.path.insert(0, "tests")
+import bounded_fuzz
+bounded_fuzz.FUZZERS["{fuzzer}"]()
+return 0
+""", limit, timeout=900.0)
+    assert result["outcome"] == "drawn", result

@@ -18,7 +18,7 @@ from .dash import dash_count, dash_polylines
 from .exact import exact_cells
 from .flatten import flatten_path_measured, flatten_path_sized
 from .outline import (REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_outline,
-                      bounded_pen)
+                      bounded_pen, shed_outside)
 from .scan import cell_bound, cells_of, cells_to_spans
 
 #: Paths with more cells than this keep plain accumulation even where they
@@ -212,9 +212,11 @@ def stroke_path(pixels, verbs, points, limit, tol, clip, r, join, cap, miter_lim
                                                       corners)
     if refused:
         return -1, refused, amount, scratch
+    width = float(pixels.shape[1])
+    height = float(pixels.shape[0])
+    outline, starts = shed_outside(outline, starts, width, height)
     # Parts of an outline often overlap (subpaths, dashes, loops): where they
     # do inside a pixel, accumulation would add their areas (resolved_spans).
-    _, _, scratch = draw_polygons(outline, starts, float(pixels.shape[1]),
-                                  float(pixels.shape[0]), False, antialias, pixels, color,
-                                  False, scratch)
+    _, _, scratch = draw_polygons(outline, starts, width, height, False, antialias, pixels,
+                                  color, False, scratch)
     return -1, 0, 0.0, scratch

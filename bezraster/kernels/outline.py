@@ -210,3 +210,46 @@ def bounded_pen(points, corners, verts, corner, begin, end, closed, r, join, lim
     if join != JOIN_ROUND:
         c = _narrowest_join(verts, corner, begin, end, closed, join, limit, tol * 1e-3)
     return min(r, PEN_SAFETY * reach / c)
+
+
+@kernel(inline=True)
+def _side(x, y, width, height):
+    """1 above the canvas, 2 below, 3 right of it, else 0."""
+    if y < 0.0:
+        return 1
+    if y > height:
+        return 2
+    if x > width:
+        return 3
+    return 0
+
+
+@kernel
+def shed_outside(verts, starts, width, height):
+    """The polygons without the vertices inside runs beyond one side of the
+    canvas (above, below or right of it).  Edges wholly beyond those sides
+    make no cells (scan.add_edge), and so does the chord that replaces such
+    a run, which lies beyond the same side: the cells are unchanged, and a
+    wide pen's arcs far off the canvas cost one pass instead of several.
+    Left of the canvas edges still wind the rows they cross: kept."""
+    n = verts.shape[0]
+    out = np.empty((n, 2))
+    out_starts = np.empty(starts.shape[0], dtype=np.int64)
+    m = 0
+    for c in range(starts.shape[0] - 1):
+        out_starts[c] = m
+        a = starts[c]
+        b = starts[c + 1]
+        last = _side(verts[b - 1, 0], verts[b - 1, 1], width, height) if b > a else 0
+        for i in range(a, b):
+            side = _side(verts[i, 0], verts[i, 1], width, height)
+            j = i + 1 if i + 1 < b else a
+            if (side != 0 and side == last and i + 1 < b
+                    and side == _side(verts[j, 0], verts[j, 1], width, height)):
+                continue
+            out[m, 0] = verts[i, 0]
+            out[m, 1] = verts[i, 1]
+            m += 1
+            last = side
+    out_starts[starts.shape[0] - 1] = m
+    return out[:m], out_starts
