@@ -5,9 +5,10 @@ Each reproducer runs in a subprocess under a limit on its address space
 (RLIMIT_AS) and a wall-clock timeout, so that a regression fails fast with
 a MemoryError instead of swapping the machine.  The limit is the address
 space a warm process already has after drawing small shapes (numba and
-LLVM reserve a lot of it) plus HEADROOM_MIB; the cases here need far less
-than that headroom (README, "Bounded work"), and on the code before the
-fix every one of them needed from 2 to over 6 GB.
+LLVM reserve about 500 MiB of it) plus HEADROOM_MIB: the reproducers need
+0 to 75 MiB beyond that (measured; README, "Bounded work"), where the code
+before the fix took from 336 MB to over 6 GB.  The fuzzers get
+FUZZ_HEADROOM_MIB: one stroke at the outline budget needs about 410 MiB.
 
 The time budget, TIME_BUDGET, is 3 s of CPU time (process time, which load
 on a shared machine barely changes) for the drawing call alone: the cases
@@ -34,7 +35,8 @@ import bezraster as br
 from bezraster.kernels import bands, fill, scan
 
 ROOT = FilePath(__file__).resolve().parent.parent
-HEADROOM_MIB = 768
+HEADROOM_MIB = 256
+FUZZ_HEADROOM_MIB = 512
 TIME_BUDGET = 3.0
 
 # Warm-up: compiles (or loads) every kernel the cases use, and measures the
@@ -89,10 +91,15 @@ def run_limited(body: str, limit: int, timeout: float = 120.0) -> dict:
 
 
 @pytest.fixture(scope="module")
-def limit() -> int:
-    """The address-space limit: a warm process's peak plus HEADROOM_MIB."""
-    warm = run_limited("return 0", 0, timeout=1200.0)  # may compile the kernels
-    return warm["vm_peak_kib"] * 1024 + HEADROOM_MIB * 2**20
+def warm_peak() -> int:
+    """The address space of a warm process, in bytes."""
+    return run_limited("return 0", 0, timeout=1200.0)["vm_peak_kib"] * 1024  # may compile
+
+
+@pytest.fixture(scope="module")
+def limit(warm_peak) -> int:
+    """The reproducers' address-space limit."""
+    return warm_peak + HEADROOM_MIB * 2**20
 
 
 def assert_bounded(result: dict, outcome: str, budget: float = TIME_BUDGET) -> None:
@@ -406,7 +413,7 @@ def test_a_bounded_pen_reaches_past_every_join(join):
 # --- fuzzers: far-off and huge geometry, in a memory-limited process --------
 
 @pytest.mark.parametrize("fuzzer", ["far_dashes", "wide_pens", "huge_strokes"])
-def test_fuzzers_keep_to_the_budgets(limit, fuzzer):
+def test_fuzzers_keep_to_the_budgets(warm_peak, fuzzer):
     """tests/bounded_fuzz.py: each example within its CPU budget, the whole
     run within the address-space limit, checked against a truth made
     without culling or pen bounds where the shape is visible."""
@@ -415,5 +422,5 @@ sys.path.insert(0, "tests")
 import bounded_fuzz
 bounded_fuzz.FUZZERS["{fuzzer}"]()
 return 0
-""", limit, timeout=900.0)
+""", warm_peak + FUZZ_HEADROOM_MIB * 2**20, timeout=900.0)
     assert result["outcome"] == "drawn", result

@@ -232,12 +232,24 @@ def shed_outside(verts, starts, width, height):
     a run, which lies beyond the same side: the cells are unchanged, and a
     wide pen's arcs far off the canvas cost one pass instead of several.
     Left of the canvas edges still wind the rows they cross: kept."""
-    n = verts.shape[0]
-    out = np.empty((n, 2))
+    kept = _shed(verts, starts, width, height, np.empty((0, 2)), starts)
+    if kept == verts.shape[0]:
+        return verts, starts
+    out = np.empty((kept, 2))
     out_starts = np.empty(starts.shape[0], dtype=np.int64)
+    _shed(verts, starts, width, height, out, out_starts)
+    return out, out_starts
+
+
+@kernel
+def _shed(verts, starts, width, height, out, out_starts):
+    """shed_outside's pass: writes the kept vertices and contour starts when
+    ``out`` has room for them; returns how many are kept."""
+    write = out.shape[0] > 0
     m = 0
     for c in range(starts.shape[0] - 1):
-        out_starts[c] = m
+        if write:
+            out_starts[c] = m
         a = starts[c]
         b = starts[c + 1]
         last = _side(verts[b - 1, 0], verts[b - 1, 1], width, height) if b > a else 0
@@ -247,9 +259,11 @@ def shed_outside(verts, starts, width, height):
             if (side != 0 and side == last and i + 1 < b
                     and side == _side(verts[j, 0], verts[j, 1], width, height)):
                 continue
-            out[m, 0] = verts[i, 0]
-            out[m, 1] = verts[i, 1]
+            if write:
+                out[m, 0] = verts[i, 0]
+                out[m, 1] = verts[i, 1]
             m += 1
             last = side
-    out_starts[starts.shape[0] - 1] = m
-    return out[:m], out_starts
+    if write:
+        out_starts[starts.shape[0] - 1] = m
+    return m
