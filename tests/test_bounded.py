@@ -424,3 +424,42 @@ bounded_fuzz.FUZZERS["{fuzzer}"]()
 return 0
 """, warm_peak + FUZZ_HEADROOM_MIB * 2**20, timeout=900.0)
     assert result["outcome"] == "drawn", result
+
+
+REPRODUCERS = {
+    "dashes on a far-off curve (1e12)":
+        f'br.Canvas(64, 64).stroke(br.Path.from_svg("{FAR_CURVE.format(s=1e12)}"), "black", '
+        f'dash=[1e11, 1e11])',
+    "the same at 1e14":
+        f'br.Canvas(64, 64).stroke(br.Path.from_svg("{FAR_CURVE.format(s=1e14)}"), "black", '
+        f'dash=[1e13, 1e13])',
+    "counting dashes [4, 2] (1e12)":
+        f'br.Canvas(64, 64).stroke(br.Path.from_svg("{FAR_CURVE.format(s=1e12)}"), "black", '
+        f'dash=[4, 2])',
+    "the same at 3.3e14":
+        f'br.Canvas(64, 64).stroke(br.Path.from_svg("{FAR_CURVE.format(s=3.3e14)}"), "black", '
+        f'dash=[4, 2])',
+    "Path.stroked far off": "br.Path().move_to(10, 10).cubic_to(1e12, 0, 0, 1e12, 50, 50)"
+                            ".stroked(1)",
+    "pen 1e12 on a circle": 'br.Canvas(64, 64).stroke(br.Path.circle(32, 32, 20), "black", '
+                            'width=1e12)',
+    "pen 1e14 on a circle": 'br.Canvas(64, 64).stroke(br.Path.circle(32, 32, 20), "black", '
+                            'width=1e14)',
+    "250,000 dashes, round caps": MILLION.format(cap="round"),
+    "250,000 dashes, butt caps": MILLION.format(cap="butt"),
+    "zigzag of 10,000 segments": ZIGZAG.format(n=10_000, side=4096)
+                                 + 'br.Canvas(S, S).fill(path, "black")',
+    "zigzag of 20,000 segments": ZIGZAG.format(n=20_000, side=4096)
+                                 + 'br.Canvas(S, S).fill(path, "black")',
+}
+
+
+if __name__ == "__main__":  # the figures of docs/bounded-work.md
+    import os as _os
+    peak = run_limited("return 0", 0, timeout=1200.0)["vm_peak_kib"]
+    print(f"load {_os.getloadavg()[0]:.1f}; a warm process: {peak // 1024} MiB of address space")
+    print("| case | outcome | CPU s | wall s | MiB over a warm process |\n|---|---|---|---|---|")
+    for name, body in REPRODUCERS.items():
+        r = run_limited(body, peak * 1024 + HEADROOM_MIB * 2**20)
+        print(f"| {name} | {r['outcome']} | {r['seconds']:.2f} | {r['wall']:.2f} | "
+              f"{max(0, r['vm_peak_kib'] - peak) // 1024} |")
