@@ -5,9 +5,10 @@ Each reproducer runs in a subprocess under a limit on its address space
 (RLIMIT_AS) and a wall-clock timeout, so that a regression fails fast with
 a MemoryError instead of swapping the machine.  The limit is the address
 space a warm process already has after drawing small shapes (numba and
-LLVM reserve a lot of it) plus HEADROOM_MIB; the cases here need far less
-than that headroom (README, "Bounded work"), and on the code before the
-fix every one of them needed from 2 to over 6 GB.
+LLVM reserve about 500 MiB of it) plus HEADROOM_MIB: the reproducers need
+0 to 75 MiB beyond that (measured; README, "Bounded work"), where the code
+before the fix took from 336 MB to over 6 GB.  The fuzzers get
+FUZZ_HEADROOM_MIB: one stroke at the outline budget needs about 410 MiB.
 
 The time budget, TIME_BUDGET, is 3 s of CPU time (process time, which load
 on a shared machine barely changes) for the drawing call alone: the cases
@@ -34,7 +35,8 @@ import bezraster as br
 from bezraster.kernels import bands, fill, scan
 
 ROOT = FilePath(__file__).resolve().parent.parent
-HEADROOM_MIB = 768
+HEADROOM_MIB = 256
+FUZZ_HEADROOM_MIB = 512
 TIME_BUDGET = 3.0
 
 # Warm-up: compiles (or loads) every kernel the cases use, and measures the
@@ -89,10 +91,15 @@ def run_limited(body: str, limit: int, timeout: float = 120.0) -> dict:
 
 
 @pytest.fixture(scope="module")
-def limit() -> int:
-    """The address-space limit: a warm process's peak plus HEADROOM_MIB."""
-    warm = run_limited("return 0", 0, timeout=1200.0)  # may compile the kernels
-    return warm["vm_peak_kib"] * 1024 + HEADROOM_MIB * 2**20
+def warm_peak() -> int:
+    """The address space of a warm process, in bytes."""
+    return run_limited("return 0", 0, timeout=1200.0)["vm_peak_kib"] * 1024  # may compile
+
+
+@pytest.fixture(scope="module")
+def limit(warm_peak) -> int:
+    """The reproducers' address-space limit."""
+    return warm_peak + HEADROOM_MIB * 2**20
 
 
 def assert_bounded(result: dict, outcome: str, budget: float = TIME_BUDGET) -> None:
@@ -401,3 +408,58 @@ def test_a_bounded_pen_reaches_past_every_join(join):
     c = math.sin(math.atan2(12, 24)) if join == "bevel" else 1.0  # cos(t / 2)
     assert round(c, 3) == (0.447 if join == "bevel" else 1.0)
     assert reach / c <= r <= 2.0 * reach / c + 1e-9
+
+
+# --- fuzzers: far-off and huge geometry, in a memory-limited process --------
+
+@pytest.mark.parametrize("fuzzer", ["far_dashes", "wide_pens", "huge_strokes"])
+def test_fuzzers_keep_to_the_budgets(warm_peak, fuzzer):
+    """tests/bounded_fuzz.py: each example within its CPU budget, the whole
+    run within the address-space limit, checked against a truth made
+    without culling or pen bounds where the shape is visible."""
+    result = run_limited(f"""
+sys.path.insert(0, "tests")
+import bounded_fuzz
+bounded_fuzz.FUZZERS["{fuzzer}"]()
+return 0
+""", warm_peak + FUZZ_HEADROOM_MIB * 2**20, timeout=900.0)
+    assert result["outcome"] == "drawn", result
+
+
+REPRODUCERS = {
+    "dashes on a far-off curve (1e12)":
+        f'br.Canvas(64, 64).stroke(br.Path.from_svg("{FAR_CURVE.format(s=1e12)}"), "black", '
+        f'dash=[1e11, 1e11])',
+    "the same at 1e14":
+        f'br.Canvas(64, 64).stroke(br.Path.from_svg("{FAR_CURVE.format(s=1e14)}"), "black", '
+        f'dash=[1e13, 1e13])',
+    "counting dashes [4, 2] (1e12)":
+        f'br.Canvas(64, 64).stroke(br.Path.from_svg("{FAR_CURVE.format(s=1e12)}"), "black", '
+        f'dash=[4, 2])',
+    "the same at 3.3e14":
+        f'br.Canvas(64, 64).stroke(br.Path.from_svg("{FAR_CURVE.format(s=3.3e14)}"), "black", '
+        f'dash=[4, 2])',
+    "Path.stroked far off": "br.Path().move_to(10, 10).cubic_to(1e12, 0, 0, 1e12, 50, 50)"
+                            ".stroked(1)",
+    "pen 1e12 on a circle": 'br.Canvas(64, 64).stroke(br.Path.circle(32, 32, 20), "black", '
+                            'width=1e12)',
+    "pen 1e14 on a circle": 'br.Canvas(64, 64).stroke(br.Path.circle(32, 32, 20), "black", '
+                            'width=1e14)',
+    "250,000 dashes, round caps": MILLION.format(cap="round"),
+    "250,000 dashes, butt caps": MILLION.format(cap="butt"),
+    "zigzag of 10,000 segments": ZIGZAG.format(n=10_000, side=4096)
+                                 + 'br.Canvas(S, S).fill(path, "black")',
+    "zigzag of 20,000 segments": ZIGZAG.format(n=20_000, side=4096)
+                                 + 'br.Canvas(S, S).fill(path, "black")',
+}
+
+
+if __name__ == "__main__":  # the figures of docs/bounded-work.md
+    import os as _os
+    peak = run_limited("return 0", 0, timeout=1200.0)["vm_peak_kib"]
+    print(f"load {_os.getloadavg()[0]:.1f}; a warm process: {peak // 1024} MiB of address space")
+    print("| case | outcome | CPU s | wall s | MiB over a warm process |\n|---|---|---|---|---|")
+    for name, body in REPRODUCERS.items():
+        r = run_limited(body, peak * 1024 + HEADROOM_MIB * 2**20)
+        print(f"| {name} | {r['outcome']} | {r['seconds']:.2f} | {r['wall']:.2f} | "
+              f"{max(0, r['vm_peak_kib'] - peak) // 1024} |")

@@ -125,12 +125,15 @@ def bounded_outline(verts, corner, begin, end, closed, r, join, cap, limit, tol,
     """The outline polygons (vertices, contour starts) of the polylines, as
     stroke.stroke_polylines (or hairline.hairline_polylines) make them, and
     0; or nothing and the vertex count found to be over ``budget``."""
+    lower = 0
     if not hairline:
         lower = outline_lower_bound(verts, corner, begin, end, closed, r, join, cap, tol,
                                     budget)
         if lower > budget:
             return np.empty((0, 2)), np.zeros(1, dtype=np.int64), lower
-    size = min((8 if hairline else 4) * verts.shape[0] + 64, budget)
+    # Sized by the lower bound when there is one (arcs of a wide pen), so
+    # that the stroker runs once rather than counting first.
+    size = min(max((8 if hairline else 4) * verts.shape[0] + 64, lower + lower // 8), budget)
     contours = 2 * begin.shape[0] + 2
     while True:
         out = np.empty((size, 2))
@@ -207,3 +210,60 @@ def bounded_pen(points, corners, verts, corner, begin, end, closed, r, join, lim
     if join != JOIN_ROUND:
         c = _narrowest_join(verts, corner, begin, end, closed, join, limit, tol * 1e-3)
     return min(r, PEN_SAFETY * reach / c)
+
+
+@kernel(inline=True)
+def _side(x, y, width, height):
+    """1 above the canvas, 2 below, 3 right of it, else 0."""
+    if y < 0.0:
+        return 1
+    if y > height:
+        return 2
+    if x > width:
+        return 3
+    return 0
+
+
+@kernel
+def shed_outside(verts, starts, width, height):
+    """The polygons without the vertices inside runs beyond one side of the
+    canvas (above, below or right of it).  Edges wholly beyond those sides
+    make no cells (scan.add_edge), and so does the chord that replaces such
+    a run, which lies beyond the same side: the cells are unchanged, and a
+    wide pen's arcs far off the canvas cost one pass instead of several.
+    Left of the canvas edges still wind the rows they cross: kept."""
+    kept = _shed(verts, starts, width, height, np.empty((0, 2)), starts)
+    if kept == verts.shape[0]:
+        return verts, starts
+    out = np.empty((kept, 2))
+    out_starts = np.empty(starts.shape[0], dtype=np.int64)
+    _shed(verts, starts, width, height, out, out_starts)
+    return out, out_starts
+
+
+@kernel
+def _shed(verts, starts, width, height, out, out_starts):
+    """shed_outside's pass: writes the kept vertices and contour starts when
+    ``out`` has room for them; returns how many are kept."""
+    write = out.shape[0] > 0
+    m = 0
+    for c in range(starts.shape[0] - 1):
+        if write:
+            out_starts[c] = m
+        a = starts[c]
+        b = starts[c + 1]
+        last = _side(verts[b - 1, 0], verts[b - 1, 1], width, height) if b > a else 0
+        for i in range(a, b):
+            side = _side(verts[i, 0], verts[i, 1], width, height)
+            j = i + 1 if i + 1 < b else a
+            if (side != 0 and side == last and i + 1 < b
+                    and side == _side(verts[j, 0], verts[j, 1], width, height)):
+                continue
+            if write:
+                out[m, 0] = verts[i, 0]
+                out[m, 1] = verts[i, 1]
+            m += 1
+            last = side
+    if write:
+        out_starts[starts.shape[0] - 1] = m
+    return m
