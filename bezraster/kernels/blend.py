@@ -2,6 +2,9 @@
 
 Per-pixel helpers of kernels/paint.py, each over scalars only (a call that
 takes an array costs reference counting, more than the arithmetic here).
+The mode dispatchers are ordinary calls rather than inlined: inlining them
+into every caller multiplies the code numba compiles (the first use of a
+blend mode compiles them once), for a few nanoseconds a pixel.
 Pixels are premultiplied RGBA8 packed in uint32 (R lowest), as in
 composite.py.
 
@@ -79,7 +82,7 @@ def to_8bit(v):
 
 
 # ------------------------------------------------------------ blend modes
-@kernel(inline=True)
+@kernel
 def _blend_channel_8bit(mode, s, d, sa, da):
     """One colour channel of an 8-bit blend (Skia's lowp formulas)."""
     if mode == BLEND_MULTIPLY:
@@ -101,7 +104,7 @@ def _blend_channel_8bit(mode, s, d, sa, da):
     return s + div255(d * (255 - sa))
 
 
-@kernel(inline=True)
+@kernel
 def blend_8bit(d, c8, sr, sg, sb, sa, mode):
     """The new pixel for 8-bit source (sr, sg, sb, sa) over pixel ``d`` at
     coverage c8 (1..255)."""
@@ -134,7 +137,7 @@ def blend_8bit(d, c8, sr, sg, sb, sa, mode):
     return pack(r, g, b, a)
 
 
-@kernel(inline=True)
+@kernel
 def _blend_channel_float(mode, s, d, sa, da):
     """One colour channel of a separable float blend (Skia's highp formulas)."""
     if mode == BLEND_NORMAL:
@@ -217,7 +220,7 @@ def _clip_color(r, g, b, a):
             _clip_channel(b, l, mn, mx, a))
 
 
-@kernel(inline=True)
+@kernel
 def _non_separable(mode, r, g, b, a, dr, dg, db, da):
     """The premultiplied B(Cb, Cs) term of hue, saturation, color and
     luminosity, scaled by a * da (Skia's stages, after W3C / GLES)."""
@@ -236,7 +239,7 @@ def _non_separable(mode, r, g, b, a, dr, dg, db, da):
     return _clip_color(R, G, B, a * da)
 
 
-@kernel(inline=True)
+@kernel
 def blend_float(d, c8, sr, sg, sb, sa, mode):
     """The new pixel for float source (premultiplied, 0..1) over pixel ``d``
     at coverage c8 (any mode)."""
