@@ -12,7 +12,10 @@ sorted coverage runs (kernels/paint.py): memory grows with the clip's edges
 and rows, never with the canvas.  Paths drawn while it holds are scan
 converted on a raster of its bounding box only (the path translated to its
 corner), so their cost is bounded by the box, and a path whose control
-points lie wholly outside it does no raster work at all.
+points lie wholly outside it, or within it but under no run, does no
+raster work at all.  (The box's edges act as the canvas's: a path that
+overlaps itself across one is cut exactly only where the overlap shows
+inside, kernels/fill.py resolved_spans.)
 ``Canvas.saved()`` restores the clip on exit.
 
 Layer.  ``Canvas.layer(...)`` starts an isolated group: a transparent
@@ -39,6 +42,7 @@ import numpy as np
 
 from . import canvas as _canvas  # partly initialised here (it imports us): used at call time
 from .flatten import check_tolerance
+from .kernels import blend as _b
 from .kernels import fill as _fill
 from .kernels import paint as _k
 from .paint import Source, check_blend, source_of
@@ -319,6 +323,10 @@ def fill(canvas, path, paint, fill_rule, antialias, tolerance, transform, blend)
     if verbs.size == 0 or source is None:
         return
     x0, y0, x1, y1 = box
+    if (canvas._layers and mode == _b.BLEND_NORMAL and source.shader == _k.SHADER_SOLID
+            and (canvas._clip is None or canvas._clip.pos is None)):
+        _fill_layer_flat(canvas, verbs, points, box, tol, evenodd, antialias, source, where)
+        return
     raster = _translated(points, x0, y0)
     target, tx, ty = _current_target(canvas)
     runs, (cpos, ccov, crows), cy = _clip_args(canvas._clip)
@@ -332,6 +340,27 @@ def fill(canvas, path, paint, fill_rule, antialias, tolerance, transform, blend)
         raise bad_point_error(points, code, where)
     if code == _k.GROW:
         paint_spans(canvas, pos, cov, x0, y0, source, mode)
+
+
+def _fill_layer_flat(canvas, verbs, points, box, tol, evenodd, antialias, source, where):
+    """A flat colour with source-over into a layer under no clip: the layer
+    grown to the path's control box first, then the fast path's own kernel
+    (fill.fill_path) on the layer's raster."""
+    layer = canvas._layers[-1]
+    if layer.box != layer.limit:  # (once grown to its limit, it holds everything drawable)
+        bad, px0, py0, px1, py1 = _k.point_box(points, MAX_COORDINATE)
+        if bad >= 0:
+            raise bad_point_error(points, bad, where)
+        layer.include((math.floor(px0), math.floor(py0), math.ceil(px1) + 1,
+                       math.ceil(py1) + 1))
+        if layer.box is None or _intersect(layer.box, box) is None:
+            return
+    raster = _translated(points, layer.x0, layer.y0)
+    bad, scratch = _fill.fill_path(layer.pixels, verbs, raster, MAX_COORDINATE, tol, evenodd,
+                                   bool(antialias), int(source.solid), _canvas._scratch())
+    _canvas._keep_scratch(scratch)
+    if bad >= 0:
+        raise bad_point_error(points, bad, where)
 
 
 def stroke(canvas, path, paint, width, join, cap, miter_limit, dash, dash_offset, antialias,

@@ -28,11 +28,29 @@ pytestmark = pytest.mark.kernels
 
 @st.composite
 def polygons(draw, size=24):
+    """Polygons of 3 to 7 vertices, possibly self-crossing."""
     n = draw(st.integers(3, 7))
     coord = st.floats(-4, size + 4)
     path = Path().move_to(draw(coord), draw(coord))
     for _ in range(n - 1):
         path.line_to(draw(coord), draw(coord))
+    return path.close()
+
+
+@st.composite
+def simple_polygons(draw, size=24):
+    """Polygons that do not cross themselves: vertices in angular order about
+    a centre.  (Where a path overlaps itself, coverage is exact only where
+    the scan converter detects the overlap, which an edge of the raster, the
+    canvas's or a clip box's, can hide: goldens/README.md, "model").)"""
+    cx, cy = draw(st.floats(0, size)), draw(st.floats(0, size))
+    n = draw(st.integers(3, 7))
+    angles = sorted(draw(st.lists(st.floats(0, 6.28), min_size=n, max_size=n, unique=True)))
+    radii = draw(st.lists(st.floats(1, size), min_size=n, max_size=n))
+    points = [(cx + r * np.cos(a), cy + r * np.sin(a)) for a, r in zip(angles, radii)]
+    path = Path().move_to(*points[0])
+    for p in points[1:]:
+        path.line_to(*p)
     return path.close()
 
 
@@ -48,7 +66,7 @@ def test_canvas_wide_fill_under_a_clip_is_the_clip_path_filled(clip, rule):
 
 
 @settings(deadline=None, max_examples=40)
-@given(first=polygons(), second=polygons(), shape=polygons(),
+@given(first=simple_polygons(), second=simple_polygons(), shape=simple_polygons(),
        rules=st.tuples(st.sampled_from(["nonzero", "evenodd"]),
                        st.sampled_from(["nonzero", "evenodd"])))
 def test_nested_clips_multiply_exact_coverage(first, second, shape, rules):

@@ -328,6 +328,7 @@ def paint_spans(target, tx, ty, pos, cov, rx, ry, clip_pos, clip_cov, clip_rows,
     fbuf = np.empty((tw, 4))
     rows = clip_rows.shape[0] - 1
     solid_over = shader == SHADER_SOLID and blend == BLEND_NORMAL
+    image_over = shader == SHADER_IMAGE and blend == BLEND_NORMAL and not use_clip
     for k in range(pos.shape[0]):
         py = pos[k, 0] + ry
         row = py - ty
@@ -338,6 +339,14 @@ def paint_spans(target, tx, ty, pos, cov, rx, ry, clip_pos, clip_cov, clip_rows,
         if x1 <= x0:
             continue
         base = row * tw - tx  # flat index of device column 0 in this row
+        if image_over and cov[k] >= 1.0:  # a layer composited whole: no call per row
+            r = py - iy
+            if 0 <= r < image.shape[0] and x0 >= ix and x1 <= ix + image.shape[1]:
+                src_row = image[r, x0 - ix:x1 - ix]
+                dst_row = flat[base + x0:base + x1]
+                for i in range(x1 - x0):
+                    dst_row[i] = blend_argb32(src_row[i], dst_row[i], a8)
+            continue
         j = end = 0
         if use_clip:
             r = py - cy
