@@ -154,22 +154,24 @@ class Layer:
 # Layer buffers are reused, cleared, within a thread: fresh memory costs a
 # page fault per 4 KiB on first touch, several times the cost of clearing it
 # (canvas.py keeps its sweep buffer for the same reason).  Buffers over
-# POOL_KEEP_BYTES are not kept, nor more than POOL_SIZE.
+# POOL_KEEP_BYTES are not kept, nor more than POOL_SIZE; a layer may use a
+# kept buffer larger than it needs (memory already held, not new).
 POOL_KEEP_BYTES = 64 << 20
 POOL_SIZE = 4
 _pool = threading.local()
 
 
 def _take_buffer(h: int, w: int) -> np.ndarray:
-    """An all-zero (h, w) uint32 array, from the pool when one is big enough."""
+    """An all-zero (h, w) uint32 array: the smallest pooled buffer that holds
+    it (only the part used is cleared), else a new one."""
     free = getattr(_pool, "free", None) or []
-    for i, flat in enumerate(free):
-        if h * w <= flat.size <= 4 * h * w:
-            del free[i]
-            pixels = flat[:h * w].reshape(h, w)
-            pixels.fill(0)
-            return pixels
-    return np.zeros((h, w), dtype=np.uint32)
+    fits = [i for i, flat in enumerate(free) if flat.size >= h * w]
+    if not fits:
+        return np.zeros((h, w), dtype=np.uint32)
+    flat = free.pop(min(fits, key=lambda i: free[i].size))
+    pixels = flat[:h * w].reshape(h, w)
+    pixels.fill(0)
+    return pixels
 
 
 def _give_back(pixels: np.ndarray) -> None:

@@ -345,7 +345,8 @@ def paint_spans(target, tx, ty, pos, cov, rx, ry, clip_pos, clip_cov, clip_rows,
                 src_row = image[r, x0 - ix:x1 - ix]
                 dst_row = flat[base + x0:base + x1]
                 for i in range(x1 - x0):
-                    dst_row[i] = blend_argb32(src_row[i], dst_row[i], a8)
+                    if src_row[i] != 0:  # (a transparent pixel leaves the destination)
+                        dst_row[i] = blend_argb32(src_row[i], dst_row[i], a8)
             continue
         j = end = 0
         if use_clip:
