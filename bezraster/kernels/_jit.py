@@ -182,13 +182,14 @@ def kernel(fn=None, *, inline: bool = False):
     array arguments (a helper that stays a call pays an atomic increment and
     decrement per array argument).  It costs compile time: every inlined
     call site is typed and compiled again, so inlined helpers that inline
-    others at several call sites multiply (scan.add_edge's four _walk_edge
-    calls, the stroker's two _pass_join calls per pass, each with _join
-    twice, were over half of all compile time).  So: inline a helper that
-    runs per cell or per vertex; where such a helper is called from several
-    places and is large, keep it a call with few array arguments
-    (_walk_edge and _join take one).  LLVM inlines small helpers by itself
-    and prunes their reference counts.  docs/first-use.md has the figures.
+    others at several call sites multiply (the stroker's two _pass_join
+    calls per pass, each with _join twice, and scan.add_edge's four
+    _walk_edge calls were over half of all compile time).  So: inline a
+    helper that runs per cell, edge or vertex, where a call would show in
+    the warm timings (_walk_edge as a call made text and long paths 4-5%
+    slower); otherwise keep it a call with few array arguments (_join takes
+    one).  LLVM inlines small helpers by itself and prunes their reference
+    counts.  docs/first-use.md has the figures.
     """
     if fn is None:
         return lambda f: kernel(f, inline=inline)

@@ -93,7 +93,7 @@ def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
     return n
 
 
-@kernel
+@kernel(inline=True)
 def _walk_edge(x0, y0, x1, y1, width, cells, n):
     """Cells of an edge lying inside the clip box, row by row."""
     if y0 == y1:
