@@ -505,17 +505,22 @@ t2 = time.perf_counter()
 
 
 def _child(code: str, cache_dir: str | None, output: str | None = None) -> dict:
-    """Run ``code`` in a fresh interpreter (OUTPUT bound to ``output``): wall
-    time of the whole process, and the child's own figures."""
+    """Run ``code`` in a fresh interpreter (OUTPUT bound to ``output``, else
+    to a file in a temporary folder): wall time of the whole process, and
+    the child's own figures."""
     env = dict(os.environ)
     package_root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH")) if p)
     if cache_dir is not None:
         env["NUMBA_CACHE_DIR"] = cache_dir
-    code = f"OUTPUT = {output or os.devnull!r}\n{code}"
-    t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
-    wall = time.perf_counter() - t0
+    # Never os.devnull: PNGs are written atomically, a temporary file renamed
+    # over the target, and that would replace the device itself.
+    with tempfile.TemporaryDirectory(prefix="bezraster-bench-") as tmp:
+        target = output or os.path.join(tmp, "out.png")
+        t0 = time.perf_counter()
+        proc = subprocess.run([sys.executable, "-c", f"OUTPUT = {target!r}\n{code}"], env=env,
+                              capture_output=True, text=True)
+        wall = time.perf_counter() - t0
     if proc.returncode != 0:
         raise RuntimeError(f"cold-start child failed ({proc.returncode}): {proc.stderr[-2000:]}")
     inner = json.loads(proc.stdout.strip().splitlines()[-1])

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import stat
 import subprocess
 import sys
 import textwrap
@@ -277,3 +278,7 @@ def test_cold_jobs_run_and_report(tmp_path):
         assert row["cpu_s"] > 0 and 20 < row["peak_mb"] < 10_000
         assert png.read_bytes().startswith(b"\x89PNG")
         png.unlink()
+    # Without an output the child writes into a temporary folder: never onto
+    # os.devnull, which an atomic write (a file renamed over it) would replace.
+    bench._child(bench.COLD_BEZRASTER, None)
+    assert stat.S_ISCHR(os.stat(os.devnull).st_mode)
