@@ -93,7 +93,7 @@ def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
     return n
 
 
-@kernel
+@kernel(inline=True)
 def _walk_edge(x0, y0, x1, y1, width, cells, n, band_lo, band_hi):
     """Cells of an edge lying inside the clip box, row by row, in the rows
     [band_lo, band_hi) only (see bands.py).  Every row crossing is computed
