@@ -21,7 +21,49 @@ class BadInput(click.ClickException):
     exit_code = 2
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+class _LazyGroup(click.Group):
+    """A group whose heavier subcommands are imported when they run: the
+    figures pull in the whole drawing pipeline (and numba), which
+    ``bezraster --help`` or ``schema`` have no use for."""
+
+    #: name -> (module, command, its help: --help lists it without importing)
+    lazy = {
+        "figure": (".figures.cli", "figure", "Draw an explanatory figure NAME: anatomy, shapes, "
+                   "motion, easing, circle, or all (the documentation set, into the folder -o)."),
+        "compare": (".compare_cli", "compare", "Render INPUT (.json scene or .svg) with "
+                    "bezraster and reference renderers; write comparison sheets (images, "
+                    "difference heat map, metrics, times)."),
+    }
+
+    def _available(self) -> list[str]:
+        # ``compare`` lives in its own module (another task's): listed when
+        # present.  Only the top module is probed: find_spec imports parents.
+        return [name for name, (module, _, _) in self.lazy.items()
+                if importlib.util.find_spec(f"{__package__}.{module.split('.')[1]}")]
+
+    def list_commands(self, ctx):
+        return sorted(set(super().list_commands(ctx)) | set(self._available()))
+
+    def get_command(self, ctx, name):
+        if name not in self.commands and name in self._available():
+            module, command, _ = self.lazy[name]
+            self.add_command(getattr(importlib.import_module(module, __package__), command), name)
+        return super().get_command(ctx, name)
+
+    def format_commands(self, ctx, formatter):
+        rows = []
+        for name in self.list_commands(ctx):
+            if name in self.commands:
+                rows.append((name, self.commands[name]))
+            else:  # not imported: a stand-in with the same help
+                rows.append((name, click.Command(name, help=self.lazy[name][2])))
+        limit = formatter.width - 6 - max(len(name) for name, _ in rows)
+        with formatter.section("Commands"):
+            formatter.write_dl([(name, cmd.get_short_help_str(limit)) for name, cmd in rows
+                                if not cmd.hidden])
+
+
+@click.group(cls=_LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="bezraster")
 def main() -> None:
     """bezraster: exact-area anti-aliased rendering of Bezier curves."""
@@ -41,33 +83,49 @@ def main() -> None:
 @click.option("--background", default=None,
               help='Background color for every input ("none": transparent).')
 @click.option("--tolerance", type=float, default=None,
-              help="Flattening tolerance in pixels (default: bezraster.DEFAULT_TOLERANCE).")
+              help="Flattening tolerance in pixels, 0.0001 to 10 (default: "
+                   "bezraster.DEFAULT_TOLERANCE, 0.01).")
 @click.option("-j", "--jobs", type=click.IntRange(min=1), default=None,
               help="Worker processes (default: one per core; 1 renders in this process).")
-def render(inputs, output, example, scale, width, height, background, tolerance, jobs) -> None:
+@click.option("--dask", "dask_address", metavar="ADDRESS", default=None,
+              help="Run on a Dask cluster: a scheduler address (tcp://host:8786), or local[:N] "
+                   "for a local cluster of N worker processes.")
+@click.option("--tile", type=int, default=None, metavar="PIXELS",
+              help="Draw each scene as PNG tiles of this size ({z}/{x}/{y}.png and tiles.json "
+                   "in the -o folder), for canvases of any size.")
+def render(inputs, output, example, scale, width, height, background, tolerance, jobs,
+           dask_address, tile) -> None:
     """Render JSON scenes and SVG files (or folders of them) to PNG files.
 
-    Exit status: 0 all rendered; 1 some input failed; 2 usage errors (bad
-    options, missing inputs, two inputs writing the same PNG) or every input
-    refused as invalid.  A failed render leaves no file behind.
+    Inputs and -o may be fsspec URLs (s3://, gs://, file://, ...).  Exit
+    status: 0 all rendered; 1 some input failed; 2 usage errors (bad
+    options, missing inputs, two inputs writing the same PNG, an output that
+    is an input, an unreachable Dask scheduler) or every input refused as
+    invalid; 128 + n when stopped by signal n (Ctrl-C, SIGTERM, SIGHUP),
+    after a summary line.  A failed or interrupted render leaves no file
+    behind.
     """
     from . import batch
-    options = batch.Options(scale=_positive(scale, "--scale"), width=width, height=height,
-                            background=_color(background), tolerance=_tolerance(tolerance))
+    from .dask_backend import DaskError  # (dask itself is imported only for --dask)
+    from .many import render_many
+    from .workers import Interrupted, stop_on_signals
+    options = dict(scale=_positive(scale, "--scale"), width=width, height=height,
+                   background=_color(background), tolerance=_tolerance(tolerance))
     try:
-        work = batch.plan_jobs(inputs, output, example)
+        with stop_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C
+            report = render_many(inputs, output, client=dask_address, jobs=jobs, tile=tile,
+                                 example=example, **options)
+    except DaskError as exc:  # no cluster to run on: no usage text, exit status 2
+        raise BadInput(str(exc)) from None
     except batch.UsageError as exc:
         raise click.UsageError(str(exc)) from None
-    if (width or height) and any(job.kind != "svg" for job in work):
-        click.echo("bezraster: --width/--height apply to SVG inputs only; scenes keep their "
-                   "own size (use --scale)", err=True)
-    try:
-        summary = batch.run(work, options, workers=jobs)
-    except KeyboardInterrupt:
-        click.echo("bezraster: interrupted; no partial files were left", err=True)
-        sys.exit(130)
-    click.echo(summary.line(), err=True)
-    sys.exit(summary.exit_status)
+    except Interrupted as stop:
+        click.echo(f"bezraster: interrupted by {stop.signal_name}; no partial files were left",
+                   err=True)
+        click.echo(stop.summary.line(), err=True)
+        sys.exit(stop.exit_status)
+    click.echo(report.line(), err=True)
+    sys.exit(report.exit_status)
 
 
 def _positive(value, option: str):
@@ -102,34 +160,48 @@ def schema() -> None:
     click.echo(schema_text(), nl=False)
 
 
+@main.command("warm-up")
+@click.option("--profile", type=click.IntRange(min=0), default=0, metavar="N",
+              help="Also list the N kernels that took longest to compile.")
+def warm_up(profile) -> None:
+    """Compile the numba kernels now, with progress (else the first fill and
+    the first stroke wait for it); later processes load them from disk."""
+    from .warmup import warm_up as run
+    run(profile=profile)
+
+
 @main.command()
 @click.option("--repeats", type=int, default=7, show_default=True, help="Timed runs per scene.")
 @click.option("--scenes", default=None, help="Comma-separated scene names (default: all).")
 @click.option("--no-cold", is_flag=True, help="Skip the cold-start processes.")
+@click.option("--cold", is_flag=True,
+              help="Only the cold-start processes: start-up time and memory with the kernel "
+                   "cache empty and warm.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of tables.")
-def bench(repeats, scenes, no_cold, as_json) -> None:
+@click.option("--batch", is_flag=True,
+              help="Instead: 240 scenes on a 2-worker LocalCluster against --jobs 1, per-task "
+                   "costs, and a 20000 px scene as tiles (bezraster.bench_batch).")
+def bench(repeats, scenes, no_cold, cold, as_json, batch) -> None:
     """Time bezraster against skia-python on standard scenes."""
+    if batch:
+        if importlib.util.find_spec("distributed") is None:
+            raise BadInput("bench --batch needs dask.distributed: pip install 'bezraster[dask]'")
+        from .bench_batch import main as batch_main
+        sys.exit(batch_main(["--repeats", str(min(repeats, 3))] + (["--json"] if as_json else [])))
     try:
         import skia  # noqa: F401
     except ImportError:
-        raise BadInput("bench needs skia-python: pip install 'bezraster[test]'") from None
+        if not cold:  # the cold start needs skia only for its reference row
+            raise BadInput("bench needs skia-python: pip install 'bezraster[test]'") from None
     from .bench import main as bench_main
     argv = ["--repeats", str(repeats)]
     if scenes:
         argv += ["--scenes", scenes]
     if no_cold:
         argv.append("--no-cold")
+    if cold:
+        argv.append("--cold")
     if as_json:
         argv.append("--json")
     sys.exit(bench_main(argv))
 
-
-from .figures.cli import figure  # noqa: E402  (after main: the commands attach to it)
-
-main.add_command(figure)
-
-# ``compare`` lives in its own module (another task's); registered when present.
-if importlib.util.find_spec(f"{__package__}.compare_cli") is not None:
-    from .compare_cli import compare
-
-    main.add_command(compare)

@@ -15,10 +15,9 @@ Wang's formula) is in kernels/flatten.py; this module checks inputs.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from .checks import number, number_array
 from .kernels import flatten as _k
 
 #: Default flatness tolerance in device pixels.
@@ -28,25 +27,35 @@ DEFAULT_TOLERANCE = 0.01
 #: (it grows as 1/sqrt(tolerance)) for no visible gain in 8-bit output.
 MIN_TOLERANCE = 1e-4
 
+#: Largest accepted tolerance, in device pixels.  Past a few pixels no
+#: rendering is a picture of its input any more: at 10 px a circle of
+#: radius 20 is drawn as a square (800 of its 1257 px², measured), and
+#: round caps and joins narrower than the tolerance become polygons; and
+#: nothing is gained (pieces grow as 1/sqrt(tolerance), and are few by
+#: then).  Beyond it, geometry breaks: the stroker's tangent stubs grow
+#: with the tolerance, and a straight stroke vanishes once the tolerance
+#: is about 1000 times its length (measured: a 16 px line at 16001, a
+#: 0.01 px one at 16).  At 10 px every straight stroke of 0.01 px or more
+#: is still drawn whole (tests/test_input_meaning.py).
+MAX_TOLERANCE = 10.0
+
 _NO_CLIP = np.array([-np.inf, -np.inf, np.inf, np.inf])
+_NO_LENGTHS = np.zeros(0)  # culled pieces are not measured (kernels/flatten.py)
 
 
 def check_tolerance(tolerance: float | None) -> float:
-    """Return the tolerance to use, DEFAULT_TOLERANCE for None."""
+    """Return the tolerance to use, DEFAULT_TOLERANCE for None (bezraster.checks
+    says what is a number)."""
     if tolerance is None:
         return DEFAULT_TOLERANCE
-    try:
-        tol = float(tolerance)
-    except (TypeError, ValueError):
-        raise TypeError(f"tolerance must be a number, got {tolerance!r}") from None
-    if not math.isfinite(tol) or tol < MIN_TOLERANCE:
-        raise ValueError(f"tolerance must be a finite number >= {MIN_TOLERANCE}, got {tolerance!r}")
-    return tol
+    return number(tolerance, "tolerance", low=MIN_TOLERANCE, high=MAX_TOLERANCE,
+                  rule=f"a number of device pixels >= {MIN_TOLERANCE:g} and "
+                       f"<= {MAX_TOLERANCE:g}")
 
 
 def check_points(points, where: str) -> np.ndarray:
     """Return ``points`` as a float64 (n, 2) array; raise naming a bad point."""
-    arr = np.ascontiguousarray(points, dtype=np.float64)
+    arr = np.ascontiguousarray(number_array(points, "points", where))
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise ValueError(f"{where}: points must have shape (n, 2), got {arr.shape}")
     bad = ~np.isfinite(arr)
@@ -66,7 +75,8 @@ def flatten_curve(control_points, tolerance: float | None = None) -> np.ndarray:
     while True:
         out = np.empty((size, 2))
         out[0] = ctrl[0]
-        n = _k.flatten_bezier(ctrl[:, 0].copy(), ctrl[:, 1].copy(), tol, _NO_CLIP, out, 1)
+        n = _k.flatten_bezier(ctrl[:, 0].copy(), ctrl[:, 1].copy(), tol, _NO_CLIP, out, 1,
+                              _NO_LENGTHS)
         if n != _k.OVERFLOW:
             return out[:n].copy()
         size *= 4

@@ -109,6 +109,51 @@ def test_document_size_from_width_height_units_and_viewbox(attrs, size):
     assert (c.width, c.height) == size
 
 
+def test_font_relative_units_are_the_font_size():
+    """em is the element's font size (16 px by default), ex half of it; once
+    <use x="1em"> raised a TypeError and rect x="1em" read as 0."""
+    doc = svg('<defs><rect id="r" width="4" height="4" fill="black"/></defs>'
+              '<use xlink:href="#r" x="1em" y="2ex"/>'                       # (16, 16)
+              '<g font-size="10px"><rect x="1em" y="0.2em" width="2em" height="1ex" '
+              'fill="red" style="stroke:blue; stroke-width:0.1em" stroke-dasharray="1em 1ex"/>'
+              '<g font-size="50%"><circle cx="6em" cy="1em" r="1ex" fill="green"/>'  # 5 px font
+              '<use xlink:href="#r" x="1em" transform="translate(1ex)"/></g></g>',
+              'width="4em" height="2em"')                                    # 64 x 32
+    expected = (canvas(64, 32).fill(br.Path.rect(0, 0, 4, 4).transformed((1, 0, 0, 1, 16, 16)),
+                                    "black")
+                .fill(br.Path.rect(10, 2, 20, 5), "red")
+                .stroke(br.Path.rect(10, 2, 20, 5), "blue", width=1, dash=[10, 5])
+                .fill(br.Path.circle(30, 5, 2.5), "green")
+                .fill(br.Path.rect(0, 0, 4, 4).transformed((1, 0, 0, 1, 7.5, 0)), "black"))
+    same(render(doc), expected)
+
+
+@pytest.mark.parametrize("font_size,px", [("20", 20), ("12pt", 16), ("large", 18),
+                                          ("2em", 32), ("150%", 24), ("larger", 19.2),
+                                          ("nonsense", 16)])
+def test_font_sizes_resolve_before_em(font_size, px):
+    doc = svg(f'<g font-size="{font_size}"><rect width="1em" height="1" fill="black"/></g>')
+    (shape, _), = parse_svg(doc).shapes()
+    assert shape.path.bounds()[2] == pytest.approx(px)
+
+
+def test_an_invalid_transform_is_ignored_and_reported_naming_the_element(tmp_path):
+    """SVG 2: an attribute with an invalid value is as if it were not given.
+    Once a unit the reader did not know here raised a TypeError; then the
+    whole document was refused; a browser draws the rect untransformed."""
+    from click.testing import CliRunner
+    from bezraster.cli import main
+    doc = svg('<rect id="q" width="4" height="4" transform="translate(2furlong)"/>')
+    with pytest.warns(UnsupportedSVGWarning, match=r"invalid transform on <rect id='q'>"):
+        a = render_svg(doc).to_array()
+    same(a, canvas().fill(br.Path.rect(0, 0, 4, 4), "black"))
+    src = tmp_path / "q.svg"
+    src.write_text(doc)
+    result = CliRunner().invoke(main, ["render", str(src), "-o", str(tmp_path / "q.png")])
+    assert result.exit_code == 0, result.output
+    assert "internal error" not in result.output
+
+
 def test_requested_size_replaces_the_viewport_and_keeps_the_aspect():
     doc = f'<svg {NS} viewBox="0 0 10 5"><rect width="10" height="5" fill="black"/></svg>'
     for kw, size in [({"width": 40}, (40, 20)), ({"height": 40}, (80, 40)),
@@ -251,11 +296,10 @@ def test_use_places_a_copy_and_symbols_draw_only_when_used():
 # --------------------------------------------------------------- unsupported features
 
 def test_unsupported_features_warn_once_and_the_rest_is_drawn():
-    doc = svg('<defs><linearGradient id="g"/><clipPath id="c"><rect width="1" height="1"/>'
-              '</clipPath><filter id="f"/></defs>'
-              '<rect width="10" height="10" fill="url(#g) #00ff00"/>'
-              '<rect x="12" width="10" height="10" fill="black" clip-path="url(#c)" '
-              'filter="url(#f)"/><rect x="24" width="10" height="10" style="fill:url(#g)"/>'
+    doc = svg('<defs><filter id="f"/></defs>'
+              '<rect width="10" height="10" fill="url(#nowhere) #00ff00"/>'
+              '<rect x="12" width="10" height="10" fill="black" filter="url(#f)"/>'
+              '<rect x="24" width="10" height="10" style="fill:url(#nowhere)"/>'
               '<text x="0" y="25">hi</text><image href="x.png" width="5" height="5"/>')
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -263,12 +307,28 @@ def test_unsupported_features_warn_once_and_the_rest_is_drawn():
     found = [w for w in caught if issubclass(w.category, UnsupportedSVGWarning)]
     assert len(found) == 1
     features = found[0].message.features
-    for name in ("linearGradient (fill)", "clipPath (clip-path)", "filter (filter)", "text",
-                 "image"):
+    for name in ("filter (filter)", "text", "image",
+                 "fill reference to a missing paint server #nowhere"):
         assert name in features, features
-    assert tuple(a[5, 5]) == (0, 255, 0, 255)   # the gradient's fallback color
-    assert a[5, 17, 3] == 255                   # drawn, unclipped
+    assert tuple(a[5, 5]) == (0, 255, 0, 255)   # a broken reference: the fallback color
+    assert a[5, 17, 3] == 255                   # drawn, unfiltered
     assert a[5, 29, 3] == 0                     # no fallback: not painted
+
+
+def test_broken_and_recursive_references_skip_only_the_element():
+    """A browser draws the rest of the document; bezraster once refused it."""
+    doc = svg('<g id="a"><rect width="10" height="10" fill="black"/><use href="#a"/></g>'
+              '<g id="b"><use href="#c"/></g><g id="c"><use href="#b"/>'
+              '<rect x="12" width="10" height="10" fill="red"/></g>'
+              '<use href="#missing"/><rect x="24" width="10" height="10" fill="blue" '
+              'clip-path="url(#missing)" mask="url(#nomask)" marker-end="url(#b)"/>')
+    with pytest.warns(UnsupportedSVGWarning) as caught:
+        a = render_svg(doc).to_array()
+    assert len(caught) == 1
+    text = str(caught[0].message)
+    assert "refers back to <g id='a'>" in text and "#missing" in text
+    assert a[5, 5, 3] == 255 and tuple(a[5, 17]) == (255, 0, 0, 255)
+    assert tuple(a[5, 29]) == (0, 0, 255, 255)  # the broken references are ignored
 
 
 def test_unused_definitions_do_not_warn():
@@ -315,15 +375,10 @@ BAD = {
     "use chain too deep": (svg('<rect id="u0" width="1" height="1"/>' + "".join(
         f'<g id="u{i + 1}"><use href="#u{i}"/></g>' for i in range(MAX_DEPTH))
         + f'<use href="#u{MAX_DEPTH}"/>'), "nested more than"),
-    "use cycle": (svg('<g id="a"><use href="#a"/></g>'), "refers back"),
-    "mutual use cycle": (svg('<g id="a"><use href="#b"/></g><g id="b"><use href="#a"/></g>'),
-                         "refers back"),
     "huge size": (f'<svg {NS} width="100000" height="100000"/>', "100000 x 100000 px"),
     "huge units": (f'<svg {NS} width="1e300in" height="10"/>', "over the limit"),
     "bad width": (f'<svg {NS} width="wide" height="10"/>', "not a length"),
     "bad viewBox": (f'<svg {NS} viewBox="0 0 -1 5"/>', "viewBox"),
-    "overflowing transform": (svg('<path d="M 0 0 L 1e300 0 L 5 5" transform="scale(1e10)"/>'),
-                              "overflow"),
 }
 
 
@@ -337,11 +392,66 @@ def test_bad_input_is_refused_quickly_with_a_clear_message(name):
     assert time.perf_counter() - t0 < 1.0
 
 
+def test_coordinates_the_canvas_refuses_skip_only_their_element():
+    doc = svg('<path id="far" d="M 0 0 L 1e300 0 L 5 5" transform="scale(1e10)"/>'
+              '<rect width="10" height="10" transform="skewX(90)"/>'
+              '<rect x="20" width="10" height="10" fill="red"/>')
+    with pytest.warns(UnsupportedSVGWarning, match=r"<path id='far'> \(.*overflow"):
+        a = render_svg(doc).to_array()
+    assert tuple(a[5, 25]) == (255, 0, 0, 255)
+
+
 def test_bad_path_data_draws_up_to_the_error_and_warns():
     doc = svg('<path d="M 2 2 H 20 V 20 Z M 25 2 L 30 X 5" fill="black"/>')
     with pytest.warns(UnsupportedSVGWarning, match="invalid path data"):
         a = render_svg(doc).to_array()
     assert a[5, 15, 3] == 255 and a[15, 5, 3] == 0  # the triangle before the error
+
+
+def _long_path(n: int) -> str:
+    """n segments of a small zigzag: cheap to draw, so parsing dominates."""
+    return "M 1 1 " + " ".join(f"L {1 + (i % 50) * 0.5} {1 + (i % 7) * 0.25}" for i in range(n))
+
+
+def test_path_data_is_parsed_once_however_often_it_is_used(monkeypatch):
+    import bezraster.svg.geometry as geometry
+    seen = []
+    real = geometry.parse_svg_path
+
+    def parse(d, *args, **kw):
+        seen.append(len(d))
+        return real(d, *args, **kw)
+    monkeypatch.setattr(geometry, "parse_svg_path", parse)
+    d = _long_path(100)
+    doc = svg(f'<defs><path id="p" d="{d}"/></defs><path d="{d}" fill="red"/>'
+              '<use xlink:href="#p" x="2"/><use xlink:href="#p" x="4"/><path fill="blue"/>')
+    shapes = [s for s, _ in parse_svg(doc).shapes()]
+    assert sorted(seen) == [0, len(d), len(d)]  # each element's data once; no d: empty
+    assert len(shapes) == 3 and shapes[1].path is shapes[2].path  # one parse for both uses
+    assert shapes[0].path == br.Path.from_svg(d)
+    assert [s.transform[4] for s in shapes] == [0.0, 2.0, 4.0]
+
+
+def test_a_long_path_costs_about_as_much_as_svg_as_as_json():
+    """2M segments once took 29 s as SVG and 2.7 s as JSON: svgelements parsed
+    the data too.  Paired runs, medians; the bound is the issue's 2x."""
+    import json
+    import statistics
+    d = _long_path(60_000)
+    doc = svg(f'<path d="{d}" fill="black"/>', 'width="32" height="8"')
+    scene = json.dumps({"width": 32, "height": 8, "shapes": [{"path": d, "fill": "black"}]})
+    render_svg(svg('<path d="M 1 1 L 4 4 L 1 4 Z"/>'))  # warm
+    as_svg, as_json = [], []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        a = render_svg(doc).to_array()
+        t1 = time.perf_counter()
+        b = br.render(json.loads(scene)).to_array()
+        t2 = time.perf_counter()
+        as_svg.append(t1 - t0)
+        as_json.append(t2 - t1)
+    assert np.array_equal(a, b)
+    assert statistics.median(as_svg) < 2.0 * statistics.median(as_json), (as_svg, as_json)
 
 
 def test_requested_size_is_checked():
@@ -354,9 +464,14 @@ def test_requested_size_is_checked():
 
 
 def test_display_list_is_exposed():
-    doc = parse_svg(svg('<g opacity="0.5"><rect width="4" height="4" fill="red"/></g>'))
-    (shape, opacity), = list(doc.shapes())
+    doc = parse_svg(svg('<g opacity="0.5"><rect width="4" height="4" fill="red"/>'
+                        '<rect x="2" width="4" height="4" fill="red"/></g>'))
+    (shape, opacity), _ = list(doc.shapes())
     assert opacity == 0.5 and shape.fill == (1.0, 0.0, 0.0, 1.0) and shape.stroke is None
+    # one shape with one paint: the opacity is folded into the paint (the same picture)
+    (shape, opacity), = parse_svg(svg('<g opacity="0.5"><rect width="4" height="4" '
+                                      'fill="red"/></g>')).shapes()
+    assert opacity == 1.0 and shape.fill == (1.0, 0.0, 0.0, 0.5)
     assert (doc.width, doc.height, doc.intrinsic_size) == (40, 30, (40.0, 30.0))
 
 

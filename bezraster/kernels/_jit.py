@@ -17,7 +17,8 @@ The base directory is ``NUMBA_CACHE_DIR`` when set, else the package's own
 ``kernels/__pycache__`` when writable, else a per-user cache directory.
 When none is writable (a read-only install with a read-only home),
 compiling without a cache is the fallback: slower starts, but import never
-fails.
+fails.  A wheel built by setup.py carries the kernels compiled at build
+time (``kernels/_prebuilt``); an empty cache starts as a copy of them.
 
 Under ``NUMBA_DISABLE_JIT=1`` numba returns the plain Python functions, which
 is how CI keeps the kernels honest as ordinary Python.
@@ -28,13 +29,21 @@ from __future__ import annotations
 import hashlib
 import os
 import shutil
+import sys
+import time
 from pathlib import Path
 
 import numba
+import numba.core.caching
 import numba.core.config
+import numba.core.event
+from numba.core import types
+from numba.core.registry import CPUDispatcher
 
 _HERE = Path(__file__).parent
 _PREFIX = "bezraster-kernels-"
+#: Kernels compiled when the wheel was built (setup.py), absent otherwise.
+_PREBUILT = _HERE / "_prebuilt"
 
 
 def _writable(folder: Path) -> bool:
@@ -62,33 +71,149 @@ def _cache_dir() -> str | None:
             for old in base.glob(_PREFIX + "*"):  # other source versions
                 if old.name != _PREFIX + digest:
                     shutil.rmtree(old, ignore_errors=True)
+            _adopt_prebuilt(base / (_PREFIX + digest))
             return str(base / (_PREFIX + digest))
     return None
 
 
+def _adopt_prebuilt(target: Path) -> None:
+    """Start an empty cache from the kernels compiled when the wheel was
+    built (see setup.py), if it holds them for these sources.
+
+    numba files a function's cache under a name made from its source
+    folder's path, which differs between the build and the install, so the
+    files are copied under this install's name.  numba still checks its
+    version, the CPU and each function's source before using an entry.
+    """
+    source = _PREBUILT / target.name
+    if target.exists() or target.parent == _PREBUILT or not source.is_dir():
+        return
+    folders = [d for d in source.iterdir() if d.is_dir()]
+    locator = getattr(numba.core.caching, "UserProvidedCacheLocator", None) or \
+        getattr(numba.core.caching, "_UserProvidedCacheLocator", None)
+    if len(folders) != 1 or locator is None:
+        return
+    subpath = locator.get_suitable_cache_subpath(str(_HERE / "fill.py"))
+    staging = target.parent / f".{target.name}.{os.getpid()}"  # complete, then renamed
+    try:
+        shutil.copytree(folders[0], staging / subpath)
+        os.rename(staging, target)
+    except OSError:  # another process was quicker, or no room: compile as usual
+        shutil.rmtree(staging, ignore_errors=True)
+
+
 _CACHE_DIR = None if numba.core.config.DISABLE_JIT else _cache_dir()
+
+
+class _Kernel(CPUDispatcher):
+    """A dispatcher that compiles one specialisation per plain argument type.
+
+    When a kernel calls another, numba types constant arguments (``0``, a
+    counter's first value, ``False``) as literals and compiles the callee
+    for those too: a callee in a loop that threads a counter through it is
+    compiled twice, once for ``Literal[int](0)`` and once for ``int64``
+    (measured: 155 specialisations of 84 kernels, 128 without).  Widening
+    literals to their type first costs nothing at run time: the constant is
+    passed as a value.
+    """
+
+    #: Caching is set up on the first compile, not at import: a process with
+    #: a warm cache only ever loads the few kernels Python calls (the others
+    #: are linked into those), and setting up each cache touches the disk.
+    cache_pending = False
+
+    def compile(self, sig):
+        if self.cache_pending:
+            self.cache_pending = False
+            _enable_cache(self)
+        return super().compile(sig)
+
+    def get_call_template(self, args, kws):
+        args = tuple(types.unliteral(a) for a in args)
+        kws = {k: types.unliteral(v) for k, v in kws.items()}
+        return super().get_call_template(args, kws)
+
+
+class _CompileNotice(numba.core.event.Listener):
+    """Counts kernel compiles, and says once on stderr that kernels are being
+    compiled when one has been going on for NOTICE_AFTER seconds (the first
+    fill or stroke with an empty cache takes tens of seconds; silence that
+    long looks like a hang)."""
+
+    def __init__(self):
+        self.compiles = 0
+        self.shown = False
+        self._outer = []  # per nested compile event: is it inside one of ours?
+        self._started = 0.0
+
+    def on_start(self, event):
+        ours = bool(self._outer and self._outer[-1]) or \
+            isinstance(event.data.get("dispatcher"), _Kernel)
+        if ours and not any(self._outer):
+            self._started = time.perf_counter()
+        self._outer.append(ours)
+        self.compiles += ours
+        self._check()
+
+    def on_end(self, event):
+        self._check()
+        self._outer.pop()
+
+    def _check(self):
+        if (not self.shown and any(self._outer)
+                and time.perf_counter() - self._started > NOTICE_AFTER):
+            self.shown = True
+            print(NOTICE, file=sys.stderr, flush=True)
+
+
+#: Seconds of compiling before the notice is shown.
+NOTICE_AFTER = 2.0
+NOTICE = ("bezraster: compiling kernels (first use only; cached afterwards; "
+          "`bezraster warm-up` does it ahead)…")
+notice = _CompileNotice()
+numba.core.event.register("numba:compile", notice)
 
 
 def kernel(fn=None, *, inline: bool = False):
     """Compile ``fn`` as a numba kernel, cached on disk where possible.
 
     ``inline=True`` (as ``@kernel(inline=True)``) inlines the function into
-    its callers at numba's level: no call, and above all no reference
-    counting of the array arguments, which costs more than the arithmetic
-    in the per-cell helpers of the scan converter.
+    its callers at numba's level: no call, and no reference counting of the
+    array arguments (a helper that stays a call pays an atomic increment and
+    decrement per array argument).  It costs compile time: every inlined
+    call site is typed and compiled again, so inlined helpers that inline
+    others at several call sites multiply (the stroker's two _pass_join
+    calls per pass, each with _join twice, and scan.add_edge's four
+    _walk_edge calls were over half of all compile time).  So: inline a
+    helper that runs per cell, edge or vertex, where a call would show in
+    the warm timings (_walk_edge as a call made text and long paths 4-5%
+    slower); otherwise keep it a call with few array arguments (_join takes
+    one).  LLVM inlines small helpers by itself and prunes their reference
+    counts.  docs/first-use.md has the figures.
     """
     if fn is None:
         return lambda f: kernel(f, inline=inline)
-    options = {"nogil": True, "inline": "always" if inline else "never"}
-    if _CACHE_DIR is None:
-        return numba.njit(cache=False, **options)(fn)
-    # numba picks a function's cache location when it is decorated, from
+    if numba.core.config.DISABLE_JIT:
+        return fn
+    options = {"nopython": True, "nogil": True, "inline": "always" if inline else "never"}
+    dispatcher = _Kernel(py_func=fn, locals={}, targetoptions=options)
+    dispatcher.cache_pending = _CACHE_DIR is not None
+    return dispatcher
+
+
+def _enable_cache(dispatcher: _Kernel) -> None:
+    # numba picks a function's cache location when caching is enabled, from
     # config.CACHE_DIR; set it for our kernels only and put it back.
     saved = numba.core.config.CACHE_DIR
     numba.core.config.CACHE_DIR = _CACHE_DIR
     try:
-        return numba.njit(cache=True, **options)(fn)
-    except Exception:  # no usable cache locator after all
-        return numba.njit(cache=False, **options)(fn)
+        dispatcher.enable_caching()
+    except Exception:  # no usable cache locator after all: compile each run
+        pass
     finally:
         numba.core.config.CACHE_DIR = saved
+
+
+def cache_dir() -> str | None:
+    """Where compiled kernels are kept (None: nowhere, they compile each run)."""
+    return _CACHE_DIR

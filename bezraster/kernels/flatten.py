@@ -29,6 +29,9 @@ curve contributes to the pixels right of it depends, row by row, only on the
 signed count of its crossings with that row, which a continuous curve shares
 with its chord; above, below or right of the box nothing is contributed at
 all.  So coordinates of 1e12 cost a few dozen splits, not 1e12 segments.
+Dashes need the length a culled piece stands for: with ``lengths`` given
+(a float array beside the output, all zero), the vertex that ends a culled
+piece gets the piece's arc length there (kernels/arclength.py).
 
 Depth is capped at MAX_DEPTH; at the cap the chord is emitted whatever its
 error (reached only by pathological input, e.g. 1e300 coordinates).
@@ -41,6 +44,7 @@ import math
 import numpy as np
 
 from ._jit import kernel
+from .arclength import bezier_length
 
 MAX_DEPTH = 48
 _STACK = MAX_DEPTH + 2
@@ -119,11 +123,24 @@ def _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n):
 
 
 @kernel
-def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
+def _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol):
+    """Record the arc length of a culled cubic at its end vertex n."""
+    if lengths.shape[0] > 0:
+        lengths[n] = bezier_length(np.array([ax, bx, cx, dx]), np.array([ay, by, cy, dy]),
+                                   LENGTH_TOLERANCE * tol)
+
+
+#: Culled pieces are measured to this fraction of the flattening tolerance.
+LENGTH_TOLERANCE = 0.01
+
+
+@kernel
+def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths):
     """Append a cubic's polyline (start point excluded) to ``out`` from row n.
 
-    ``stack``: scratch (MAX_DEPTH + 2, 9).  Returns the new row count, or
-    OVERFLOW when ``out`` is full.
+    ``stack``: scratch (MAX_DEPTH + 2, 9); ``lengths``: see the module
+    notes (empty: not measured).  Returns the new row count, or OVERFLOW
+    when ``out`` is full.
     """
     stack[0, 0] = x0
     stack[0, 1] = y0
@@ -144,7 +161,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
         dx, dy = stack[sp, 6], stack[sp, 7]
         depth = stack[sp, 8]
         count = 1
-        if not (depth >= MAX_DEPTH or _box_outside(ax, ay, bx, by, cx, cy, dx, dy, clip)
+        culled = _box_outside(ax, ay, bx, by, cx, cy, dx, dy, clip)
+        if not (depth >= MAX_DEPTH or culled
                 or _cubic_is_flat(ax, ay, bx, by, cx, cy, dx, dy, tol)):
             count = _cubic_wang_count(ax, ay, bx, by, cx, cy, dx, dy, tol)
         if count <= UNIFORM_MAX:
@@ -152,6 +170,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
             # evaluating them directly is cheaper than splitting further.
             if n + count > cap:
                 return OVERFLOW
+            if culled:
+                _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol)
             n = _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n)
             continue
         # de Casteljau at t = floor(count / 2) / count.
@@ -179,13 +199,13 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n):
 
 
 @kernel
-def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n):
+def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n, lengths):
     """A quadratic as its degree-elevated cubic: the same curve, and the same
     Wang count (the cubic's second differences are a third of the
     quadratic's, and d(d-1)/8 goes from 1/4 to 3/4)."""
     return flatten_cubic(x0, y0, (x0 + 2.0 * x1) / 3.0, (y0 + 2.0 * y1) / 3.0,
                          (2.0 * x1 + x2) / 3.0, (2.0 * y1 + y2) / 3.0, x2, y2,
-                         tol, clip, stack, out, n)
+                         tol, clip, stack, out, n, lengths)
 
 
 @kernel
@@ -211,7 +231,7 @@ def _split(xs, ys, t, left_x, left_y, right_x, right_y):
 
 
 @kernel
-def flatten_high_degree(xs, ys, tol, clip, out, n):
+def flatten_high_degree(xs, ys, tol, clip, out, n, lengths):
     """The same subdivision for degree >= 4 (Wang's count only); rare."""
     k = xs.shape[0]
     stack_x = np.empty((_STACK, k))
@@ -227,11 +247,14 @@ def flatten_high_degree(xs, ys, tol, clip, out, n):
         py = stack_y[sp].copy()
         dep = depth[sp]
         count = 1
-        if dep < MAX_DEPTH and not _outside(px, py, clip):
+        culled = _outside(px, py, clip)
+        if dep < MAX_DEPTH and not culled:
             count = _wang_count(px, py, tol)
         if count <= 1:
             if n >= out.shape[0]:
                 return OVERFLOW
+            if culled and lengths.shape[0] > 0:
+                lengths[n] = bezier_length(px, py, LENGTH_TOLERANCE * tol)
             out[n, 0] = px[k - 1]
             out[n, 1] = py[k - 1]
             n += 1
@@ -248,7 +271,7 @@ def flatten_high_degree(xs, ys, tol, clip, out, n):
 
 
 @kernel
-def flatten_bezier(xs, ys, tol, clip, out, n):
+def flatten_bezier(xs, ys, tol, clip, out, n, lengths):
     """Append one Bezier's polyline (start point excluded); see flatten_path."""
     d = xs.shape[0] - 1
     if d == 1:
@@ -259,11 +282,12 @@ def flatten_bezier(xs, ys, tol, clip, out, n):
         return n + 1
     stack = np.empty((_STACK, 9))
     if d == 2:
-        return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n)
+        return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n,
+                            lengths)
     if d == 3:
         return flatten_cubic(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], xs[3], ys[3],
-                             tol, clip, stack, out, n)
-    return flatten_high_degree(xs, ys, tol, clip, out, n)
+                             tol, clip, stack, out, n, lengths)
+    return flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
 
 
 @kernel
@@ -291,7 +315,8 @@ def _roots_in_unit(c0, c1, c2, cuts, k):
 
 
 @kernel
-def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, cuts):
+def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, cuts,
+                lengths):
     """flatten_cubic, after cutting the cubic where a . B'(t) = 0 for each row
     a of ``axes`` (B'(t) is a quadratic: at most two cuts per row)."""
     k = 0
@@ -300,7 +325,7 @@ def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, 
         k = _roots_in_unit(ax * (x1 - x0) + ay * (y1 - y0), ax * (x2 - x1) + ay * (y2 - y1),
                            ax * (x3 - x2) + ay * (y3 - y2), cuts, k)
     if k == 0:
-        return flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n)
+        return flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths)
     cuts[:k].sort()
     done = 0.0
     for i in range(k + 1):
@@ -317,7 +342,7 @@ def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, 
         mx, my = px + u * (qx - px), py + u * (qy - py)
         if i == k:
             mx, my = x3, y3
-        n = flatten_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n)
+        n = flatten_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, lengths)
         if n < 0:
             return n
         x0, y0, x1, y1, x2, y2 = mx, my, qx, qy, cdx, cdy
@@ -381,7 +406,7 @@ def cusp_parameter(x0, y0, x1, y1, x2, y2, x3, y3):
 
 @kernel
 def _cusp_halves(x0, y0, x1, y1, x2, y2, x3, y3, t, tol, clip, stack, out, n, axes, cuts,
-                 corner):
+                 corner, lengths):
     """A cubic flattened in two halves split at its cusp t, the vertex at the
     cusp marked 2 in ``corner`` (kernels/stroke.py draws a dot there)."""
     abx, aby = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
@@ -390,15 +415,18 @@ def _cusp_halves(x0, y0, x1, y1, x2, y2, x3, y3, t, tol, clip, stack, out, n, ax
     px, py = abx + t * (bcx - abx), aby + t * (bcy - aby)
     qx, qy = bcx + t * (cdx - bcx), bcy + t * (cdy - bcy)
     mx, my = px + t * (qx - px), py + t * (qy - py)
-    n = split_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, axes, cuts)
+    n = split_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, axes, cuts,
+                    lengths)
     if n < 0:
         return n
     corner[n - 1] = 2
-    return split_cubic(mx, my, qx, qy, cdx, cdy, x3, y3, tol, clip, stack, out, n, axes, cuts)
+    return split_cubic(mx, my, qx, qy, cdx, cdy, x3, y3, tol, clip, stack, out, n, axes, cuts,
+                       lengths)
 
 
 @kernel
-def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent, axes):
+def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent, axes,
+                 lengths):
     """Flatten a whole path (verb codes of bezraster.path) into ``out``.
 
     Writes vertices into ``out`` (cap, 2) and contour start rows into
@@ -424,6 +452,8 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
     a . B'(t) = 0 for a row a (see split_cubic), so that no chord straddles
     those directions (hairlines: where the device-space tangent is at 45
     degrees and the minor axis switches).
+
+    ``lengths``: the arc lengths of culled pieces (module notes), or empty.
     """
     stack = np.empty((_STACK, 9))
     cuts = np.empty(2 * axes.shape[0] + 2)
@@ -468,17 +498,17 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             p += 2
             n = split_cubic(cx, cy, (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0,
                             (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0, x, y, tol, clip,
-                            stack, out, n, axes, cuts)
+                            stack, out, n, axes, cuts, lengths)
         elif verb == 3:
             x, y = points[p + 2, 0], points[p + 2, 1]
             x1, y1, x2, y2 = points[p, 0], points[p, 1], points[p + 1, 0], points[p + 1, 1]
             t = cusp_parameter(cx, cy, x1, y1, x2, y2, x, y) if want else -1.0
             if t > 0.0:  # flatten the two halves; the cusp's vertex is marked 2
                 n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, clip, stack, out, n,
-                                 axes, cuts, corner)
+                                 axes, cuts, corner, lengths)
             else:
                 n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, clip, stack, out, n, axes,
-                                cuts)
+                                cuts, lengths)
             p += 3
         else:  # a Bezier of degree `verb` >= 4
             k = int(verb) + 1
@@ -491,7 +521,7 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
                 ys[i] = points[p, 1]
                 p += 1
             x, y = xs[k - 1], ys[k - 1]
-            n = flatten_high_degree(xs, ys, tol, clip, out, n)
+            n = flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
         if n < 0:
             return OVERFLOW, 0
         if want and verb >= 2:
@@ -619,22 +649,35 @@ def estimate_vertices(verbs, points, tol):
 
 
 @kernel
-def _flatten_sized(verbs, points, tol, clip, want_tangents, axes):
-    """flatten_path into buffers sized by estimate_vertices, grown on demand:
-    (vertices (n, 2), contour_starts (contours + 1,), corner (n,), closed
-    (contours,), tangent (n, 4), or (0, 4) when not wanted)."""
+def flatten_path_measured(verbs, points, tol, clip, want_tangents, axes, measure,
+                          max_vertices):
+    """flatten_path into buffers sized by estimate_vertices, grown on demand,
+    to at most ``max_vertices`` vertices (-1: no limit).
+
+    Returns (vertices (n, 2), contour_starts (contours + 1,), corner (n,),
+    closed (contours,), tangent (n, 4) or (0, 4) when not wanted, lengths
+    (n,) or empty unless ``measure``, ok): as flatten_path fills them; ok
+    is False, and nothing else meaningful, when the polylines would have
+    over max_vertices.
+    """
     starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
     closed = np.zeros(verbs.shape[0] + 1, dtype=np.uint8)
     size = estimate_vertices(verbs, points, tol) + 4 * axes.shape[0] * verbs.shape[0]
     while True:
+        if max_vertices >= 0:
+            size = min(size, max_vertices)
         out = np.empty((size, 2))
         corner = np.zeros(size, dtype=np.uint8)
         tangent = np.zeros((size if want_tangents else 0, 4))
+        lengths = np.zeros(size if measure else 0)
         n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
-                                     tangent, axes)
+                                     tangent, axes, lengths)
         if n != OVERFLOW:
             return (out[:n], starts[:n_contours + 1], corner[:n], closed[:n_contours],
-                    tangent[:n] if want_tangents else tangent)
+                    tangent[:n] if want_tangents else tangent, lengths[:n], True)
+        if size == max_vertices:
+            return (out[:0], starts[:1], corner[:0], closed[:0], tangent[:0], lengths[:0],
+                    False)
         size *= 4
 
 
@@ -642,24 +685,17 @@ def _flatten_sized(verbs, points, tol, clip, want_tangents, axes):
 def flatten_path_sized(verbs, points, tol, clip):
     """flatten_path into buffers of the right size: (vertices, contour_starts,
     corner, closed) as flatten_path fills them."""
-    verts, starts, corner, closed, _ = _flatten_sized(verbs, points, tol, clip, False,
-                                                      np.zeros((0, 2)))
+    verts, starts, corner, closed, _, _, _ = flatten_path_measured(
+        verbs, points, tol, clip, False, np.zeros((0, 2)), False, -1)
     return verts, starts, corner, closed
 
 
 @kernel
-def flatten_path_tangents(verbs, points, tol, clip):
-    """flatten_path_sized, and the curves' end tangents (see flatten_path)."""
-    return _flatten_sized(verbs, points, tol, clip, True, np.zeros((0, 2)))
-
-
-@kernel
-def flatten_path_hairline(verbs, points, tol, clip, matrix):
-    """flatten_path_sized for a hairline drawn through ``matrix`` (a, b, c, d,
-    e, f): curves are cut where their device-space tangent (a x' + c y',
-    b x' + d y') is at 45 degrees, X' = +-Y', so that every chord keeps one
-    minor axis, as the curve does between the cuts (kernels/hairline.py)."""
+def hairline_axes(matrix):
+    """The ``axes`` of flatten_path for a hairline drawn through ``matrix``
+    (a, b, c, d, e, f): curves are cut where their device-space tangent
+    (a x' + c y', b x' + d y') is at 45 degrees, X' = +-Y', so that every
+    chord keeps one minor axis, as the curve does between the cuts
+    (kernels/hairline.py)."""
     a, b, c, d = matrix[0], matrix[1], matrix[2], matrix[3]
-    axes = np.array([[a - b, c - d], [a + b, c + d]])
-    verts, starts, corner, closed, _ = _flatten_sized(verbs, points, tol, clip, False, axes)
-    return verts, starts, corner, closed
+    return np.array([[a - b, c - d], [a + b, c + d]])

@@ -208,18 +208,3 @@ def hairline_polylines(verts, begin, end, closed, extend, out, starts):
             n, nc = _chain(px, py, m, is_closed, extend, piece, kite, out, n, starts, nc)
     _begin(starts, nc, n)
     return n, nc
-
-
-@kernel
-def hairline_polylines_sized(verts, begin, end, closed, extend):
-    """hairline_polylines into buffers of the right size."""
-    size = 8 * verts.shape[0] + 16
-    contours = 2 * begin.shape[0] + 2
-    while True:
-        out = np.empty((size, 2))
-        starts = np.empty(contours, dtype=np.int64)
-        n, nc = hairline_polylines(verts, begin, end, closed, extend, out, starts)
-        if n <= size and nc + 1 <= contours:
-            return out[:n], starts[:nc + 1]
-        size = max(size, n)
-        contours = max(contours, nc + 1)

@@ -671,23 +671,3 @@ def stroke_polylines(verts, corner, tangent, begin, end, closed, r, join, cap, l
                                           seg[k, 2], r, tol)
     _begin(starts, nc, n)
     return n, nc
-
-
-@kernel
-def stroke_polylines_sized(verts, corner, tangent, begin, end, closed, r, join, cap, limit,
-                           tol):
-    """stroke_polylines into buffers of the right size.
-
-    Returns (vertices (n, 2), contour_starts (contours + 1,)).
-    """
-    size = 4 * verts.shape[0] + 64
-    contours = 2 * begin.shape[0] + 2
-    while True:
-        out = np.empty((size, 2))
-        starts = np.empty(contours, dtype=np.int64)
-        n, nc = stroke_polylines(verts, corner, tangent, begin, end, closed, r, join, cap,
-                                 limit, tol, out, starts)
-        if n <= size and nc + 1 <= contours:
-            return out[:n], starts[:nc + 1]
-        size = max(size, n)
-        contours = max(contours, nc + 1)
