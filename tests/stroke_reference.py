@@ -122,18 +122,38 @@ def bevel_triangle(v, d1, d2, r: float):
     return shapely.Polygon([v, v + r * o1, v + r * o2])
 
 
+def round_sector(v, d1, d2, r: float):
+    """The round join at vertex v between unit directions d1 and d2: the
+    circular sector on the outer side, from the offset point of d1 through
+    the outer bisector (d1 - d2) to that of d2 (a half disk ahead of v where
+    the line turns straight back), or None for a straight turn."""
+    turn = math.atan2(abs(d1[0] * d2[1] - d1[1] * d2[0]), float(np.dot(d1, d2)))
+    if turn < 1e-12:
+        return None
+    mid = _unit(np.asarray(d1) - np.asarray(d2))
+    a_mid = math.atan2(mid[1], mid[0])
+    angles = a_mid + np.linspace(-turn / 2, turn / 2, 4 * QUAD_SEGS + 1)
+    arc = v + r * np.column_stack([np.cos(angles), np.sin(angles)])
+    return shapely.Polygon(np.vstack([v, arc])).buffer(0)
+
+
 def open_polyline_region(points, r: float, join: str, cap: str, limit: float,
                          closed: bool = False):
     """SVG stroke of an open polyline (closed: every vertex joined, no caps).
 
-    Round joins are GEOS's (buffers of windows of two segments, each holding
-    one join: GEOS drops the caps of a line that runs back over itself
-    several times, measured on (8,8) (8,10) (8,8) (8,10) (8,8), whose round
-    capped buffer has the area of its rectangle alone). Miter and bevel
-    joins are built in closed form on segment rectangles, as GEOS puts a
-    round fillet where a bevelled or mitred line turns back by 180 degrees
-    (SVG: nothing); caps are svg_stroke's half-width rectangle or half disk
-    (a capped two-point buffer would cap both ends)."""
+    Built in closed form on segment rectangles (two-point butt buffers),
+    not as one GEOS buffer: GEOS drops the caps of a line that runs back
+    over itself several times (measured on (8,8) (8,10) (8,8) (8,10) (8,8),
+    whose round capped buffer has the area of its rectangle alone); GEOS
+    puts a round fillet where a bevelled or mitred line turns back by 180
+    degrees (SVG: nothing); and GEOS's buffer of a segment shorter than the
+    pen next to a sharp turn loses part of that segment's own rectangle
+    (measured: (8.106, 8.211) (8, 8) (8.764, 8) at r = 1, whose round
+    buffer covers 136/255 of pixel (8, 8) where the two rectangles alone
+    cover 195/255).  Joins are the outer side's sector (round_sector),
+    bevel triangle, or bevel plus miter triangle; caps are svg_stroke's
+    half-width rectangle or half disk (a capped two-point buffer would cap
+    both ends)."""
     pts = _distinct(points)
     if len(pts) == 1:
         p = pts[0]
@@ -143,11 +163,11 @@ def open_polyline_region(points, r: float, join: str, cap: str, limit: float,
             return shapely.box(p[0] - r, p[1] - r, p[0] + r, p[1] + r)
         return shapely.Polygon()
     inner = range(1, len(pts) - 1)
+    parts = [_buffer(pts[i:i + 2], r, "butt") for i in range(len(pts) - 1)]
+    turns = [(pts[i], _unit(pts[i] - pts[i - 1]), _unit(pts[i + 1] - pts[i])) for i in inner]
     if join == "round":
-        parts = [_buffer(pts[i - 1:i + 2], r, "butt") for i in inner] or [_buffer(pts, r, "butt")]
+        parts += [round_sector(v, d1, d2, r) for v, d1, d2 in turns]
     else:
-        parts = [_buffer(pts[i:i + 2], r, "butt") for i in range(len(pts) - 1)]
-        turns = [(pts[i], _unit(pts[i] - pts[i - 1]), _unit(pts[i + 1] - pts[i])) for i in inner]
         parts += [bevel_triangle(v, d1, d2, r) for v, d1, d2 in turns]
         if join == "miter":
             parts += [miter_tip(v, d1, d2, r, limit) for v, d1, d2 in turns]

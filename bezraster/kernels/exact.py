@@ -169,15 +169,15 @@ def _put_entry(entries, n, row, xlo, xhi, h, c, j):
 
 
 @kernel
-def chain_entries(verts, chains, height):
-    """Entries (see the column constants) of every chain in every canvas row
-    it reaches, in chain order.  x is not clamped here."""
+def chain_entries(verts, chains, row_lo, row_hi):
+    """Entries (see the column constants) of every chain in every row of
+    [row_lo, row_hi) it reaches, in chain order.  x is not clamped here."""
     size = 1
     for c in range(chains.shape[0]):
         for j in range(chains[c, _EDGES]):
             p, q = _edge_ends(verts, chains, c, j)
-            lo = max(min(verts[p, 1], verts[q, 1]), 0.0)
-            hi = min(max(verts[p, 1], verts[q, 1]), height)
+            lo = max(min(verts[p, 1], verts[q, 1]), row_lo)
+            hi = min(max(verts[p, 1], verts[q, 1]), row_hi)
             size += int(max(hi - lo, 0.0)) + 2
     entries = np.empty((size, 7))
     n = 0
@@ -187,12 +187,12 @@ def chain_entries(verts, chains, height):
             p, q = _edge_ends(verts, chains, c, j)
             x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
             if y0 == y1:  # horizontal: its row, unless on a row boundary (then in neither)
-                if 0.0 <= y0 < height and y0 != math.floor(y0):
+                if row_lo <= y0 < row_hi and y0 != math.floor(y0):
                     n = _put_entry(entries, n, math.floor(y0), min(x0, x1), max(x0, x1), 0.0,
                                    c, j)
                 continue
-            lo = max(min(y0, y1), 0.0)
-            hi = min(max(y0, y1), height)
+            lo = max(min(y0, y1), row_lo)
+            hi = min(max(y0, y1), row_hi)
             if hi <= lo:
                 continue
             r_first = math.floor(lo)
@@ -701,10 +701,20 @@ def resolve_overlaps(verts, starts, cells, width, height, evenodd):
     corrections of every group where accumulation may be wrong appended
     (module notes): their sum is the exact area of the filled region in
     every pixel.  Returns ``cells`` itself when no group needs it."""
+    fixes = overlap_fixes(verts, starts, width, 0.0, height, evenodd)
+    if fixes.shape[0] == 0:
+        return cells
+    return np.concatenate((cells, fixes))
+
+
+@kernel
+def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
+    """The correction cells of resolve_overlaps in the rows [row_lo, row_hi)
+    only (integers; kernels/bands.py resolves a band at a time)."""
     chains = monotone_chains(verts, starts)
     if chains.shape[0] < 2:
-        return cells
-    entries = chain_entries(verts, chains, height)
+        return np.empty((0, 4))
+    entries = chain_entries(verts, chains, row_lo, row_hi)
     order, row_start, r0 = _rows_order(entries, width)
     longest = 1
     for i in range(entries.shape[0]):
@@ -750,6 +760,4 @@ def resolve_overlaps(verts, starts, cells, width, height, evenodd):
                                                   width, evenodd, fixes, n, events, cut, col,
                                                   colp, count, fw, iw)
             wind += height_sum
-    if n == 0:
-        return cells
-    return np.concatenate((cells, fixes[:n]))
+    return fixes[:n]
