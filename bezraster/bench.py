@@ -694,7 +694,7 @@ def main(argv=None) -> int:
     return 0
 
 
-# The paint scenes: h, i, j (a gradient, a clip, a layer).
+# The paint scenes: p1, p2, p3 (a gradient, a clip, a layer).
 from .bench_paint import register as _register_paint_scenes  # noqa: E402
 
 _register_paint_scenes(SCENES)

@@ -32,11 +32,9 @@ MIN_TOLERANCE = 1e-4
 #: radius 20 is drawn as a square (800 of its 1257 px², measured), and
 #: round caps and joins narrower than the tolerance become polygons; and
 #: nothing is gained (pieces grow as 1/sqrt(tolerance), and are few by
-#: then).  Beyond it, geometry breaks: the stroker's tangent stubs grow
-#: with the tolerance, and a straight stroke vanishes once the tolerance
-#: is about 1000 times its length (measured: a 16 px line at 16001, a
-#: 0.01 px one at 16).  At 10 px every straight stroke of 0.01 px or more
-#: is still drawn whole (tests/test_input_meaning.py).
+#: then).  The stroker also merges centre-line points closer than a
+#: thousandth of the tolerance, so at 10 px a stroke must be 0.01 px long
+#: to be drawn whole (tests/test_input_meaning.py).
 MAX_TOLERANCE = 10.0
 
 _NO_CLIP = np.array([-np.inf, -np.inf, np.inf, np.inf])

@@ -30,12 +30,16 @@ transitively).  No piece of any other entry reaches a group's columns, so:
    differ by one: accumulation is exact there;
 3. a group of two chains of opposite directions that do not cross in the row
    gives windings W, W +- 1, W: exact too (the same two values);
-4. anything else (a crossing; two chains in the same direction, nested
+4. so does a group of straight edges through the whole row (rows of a
+   zigzag, of hatching) whose x at the row's top and bottom are both in
+   the same order (no two cross) and whose windings, W plus the running
+   sum of their directions, take only two consecutive values;
+5. anything else (a crossing; two chains in the same direction, nested
    within a pixel; three or more chains) may not be, and is *resolved*.
 
 A crossing is found by comparing the two chains' x at every vertex of
 either in the row (x1 - x2 takes both signs); coincident or touching chains
-do not count.  Cases 1-3 cost a few comparisons per entry; only resolved
+do not count.  Cases 1-4 cost a few comparisons per entry; only resolved
 groups cost more, so the work grows with the path's crossings and
 near-overlaps, not with its size, and no path is too big for it.
 
@@ -240,6 +244,13 @@ def _rows_order(entries, width):
         fill[r] += 1
     for r in range(r1 - r0 + 1):  # by xmin within the row
         a, b = row_start[r], row_start[r + 1]
+        ordered = True
+        for i in range(a + 1, b):
+            if entries[order[i], _XMIN] < entries[order[i - 1], _XMIN]:
+                ordered = False
+                break
+        if ordered:  # often, for chains met in x order (hatching, zigzags)
+            continue
         if b - a > 32:
             keys = np.empty(b - a)
             for i in range(a, b):
@@ -334,6 +345,37 @@ def _safe_pair(verts, chains, entries, e, f, row, work_a, work_b):
     na = _breakpoints(verts, chains, entries, e, row, work_a)
     nb = _breakpoints(verts, chains, entries, f, row, work_b)
     return not _cross(work_a, na, work_b, nb)
+
+
+@kernel
+def _safe_strips(verts, chains, entries, order, first, last, row, wind):
+    """Case 4 of the module notes: every entry of the group is one edge
+    through the whole row, their x at the row's top and at its bottom are
+    both in the entries' order (so no two cross), and the windings between
+    them take two consecutive values.  Linear in the group's entries."""
+    top = -math.inf
+    bottom = -math.inf
+    w = wind
+    low = wind
+    high = wind
+    for i in range(first, last):
+        e = order[i]
+        if entries[e, _E0] != entries[e, _E1] or abs(entries[e, _HEIGHT]) != 1.0:
+            return False
+        p, q = _edge_ends(verts, chains, int(entries[e, _CHAIN]), int(entries[e, _E0]))
+        x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
+        xt = _x_at(x0, y0, x1, y1, row)
+        xb = _x_at(x0, y0, x1, y1, row + 1.0)
+        if xt < top or xb < bottom:
+            return False
+        top = xt
+        bottom = xb
+        w += entries[e, _HEIGHT]
+        low = min(low, w)
+        high = max(high, w)
+        if high - low > 1.0:
+            return False
+    return True
 
 
 @kernel
@@ -749,6 +791,8 @@ def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
             count_in = i - first
             safe = count_in == 1 or (count_in == 2 and _safe_pair(
                 verts, chains, entries, order[first], order[first + 1], row, work_a, work_b))
+            if not safe and count_in > 2:
+                safe = _safe_strips(verts, chains, entries, order, first, i, row, round(wind))
             if not safe:
                 pieces, k = _group_pieces(verts, chains, entries, order, first, i, row, width,
                                           pieces)

@@ -64,8 +64,13 @@ pen on a tight curve, 180-degree turns, subpaths and dashes meeting, a path
 crossing itself) it does, and the raster core resolves those pixels exactly
 (kernels/exact.py).
 
-Arcs (round joins and caps) are polygons with chords within ``tol`` of the
-circle: a chord of angle phi on radius r deviates r (1 - cos(phi / 2)).
+Arcs (round joins and caps) are polygons of chords of angle phi with
+r (1 - cos(phi / 2)) <= tol (arc_steps).  Their interior vertices are not on
+the circle but at R = r sqrt(phi / sin(phi)), where each triangle (V, two
+vertices) has its sector's area: inscribed chords would lose about
+(2/3) tol of area per unit of arc, all on one side, which on a round cap's
+edge pixels averages near 2/255; balanced, the errors cancel along the
+arc, and the polygon stays within about (2/3) tol of the circle.
 """
 
 from __future__ import annotations
@@ -123,16 +128,19 @@ def arc_steps(angle, r, tol):
 @kernel
 def _arc(out, n, vx, vy, ux, uy, mx, my, angle, r, tol):
     """Interior vertices of the arc of ``angle`` from V + u, turning towards
-    the unit direction m (|u| = r); the end points are the caller's."""
+    the unit direction m (|u| = r); the end points are the caller's.  The
+    vertices are at the radius that gives each chord's triangle the area of
+    its sector (module notes)."""
     k = arc_steps(angle, r, tol)
     step = angle / k
+    grow = math.sqrt(step / math.sin(step)) if 1e-9 < step < math.pi else 1.0
     if ux * my - uy * mx < 0.0:
         step = -step
     c = math.cos(step)
     s = math.sin(step)
     for _ in range(k - 1):
         ux, uy = ux * c - uy * s, ux * s + uy * c
-        n = _put(out, n, vx + ux, vy + uy)
+        n = _put(out, n, vx + grow * ux, vy + grow * uy)
     return n
 
 
@@ -501,6 +509,10 @@ def _inner_sector(out, n, starts, nc, vx, vy, ux, uy, lu, wx, wy, lw, r, tol):
     near-cusp).  An arc point at angle a from u's normal is in u's rectangle
     when r sin(a) <= lu and in w's when r sin(turn - a) <= lw."""
     cross = ux * wy - uy * wx
+    if cross == 0.0:
+        # Straight back: no side is inner (the outward pass drew the half
+        # disk beyond V, as Skia strokes a curve through its turning point).
+        return n, nc
     dot = ux * wx + uy * wy
     theta = math.atan2(abs(cross), dot)
     covered = True
