@@ -180,11 +180,11 @@ point = st.tuples(st.floats(-10, 50), st.floats(-10, 40))
        band=st.integers(1, 9), keep=st.sampled_from([0, 10**6]),
        evenodd=st.booleans(), antialias=st.booleans())
 def test_bands_make_the_one_pass_coverage(contours, band, keep, evenodd, antialias):
-    """Any polygons, any band height: bands give the one-pass coverage, the
-    exact overlap cut included (anti-aliased), whether ``keep`` cells are
-    kept and handed back or the bands stream, each band cut on its own
-    (exact.overlap_fixes).  The sums differ only in the order of additions
-    (dense against sorted sweeps), hence the 1e-12."""
+    """Any polygons, any band height: bands give the one-pass coverage.
+    With ``keep`` cells kept the exact overlap cut applies as in one pass;
+    with none kept the bands stream, which only paths too big for the cut
+    do.  The sums differ only in the order of additions (dense against
+    sorted sweeps), hence the 1e-12."""
     path = br.Path()
     for contour in contours:
         path.move_to(*contour[0])
@@ -193,7 +193,7 @@ def test_bands_make_the_one_pass_coverage(contours, band, keep, evenodd, antiali
         path.close()
     verts, starts = fill.fill_polylines(path.verbs, path.points, 40.0, 30.0, 0.01)
     bound = scan.cell_bound(verts, starts, 40.0, 30.0)
-    exact = antialias
+    exact = keep > 0 and antialias
     expected = one_pass(verts, starts, 40.0, 30.0, evenodd, antialias, exact)
     kept, done, pos, cov, _ = bands.banded_spans(
         verts, starts, 40.0, 30.0, evenodd, antialias, keep, bound, band,

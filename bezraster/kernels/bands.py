@@ -22,15 +22,12 @@ spans and composited (or collected) row by row.  Work is the same as one
 pass (cells, plus one y test per edge and band); memory is BAND_PIXELS
 doubles (32 MiB) and a chunk (about 2 MiB), independent of the path.
 
-While a banded path has made no more than ``keep`` cells
-(fill.EXACT_MAX_CELLS), its cells are kept rather than accumulated, and if
-it ends there they are handed back, to go through fill.resolved_spans as a
+The exact overlap cut (fill.resolved_spans) is only ever used for paths of
+at most ``keep`` cells (fill.EXACT_MAX_CELLS): so while a banded path has
+made no more than that, its cells are kept rather than accumulated, and if
+it ends there they are handed back, to go through resolved_spans as a
 one-pass path's cells would.  Once it makes more, the kept cells are drawn
-and the rest streams.  Either way overlaps are cut exactly (anti-aliased):
-a streamed band gets the exact cut's corrections of its own rows
-(exact.overlap_fixes, whose work is proportional to the band's overlaps),
-and so do the kept cells drawn when streaming starts; no path is too big
-for it.
+and the rest streams.
 """
 
 from __future__ import annotations
@@ -41,7 +38,6 @@ import numpy as np
 
 from ._jit import kernel
 from .composite import composite_spans
-from .exact import overlap_fixes
 from .scan import accumulate, cells_to_spans, edge_cells, sweep_row
 
 #: Paths whose cell bound is at most this (32 MiB of cells) are converted in
@@ -161,19 +157,15 @@ def banded_spans(verts, starts, width, height, evenodd, antialias, keep, bound, 
                 if n > CHUNK_CELLS:
                     n_kept, streaming, out_pos, out_cov, m = _flush(
                         chunk, n, kept, n_kept, band_start, streaming, scratch, lo, c0, w,
-                        width, evenodd, pixels, color, collect, out_pos, out_cov, m, verts,
-                        starts, first, antialias)
+                        width, evenodd, pixels, color, collect, out_pos, out_cov, m)
                     n = 0
                 n = edge_cells(verts, i, j, width, height, antialias, chunk, n, float(lo),
                                float(hi))
         n_kept, streaming, out_pos, out_cov, m = _flush(
             chunk, n, kept, n_kept, band_start, streaming, scratch, lo, c0, w, width, evenodd,
-            pixels, color, collect, out_pos, out_cov, m, verts, starts, first, antialias)
+            pixels, color, collect, out_pos, out_cov, m)
         if not streaming:
             continue
-        if antialias:  # the band's overlaps, cut exactly
-            fixes = overlap_fixes(verts, starts, width, float(lo), float(hi), evenodd)
-            accumulate(fixes, fixes.shape[0], scratch, lo, c0, w)
         for r in range(lo, hi):
             k, _ = sweep_row(scratch[(r - lo) * w:(r - lo + 1) * w], r, c0, right, evenodd,
                              row_pos, row_cov, 0)
@@ -184,22 +176,17 @@ def banded_spans(verts, starts, width, height, evenodd, antialias, keep, bound, 
 
 @kernel
 def _flush(chunk, n, kept, n_kept, band_start, streaming, scratch, lo, c0, w, width, evenodd,
-           pixels, color, collect, out_pos, out_cov, m, verts, starts, first, antialias):
+           pixels, color, collect, out_pos, out_cov, m):
     """Keep chunk[:n] while the path has made at most len(kept) cells, else
     add it into the band's buffer; on the first chunk that does not fit,
-    draw the kept cells of earlier bands (rows first to lo, with their
-    overlaps cut exactly) and move this band's kept cells into the buffer.
-    Returns (n_kept, streaming, out_pos, out_cov, m)."""
+    draw the kept cells of earlier bands and move this band's kept cells
+    into the buffer.  Returns (n_kept, streaming, out_pos, out_cov, m)."""
     if not streaming:
         if n_kept + n <= kept.shape[0]:
             kept[n_kept:n_kept + n] = chunk[:n]
             return n_kept + n, False, out_pos, out_cov, m
         if band_start > 0:
-            earlier = kept[:band_start]
-            if antialias:
-                fixes = overlap_fixes(verts, starts, width, float(first), float(lo), evenodd)
-                earlier = np.concatenate((earlier, fixes))
-            pos, cov, _, _ = cells_to_spans(earlier, width, evenodd, scratch)
+            pos, cov, _, _ = cells_to_spans(kept[:band_start], width, evenodd, scratch)
             out_pos, out_cov, m = emit_spans(pos, cov, pixels, color, collect, out_pos,
                                              out_cov, m)
         accumulate(kept[band_start:n_kept], n_kept - band_start, scratch, lo, c0, w)
