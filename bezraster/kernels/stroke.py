@@ -475,6 +475,11 @@ def _kite(k, m, px, py, seg, clips, dirs, kinds, j, q, backward, r, join, limit,
 
 
 @kernel(inline=True)
+def _unclipped(clips, j):
+    return clips[j, 0] == 0.0 and clips[j, 1] == 0.0 and clips[j, 2] == 0.0 and clips[j, 3] == 0.0
+
+
+@kernel(inline=True)
 def _interior_kite(k, m, px, py, seg, clips, r):
     """The kite cut at vertex k inside a curve: (side 1 left, -1 right or 0
     for none, x, y).  A and B (the inner offset corners) are corners of their
@@ -491,6 +496,13 @@ def _interior_kite(k, m, px, py, seg, clips, r):
     f = side * r / (1.0 + dot)
     xx = px[k] + (-uy - wy) * f
     xy = py[k] + (ux + wx) * f
+    if (dot > 0.0 and r * abs(cross) <= min(seg[a, 2], seg[k, 2])
+            and _unclipped(clips, a) and _unclipped(clips, k)):
+        # In closed form, for unclipped chords turning by phi < 90 degrees:
+        # A is r sin(phi) along chord k's piece and r cos(phi) from its
+        # line (B likewise in chord a's), and X is r tan(phi / 2) <=
+        # r sin(phi) back along both; so all three are in the pieces.
+        return side, xx, xy
     if not (_in_both(xx, xy, a, k, m, px, py, seg, clips, r)
             and _in_piece(px[k] - side * r * uy, py[k] + side * r * ux, k, m, px, py, seg,
                           clips, r)
