@@ -21,6 +21,8 @@ from math import comb
 
 import numpy as np
 
+from . import checks
+
 __all__ = ["Bezier", "bernstein_basis"]
 
 # 16-point Gauss-Legendre rule on [-1, 1]: exact for polynomials of degree 31,
@@ -73,15 +75,10 @@ def _as_control_points(points, where: str) -> np.ndarray:
 
 
 def _number(value, name: str, where: str, positive: bool = False) -> float:
-    """``value`` as a finite float (> 0 if ``positive``), else TypeError/ValueError."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"{where}: {name} must be a number, got {value!r}") from None
-    if not math.isfinite(x) or (positive and x <= 0.0):
-        kind = "a positive finite number" if positive else "finite"
-        raise ValueError(f"{where}: {name}={value!r} must be {kind}")
-    return x
+    """``value`` as a finite float (> 0 if ``positive``) by the checks policy:
+    bools and strings are refused with a TypeError, like everywhere else."""
+    return checks.number(value, name, where, low=0.0 if positive else None, low_open=positive,
+                         rule="a positive finite number" if positive else None)
 
 
 def _de_casteljau(ctrl: np.ndarray, ts: np.ndarray) -> np.ndarray:

@@ -333,6 +333,10 @@ def test_length_of_a_straight_line(degree, a, c, s):
     a, c = np.array(a) * s, np.array(c) * s
     pts = [a + (c - a) * i / degree for i in range(degree + 1)]
     expected = math.hypot(*(c - a))
+    # Rounding the inner control points moves them by ~1e-16 of the coordinates'
+    # size, off the line and off even spacing; the length is only defined to
+    # 1e-9 when it is well above that (a 1e-18 segment at 1e-3 once failed).
+    assume(expected > 1e-6 * max(np.abs(a).max(), np.abs(c).max()))
     assert Bezier(pts).length() == pytest.approx(expected, rel=1e-9, abs=1e-300)
 
 

@@ -118,6 +118,7 @@ def _stroke(**kw):
 
 # Every entry point that takes a number, each given a string and a bool
 # where a number belongs.  Before the one policy, about half accepted them.
+CUBIC = [(0, 0), (1, 2), (3, 2), (4, 0)]
 NOT_NUMBERS = {
     "Canvas.stroke width='3'": _stroke(width="3"),
     "Canvas.stroke width=True": _stroke(width=True),
@@ -150,6 +151,10 @@ NOT_NUMBERS = {
     "parse_color ('1', '0', '0')": lambda: parse_color(("1", "0", "0")),
     "parse_color (True, False, False)": lambda: parse_color((True, False, False)),
     "Canvas background (1, 0, '0')": lambda: br.Canvas(2, 2, background=(1, 0, "0")),
+    "Bezier.point t='0.5'": lambda: br.Bezier(CUBIC).point("0.5"),
+    "Bezier.split t=True": lambda: br.Bezier(CUBIC).split(True),
+    "Bezier.length tolerance='1e-9'": lambda: br.Bezier(CUBIC).length(tolerance="1e-9"),
+    "Bezier.t_at_length s='1'": lambda: br.Bezier(CUBIC).t_at_length("1"),
 }
 
 
