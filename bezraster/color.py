@@ -1,66 +1,79 @@
 """Colors: CSS notations and float tuples to straight RGBA floats in 0..1.
 
-String parsing is Pillow's (ImageColor knows "#rgb", "#rgba", "#rrggbb",
-"#rrggbbaa", the CSS color names, rgb() and hsl()), so bezraster keeps no
-color table of its own.  What is out of range is brought into range as
-CSS does (CSS Color 3, sections 4.2.1 and 4.2.4) before Pillow sees it,
-where Pillow would compute with it and the 8-bit value would wrap: rgb()
-components are clamped to 0..255 ("rgb(300,0,0)" is red, "rgb(-5,0,0)"
-black), hsl() saturation and lightness to 0..100% ("hsl(0,200%,50%)" is
-red too), and the hue wraps ("hsl(-120,100%,50%)" is blue).  SVG documents
-read these strings with the same function (svg.py), so every entry point
-(Canvas, scenes, --background, SVG) draws one colour for one string.
-Tuples are not CSS: a component outside 0..1 is refused.
+Strings are CSS colours, parsed by tinycss2 (CSS Color 4: "#rgb", "#rgba",
+"#rrggbb", "#rrggbbaa", the named colours, ``transparent``, rgb()/rgba()
+and hsl()/hsla() with commas or spaces and an optional "/ alpha", hwb()),
+so bezraster keeps no colour table of its own.  What is out of range is
+brought into range as CSS does (CSS Color 4, "resolving sRGB values"),
+never wrapped:
+
+- rgb() components are clamped to 0..255 (or 0..100%): "rgb(300,0,0)" is
+  red, "rgb(-5,0,0)" black;
+- hsl() and hwb() saturation and lightness (whiteness, blackness) to
+  0..100%: "hsl(0,200%,50%)" is red too; the hue wraps ("hsl(-120,100%,50%)"
+  is blue);
+- alpha to 0..1, as a number or a percentage: "rgba(255,0,0,2)" is opaque.
+
+Colour spaces beyond sRGB (lab(), color(display-p3 ...)) are refused.
+Every entry point (Canvas, scenes, --background, SVG) reads strings with
+this function, so one string draws one colour everywhere.  Tuples are not
+CSS: a component outside 0..1 is refused.
 """
 
 from __future__ import annotations
 
 import math
-import re
 from functools import lru_cache
 
-from PIL import ImageColor
+import tinycss2.color4
 
 from .checks import is_number
 
 Color = tuple[float, float, float, float]
 
-# rgb() and hsl() (and Pillow's hsv(), hsb()) with three plain arguments.
-_FUNCTION = re.compile(r"^(rgb|hsl|hsv|hsb)\(([^()]*)\)$", re.IGNORECASE)
-_ARGUMENT = re.compile(r"^\s*([+-]?(?:\d+\.?\d*|\.\d+))(%?)\s*$")
+_NOT_A_COLOR = ("{text!r} is not a color (use #rrggbb, #rgb, #rrggbbaa, a CSS name, rgb(), "
+                "rgba(), hsl(), hsla(), or a tuple of 3 or 4 floats in 0..1)")
 
 
-@lru_cache(maxsize=1024)
-def _parse_string(text: str) -> Color:
+@lru_cache(maxsize=4096)
+def css_color(text: str):
+    """(r, g, b, a) in 0..1 for a CSS colour string, the string "currentcolor"
+    for ``currentColor`` (which only SVG resolves), or None when ``text`` is
+    not a colour bezraster draws."""
     try:
-        rgba = ImageColor.getrgb(in_css_range(text.strip()))
-    except ValueError:
-        raise ValueError(f"{text!r} is not a color (use #rrggbb, #rgb, #rrggbbaa, a CSS name "
-                         "or a tuple of 3 or 4 floats in 0..1)") from None
-    if len(rgba) == 3:
-        rgba = (*rgba, 255)
-    return tuple(c / 255.0 for c in rgba)  # type: ignore[return-value]
+        color = tinycss2.color4.parse_color(text.strip())
+    except (ValueError, TypeError, IndexError, AttributeError):
+        return None
+    if color is None or isinstance(color, str):
+        return "currentcolor" if color == "currentcolor" else None
+    return _in_range(color)
 
 
-def in_css_range(text: str) -> str:
-    """rgb() and hsl() with their arguments brought into range as CSS does,
-    in the syntax Pillow reads: rgb components clamped to 0..255 (or
-    0..100%), saturation and lightness to 0..100%, the hue wrapped into
-    0..360 ("hsl(-120, 200%, 50%)" -> "hsl(240, 100%, 50%)").  Anything
-    else is returned as it is, for Pillow to read or refuse."""
-    m = _FUNCTION.match(text)
-    args = [_ARGUMENT.match(a) for a in m.group(2).split(",")] if m else []
-    if len(args) != 3 or not all(args):
-        return text
-    name, out = m.group(1).lower(), []
-    for i, arg in enumerate(args):
-        value, percent = float(arg.group(1)), arg.group(2)
-        if i == 0 and name != "rgb":
-            value = value % 360.0
-        else:
-            value = min(max(value, 0.0), 100.0 if percent else 255.0)
-        out.append(f"{value:.6f}".rstrip("0").rstrip(".") + percent)
-    return f"{name}({', '.join(out)})"
+def _in_range(color) -> Color | None:
+    """A tinycss2 colour as clamped sRGB floats (the policy above)."""
+    space = color.space
+    coordinates = [0.0 if c is None else float(c) for c in color.coordinates]
+    if not all(math.isfinite(c) for c in coordinates):
+        return None
+    if space in ("hsl", "hwb"):
+        hue, a, b = coordinates
+        a, b = (min(max(v, 0.0), 100.0) for v in (a, b))
+        color = type(color)(space, (hue % 360.0, a, b), color.alpha)
+        coordinates = [float(c) for c in color.to("srgb").coordinates]
+    elif space != "srgb":
+        return None
+    r, g, b = (min(max(c, 0.0), 1.0) for c in coordinates)
+    alpha = 1.0 if color.alpha is None else float(color.alpha)
+    if not math.isfinite(alpha):
+        return None
+    return (r, g, b, min(max(alpha, 0.0), 1.0))
+
+
+def _parse_string(text: str) -> Color:
+    color = css_color(text)
+    if color is None or isinstance(color, str):
+        raise ValueError(_NOT_A_COLOR.format(text=text))
+    return color
 
 
 def parse_color(value) -> Color:

@@ -89,6 +89,11 @@ def _far_from_canvas(ctrl: np.ndarray, margin: float, depth: int = 0) -> bool:
        cap=st.sampled_from(["butt", "round", "square"]),
        join=st.sampled_from(["miter", "round", "bevel"]))
 def far_dashes(ya, yx, yc, out1, out2, scale, width, dash, relative, offset, cap, join):
+    check_far_dashes(ya, yx, yc, out1, out2, scale, width, dash, relative, offset, cap, join)
+
+
+def check_far_dashes(ya, yx, yc, out1, out2, scale, width, dash, relative, offset, cap, join,
+                     assume=assume, event=event):
     """A: a line from inside the top half out past the right edge; E: a
     cubic from there out to 10^scale px and back to beyond the left edge;
     C: a quadratic from there into the bottom half.  A and C are apart and

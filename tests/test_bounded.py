@@ -6,7 +6,7 @@ Each reproducer runs in a subprocess under a limit on its address space
 a MemoryError instead of swapping the machine.  The limit is the address
 space a warm process already has after drawing small shapes (numba and
 LLVM reserve about 500 MiB of it) plus HEADROOM_MIB: the reproducers need
-0 to 75 MiB beyond that (measured; README, "Bounded work"), where the code
+0 to 75 MiB beyond that (measured: docs/bounded-work.md), where the code
 before the fix took from 336 MB to over 6 GB.  The fuzzers get
 FUZZ_HEADROOM_MIB: one stroke at the outline budget needs about 410 MiB.
 
@@ -425,6 +425,22 @@ return 0
 """, warm_peak + FUZZ_HEADROOM_MIB * 2**20, timeout=900.0)
     assert result["outcome"] == "drawn", result
 
+
+
+@pytest.mark.xfail(strict=True, reason="issue 9: the flattener's tangent stubs (0.0005 px "
+                   "each) count in the dash length, so the dashes after a culled curve move "
+                   "by 0.001 px and one of them gains a miter join (4/255); the stub-free "
+                   "stroker fixes it")
+def test_far_dashes_a_phase_found_by_the_fuzzer():
+    sys.path.insert(0, str(ROOT / "tests"))
+    import bounded_fuzz
+
+    def assume(condition):
+        assert condition, "the example no longer meets the fuzzer's assumptions"
+
+    bounded_fuzz.check_far_dashes(4.0, 6.0, 32.5, (0.0, -1.0), (-0.5, 1.0), 2.8125, 2.0,
+                                  (1.0, 1.0), False, 0.0, "butt", "miter",
+                                  assume=assume, event=lambda *_: None)
 
 REPRODUCERS = {
     "dashes on a far-off curve (1e12)":

@@ -29,7 +29,32 @@ OUT_OF_RANGE = {
     "hsl(-120, 100%, 50%)": (0, 0, 255),  # hue wraps
     "hsl(600, 100%, 50%)": (0, 0, 255),   # svgelements drew (0, 0, 255) at 600, grey at 720
     "hsl(720, 50%, 50%)": (191, 64, 64),
+    # rgba() once went to Pillow, which takes its alpha in 0..255 and does not
+    # clamp its channels: "rgba(300,0,0,2)" was r=1.18 at alpha 2/255.
+    "rgba(300, 0, 0, 2)": (255, 0, 0),
+    "rgba(0 300 0 / 150%)": (0, 255, 0),
+    "hsla(240, 200%, 50%, 7)": (0, 0, 255),
 }
+
+
+# Alpha in CSS is 0..1 or a percentage, clamped (Pillow read "0.5" as refused
+# and "2" as 2/255).  Drawn over white, so the alpha shows in the pixel.
+ALPHAS = {
+    "rgba(0, 0, 0, 0.5)": 0.5, "rgba(0 0 0 / 25%)": 0.25, "hsla(0, 0%, 0%, 0.75)": 0.75,
+    "rgba(0, 0, 0, -1)": 0.0, "rgb(0 0 0 / 2)": 1.0, "#00000080": 128 / 255,
+}
+
+
+@pytest.mark.parametrize("text", sorted(ALPHAS))
+def test_alpha_is_css_alpha_at_every_entry_point(text):
+    assert parse_color(text)[3] == pytest.approx(ALPHAS[text])
+    scene = {"width": 4, "height": 4, "background": "white",
+             "shapes": [{"path": "M 0 0 H 4 V 4 H 0 Z", "fill": text}]}
+    svg = ('<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4">'
+           f'<rect width="4" height="4" fill="white"/><rect width="4" height="4" fill="{text}"/></svg>')
+    expected = round(255 * (1 - ALPHAS[text]))
+    for canvas in (br.render(scene), br.render_svg(svg)):
+        assert abs(_pixel(canvas)[0] - expected) <= 1, text
 
 
 def _pixel(canvas) -> tuple:
