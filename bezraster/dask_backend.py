@@ -7,9 +7,11 @@ Imported only when a cluster is asked for (``--dask``, ``client=``), so that
   dask.distributed accepts), or a LocalCluster of N worker processes for
   ``local[:N]``, as a context manager that closes what it opened.  An
   unreachable scheduler is a DaskError within CONNECT_TIMEOUT seconds.
-- ``run_on_dask``: one task per job (many.render_and_store: the worker reads
-  the input, renders, writes the PNG atomically, returns a small Outcome),
-  reported as tasks complete, in the order they complete.  A worker that
+- ``run_on_dask``: a task per batch of jobs (many.render_and_store_batch:
+  the worker reads each input, renders, writes the PNG atomically, returns
+  small Outcomes), reported as tasks complete, in the order they complete.
+  Small scenes go up to MAX_BATCH to a task, because a task's own cost is
+  about that of rendering one (docs/dask.md).  A worker that
   dies mid-task is dask's to handle: its tasks are run again elsewhere, and
   the atomic write means the dead one left no file in place (its temporary
   file is swept at the end of the run).  A task that kills every worker it
@@ -87,37 +89,76 @@ def _first_line(exc: Exception) -> str:
     return text[0] if text else type(exc).__name__
 
 
+#: Most jobs in one task.  A task's round trip through client, scheduler and
+#: worker costs about as much as rendering a small scene (docs/dask.md), so
+#: small scenes go several to a task ...
+MAX_BATCH = 16
+#: ... but few enough that every worker gets this many tasks: the work stays
+#: balanced and the progress bar moves.
+TASKS_PER_WORKER = 4
+
+
+def batch_size(jobs: int, workers: int) -> int:
+    """Jobs per task for ``jobs`` jobs on ``workers`` workers."""
+    return max(1, min(MAX_BATCH, jobs // (max(workers, 1) * TASKS_PER_WORKER)))
+
+
 def run_on_dask(client, work, options, run_id: str, report, progress, err) -> None:
-    """Render ``work`` as one task per job on ``client``'s cluster."""
+    """Render ``work`` on ``client``'s cluster, a batch of jobs a task.
+
+    A batch whose task killed every worker it ran on (KilledWorker) is run
+    again one job a task, so that only the job that kills workers fails."""
     distributed = _distributed()
-    from .many import render_and_store
+    from .many import render_and_store_batch
     if progress is None:
         progress = len(work) > 1 and hasattr(err, "isatty") and err.isatty()
     summary = report.summary
     reporter = batch._Reporter(summary, len(work), progress, err)
-    keys = [f"bezraster-{run_id}-{i}" for i in range(len(work))]
-    futures = client.map(render_and_store, work, key=keys, options=options, run_id=run_id)
-    job_of = {f.key: job for f, job in zip(futures, work)}
+    size = batch_size(len(work), len(client.scheduler_info().get("workers", {})))
+    batches = [work[i:i + size] for i in range(0, len(work), size)]
+    futures = client.map(render_and_store_batch, batches,
+                         key=[f"bezraster-{run_id}-{i}" for i in range(len(batches))],
+                         options=options, run_id=run_id)
+    jobs_of = {f.key: jobs for f, jobs in zip(futures, batches)}
+    pending = distributed.as_completed(futures)
+    retried = []
     finished = 0
     try:
-        for future in distributed.as_completed(futures):
-            outcome = _outcome(future, job_of[future.key], distributed)
-            reporter.outcome(outcome)
-            report.add(outcome)
-            finished += 1
+        for future in pending:
+            jobs = jobs_of.pop(future.key)
+            outcomes = _outcomes(future, jobs, distributed)
             future.release()
+            if outcomes is None:  # a batch killed its workers: find the job that does
+                singles = client.map(render_and_store_batch, [[job] for job in jobs],
+                                     key=[f"{future.key}-{k}" for k in range(len(jobs))],
+                                     options=options, run_id=run_id)
+                retried += singles
+                for single, job in zip(singles, jobs):
+                    jobs_of[single.key] = [job]
+                    pending.add(single)
+                continue
+            for outcome in outcomes:
+                reporter.outcome(outcome)
+                report.add(outcome)
+            finished += len(outcomes)
     except BaseException:
-        client.cancel(futures, force=True)
+        pending.clear()
+        client.cancel(futures + retried, force=True)
         summary.not_done += len(work) - finished
         raise
     finally:
         reporter.close()
 
 
-def _outcome(future, job, distributed) -> Outcome:
+def _outcomes(future, jobs, distributed) -> list[Outcome] | None:
+    """The Outcomes of a batch task, or None when a batch of several jobs
+    killed its workers (to be run again one job a task)."""
     try:
         return future.result()
     except distributed.KilledWorker:
-        return Outcome(job, error=DIED)
+        if len(jobs) > 1:
+            return None
+        return [Outcome(jobs[0], error=DIED)]
     except Exception as exc:  # noqa: BLE001 (a bug, or the cluster went away: report it)
-        return Outcome(job, error=f"task failed on the cluster: {type(exc).__name__}: {exc}")
+        return [Outcome(job, error=f"task failed on the cluster: {type(exc).__name__}: {exc}")
+                for job in jobs]

@@ -177,6 +177,11 @@ def render_and_store(job: Job, options: Options, run_id: str) -> Outcome:
     return outcome
 
 
+def render_and_store_batch(jobs: list[Job], options: Options, run_id: str) -> list[Outcome]:
+    """render_and_store for each of ``jobs``: one dask task for several scenes."""
+    return [render_and_store(job, options, run_id) for job in jobs]
+
+
 def _local_job(job: Job, scratch: str) -> Job:
     """The job with a URL input replaced by a local copy under the same base name."""
     if job.kind == "example" or not storage.is_url(job.name):

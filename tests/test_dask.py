@@ -295,3 +295,55 @@ def test_an_input_over_64_mib_is_refused_unread(tmp_path):
     assert report.exit_status == 2  # refused, as a local file that size is
     assert report.failed[0].reason == "the file is 64.0 MiB, over the limit of 64 MiB"
     assert not fs.exists("/br/huge/a.png")
+
+
+class _PoisonPlugin(distributed.WorkerPlugin):
+    """On every worker, present and future: a job whose input is named
+    poison.json kills the worker process (as a crash in native code would)."""
+
+    def setup(self, worker):
+        from bezraster import many
+        original = many.render_and_store
+        if getattr(original, "poisoned", False):
+            return
+
+        def render_and_store(job, options, run_id):
+            if job.name.endswith("poison.json"):
+                os._exit(1)
+            return original(job, options, run_id)
+        render_and_store.poisoned = True
+        many.render_and_store = render_and_store
+
+
+def test_a_job_that_kills_every_worker_fails_alone_not_its_batch(tmp_path):
+    """Jobs go several to a task; a task that keeps killing its workers is run
+    again a job a task, so only the killing job fails (as with --jobs)."""
+    import cloudpickle
+    from bezraster import dask_backend
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    names = {f"s{i:02}.json": scene(i) for i in range(11)} | {"poison.json": scene(11)}
+    src = write_scenes(tmp_path / "in", names)
+    import dask
+    # One task at a time on the one worker, so that a death is charged to the
+    # task that caused it only (dask charges every task processing there).
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0,
+                          "distributed.scheduler.worker-saturation": 1.0}), \
+            distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                     dashboard_address=":0", silence_logs=50) as cluster, \
+            distributed.Client(cluster) as client:
+        client.register_plugin(_PoisonPlugin())
+        assert dask_backend.batch_size(12, 1) == 3  # poison.json shares a task
+        report = br.render_many([src], tmp_path / "out", client=client, err=io.StringIO())
+    assert [f.input for f in report.failed] == [str(src / "poison.json")]
+    assert batch.DIED in report.failed[0].reason
+    assert len(report.rendered) == 11
+    assert files(tmp_path / "out") == sorted(n.replace(".json", ".png") for n in names
+                                             if n != "poison.json")
+
+
+def test_small_scenes_go_several_to_a_task():
+    from bezraster import dask_backend
+    assert dask_backend.batch_size(240, 2) == 16
+    assert dask_backend.batch_size(40, 2) == 5
+    assert dask_backend.batch_size(3, 2) == 1
+    assert dask_backend.batch_size(10**6, 200) == 16
