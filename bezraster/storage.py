@@ -193,7 +193,36 @@ def plan_jobs(inputs, output: str, example: bool = False):
     jobs = [batch.Job(name, kind, join(output, _png_name(name)) if to_folder else output)
             for name, kind in named]
     batch._refuse_clashes(jobs)
+    _refuse_overwriting_inputs(jobs)
     return jobs
+
+
+def _identity(name: str):
+    """What a name refers to: a local file's device and inode (so that a path
+    and a file:// URL of one file, symlinks and ".." are one), a store's URL
+    in normal form, or None for a local file that does not exist."""
+    fs, path = _fs(name) if is_url(name) else (None, name)
+    if fs is None or _is_local(fs):
+        try:
+            st = os.stat(path)
+        except OSError:
+            return None
+        return ("file", st.st_dev, st.st_ino)
+    protocol = fs.protocol if isinstance(fs.protocol, str) else fs.protocol[0]
+    return (protocol, posixpath.normpath("/" + path.lstrip("/")))
+
+
+def _refuse_overwriting_inputs(jobs) -> None:
+    """batch's rule for URLs: an output that is one of the inputs would
+    destroy it (exit status 2 before anything is written)."""
+    from . import batch
+    inputs = {_identity(job.name): job for job in jobs if job.kind != "example"}
+    inputs.pop(None, None)
+    for job in jobs:
+        source = inputs.get(_identity(job.target))
+        if source is not None:
+            raise batch.UsageError(f"-o {job.target}: this is the input {source.name}; writing "
+                                   "the PNG there would destroy it")
 
 
 def _name_like(given: str, fs, path: str) -> str:

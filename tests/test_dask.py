@@ -347,3 +347,25 @@ def test_small_scenes_go_several_to_a_task():
     assert dask_backend.batch_size(40, 2) == 5
     assert dask_backend.batch_size(3, 2) == 1
     assert dask_backend.batch_size(10**6, 200) == 16
+
+
+@pytest.mark.parametrize("how", ["file URL to itself", "path in, file URL out",
+                                 "file URL in, path out", "memory store"])
+def test_an_output_that_is_an_input_is_refused_for_urls_too(tmp_path, how):
+    """The rule of plain paths (tests/test_render_cli.py) holds for URLs:
+    `-o` naming the input, however it is written, is exit status 2."""
+    import fsspec
+    src = write_scenes(tmp_path, {"a.json": GOOD}) / "a.json"
+    before = src.read_bytes()
+    given, out = {"file URL to itself": (f"file://{src}", f"file://{src}"),
+                  "path in, file URL out": (str(src), f"file://{tmp_path}/sub/../a.json"),
+                  "file URL in, path out": (f"file://{src}", str(src)),
+                  "memory store": ("memory://same/a.json", "memory://same/./a.json")}[how]
+    if how == "memory store":
+        fsspec.filesystem("memory").pipe("/same/a.json", before)
+    (tmp_path / "sub").mkdir()
+    with pytest.raises(batch.UsageError, match="is the input"):
+        br.render_many([given], out, jobs=1, err=io.StringIO())
+    assert src.read_bytes() == before
+    if how == "memory store":
+        assert fsspec.filesystem("memory").cat("/same/a.json") == before
