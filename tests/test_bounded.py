@@ -427,11 +427,11 @@ return 0
 
 
 
-@pytest.mark.xfail(strict=True, reason="issue 9: the flattener's tangent stubs (0.0005 px "
-                   "each) count in the dash length, so the dashes after a culled curve move "
-                   "by 0.001 px and one of them gains a miter join (4/255); the stub-free "
-                   "stroker fixes it")
 def test_far_dashes_a_phase_found_by_the_fuzzer():
+    """Found by far_dashes when the flattener still put tangent stubs (0.0005
+    px each) beside curve ends: they counted in the dash length, so the
+    dashes after a culled curve moved by 0.001 px and one gained a miter
+    join (4/255).  Tangents are data beside the points now."""
     sys.path.insert(0, str(ROOT / "tests"))
     import bounded_fuzz
 
