@@ -21,12 +21,16 @@ from __future__ import annotations
 import math
 import statistics
 import sys
+from pathlib import Path
 
 import numpy as np
 import shapely
 
-import stroke_reference as ref
-import test_stroke_properties as props
+# This checkout's bezraster, not an installed one (python puts tests/ first).
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+import stroke_reference as ref  # noqa: E402
+import test_stroke_properties as props  # noqa: E402
 
 JOINS = ("miter", "round", "bevel")
 CAPS = ("butt", "round", "square")

@@ -211,6 +211,21 @@ def test_dashes_continue_across_segments_and_close():
     assert_same_region(region(dashed), want, tol=1e-9)
 
 
+@pytest.mark.parametrize("width", [1.0, 4.0])
+def test_a_last_dash_running_into_the_first_keeps_to_its_buffer(width):
+    """A closed contour whose last dash runs on into the first copies the
+    first dash's points: nearly the whole flattened circle once more.  The
+    dash buffer once held only one copy (an out-of-bounds write under JIT,
+    IndexError without it).  Away from the gap the stroke is the undashed one."""
+    circle = br.Path.circle(24, 24, 16)
+    length = 2 * math.pi * 16
+    dashed = br.Canvas(48, 48).stroke(circle, "black", width=width,
+                                      dash=[length - 1.0, 0.5]).to_array()[..., 3]
+    whole = br.Canvas(48, 48).stroke(circle, "black", width=width).to_array()[..., 3]
+    assert dashed.sum() < whole.sum()  # the gap is there
+    assert np.array_equal(dashed[:, :20], whole[:, :20])  # the gap is at the right (x = 40)
+
+
 def test_zero_length_dashes_are_dots():
     seg = line((0.0, 0.0), (100.0, 0.0))
     dots = seg.stroked(4.0, dash=[0, 10], cap="round")

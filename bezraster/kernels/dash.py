@@ -203,7 +203,9 @@ def dash_polylines(verts, starts, corner, tangent, closed, pattern, phase, max_d
     or empty.
     """
     dashes = int(max_dashes) + 4
-    size = verts.shape[0] + 2 * dashes + 2 * starts.shape[0] + 16
+    # Every vertex is kept at most twice (a closed contour's last dash runs
+    # on into its first, whose points are copied), and every dash adds two.
+    size = 2 * verts.shape[0] + 2 * dashes + 2 * starts.shape[0] + 16
     out = np.empty((size, 2))
     corner_out = np.zeros(size, dtype=np.uint8)
     tangent_out = np.zeros((size if tangent.shape[0] > 0 else 0, 4))
