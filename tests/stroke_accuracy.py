@@ -88,14 +88,20 @@ def skia_psnr_figures(cases: int, rng) -> dict:
         args = dict(style)
         if dash:
             args["dash"], args["dash_offset"] = dash
-        values.append(psnr(props.render(path, width, **args),
-                           props.skia_render(path, width, **args)))
-    return {"worst": min(values), "median": statistics.median(values)}
+        values.append((psnr(props.render(path, width, **args),
+                            props.skia_render(path, width, **args)), str(path), width, args))
+    worst = min(values, key=lambda v: v[0])
+    return {"worst": worst[0], "median": statistics.median(v[0] for v in values),
+            "worst case": worst[1:]}
 
 
 def main(argv) -> None:
     cases = int(argv[1]) if len(argv) > 1 else 200
     rng = np.random.default_rng(9)
+    if len(argv) > 2 and argv[2] == "--skia-only":  # the second table alone
+        f = skia_psnr_figures(cases, rng)
+        print(f)
+        return
     print(f"exact region, {cases} random self-crossing cubic chains, round joins and caps, "
           f"widths 1.5-24 (1/255):")
     for name, f in exact_region_figures(cases, rng).items():
@@ -104,6 +110,7 @@ def main(argv) -> None:
     f = skia_psnr_figures(cases, rng)
     print(f"against Skia, {cases} random strokes (every join, cap, miter limit, dash; widths "
           f"0.5-30): PSNR worst {f['worst']:.1f} dB, median {f['median']:.1f} dB")
+    print(f"  the worst: {f['worst case']}")
 
 
 if __name__ == "__main__":

@@ -122,6 +122,19 @@ def _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n):
     return n + 1
 
 
+@kernel(inline=True)
+def _de_casteljau(x0, y0, x1, y1, x2, y2, x3, y3, t):
+    """A cubic split at t: the left half's inner controls (ab, p), the point
+    m, and the right half's inner controls (q, cd)."""
+    abx, aby = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+    bcx, bcy = x1 + t * (x2 - x1), y1 + t * (y2 - y1)
+    cdx, cdy = x2 + t * (x3 - x2), y2 + t * (y3 - y2)
+    px, py = abx + t * (bcx - abx), aby + t * (bcy - aby)
+    qx, qy = bcx + t * (cdx - bcx), bcy + t * (cdy - bcy)
+    mx, my = px + t * (qx - px), py + t * (qy - py)
+    return abx, aby, px, py, mx, my, qx, qy, cdx, cdy
+
+
 @kernel
 def _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol):
     """Record the arc length of a culled cubic at its end vertex n."""
@@ -176,12 +189,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
             continue
         # de Casteljau at t = floor(count / 2) / count.
         t = (count // 2) / count
-        abx, aby = ax + t * (bx - ax), ay + t * (by - ay)
-        bcx, bcy = bx + t * (cx - bx), by + t * (cy - by)
-        cdx, cdy = cx + t * (dx - cx), cy + t * (dy - cy)
-        ux, uy = abx + t * (bcx - abx), aby + t * (bcy - aby)
-        vx, vy = bcx + t * (cdx - bcx), bcy + t * (cdy - bcy)
-        mx, my = ux + t * (vx - ux), uy + t * (vy - uy)
+        abx, aby, ux, uy, mx, my, vx, vy, cdx, cdy = _de_casteljau(ax, ay, bx, by, cx, cy, dx,
+                                                                   dy, t)
         # Right piece below the left so that the left comes out first.
         stack[sp, 0], stack[sp, 1] = mx, my
         stack[sp, 2], stack[sp, 3] = vx, vy
@@ -334,12 +343,8 @@ def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, 
             continue
         # Split off [done, t] of the original: (t - done) / (1 - done) of what is left.
         u = (t - done) / (1.0 - done) if i < k else 1.0
-        abx, aby = x0 + u * (x1 - x0), y0 + u * (y1 - y0)
-        bcx, bcy = x1 + u * (x2 - x1), y1 + u * (y2 - y1)
-        cdx, cdy = x2 + u * (x3 - x2), y2 + u * (y3 - y2)
-        px, py = abx + u * (bcx - abx), aby + u * (bcy - aby)
-        qx, qy = bcx + u * (cdx - bcx), bcy + u * (cdy - bcy)
-        mx, my = px + u * (qx - px), py + u * (qy - py)
+        abx, aby, px, py, mx, my, qx, qy, cdx, cdy = _de_casteljau(x0, y0, x1, y1, x2, y2,
+                                                                   x3, y3, u)
         if i == k:
             mx, my = x3, y3
         n = flatten_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, lengths)
@@ -409,12 +414,8 @@ def _cusp_halves(x0, y0, x1, y1, x2, y2, x3, y3, t, tol, clip, stack, out, n, ax
                  corner, lengths):
     """A cubic flattened in two halves split at its cusp t, the vertex at the
     cusp marked 2 in ``corner`` (kernels/stroke.py draws a dot there)."""
-    abx, aby = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
-    bcx, bcy = x1 + t * (x2 - x1), y1 + t * (y2 - y1)
-    cdx, cdy = x2 + t * (x3 - x2), y2 + t * (y3 - y2)
-    px, py = abx + t * (bcx - abx), aby + t * (bcy - aby)
-    qx, qy = bcx + t * (cdx - bcx), bcy + t * (cdy - bcy)
-    mx, my = px + t * (qx - px), py + t * (qy - py)
+    abx, aby, px, py, mx, my, qx, qy, cdx, cdy = _de_casteljau(x0, y0, x1, y1, x2, y2, x3, y3,
+                                                               t)
     n = split_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, axes, cuts,
                     lengths)
     if n < 0:
