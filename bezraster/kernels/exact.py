@@ -41,7 +41,9 @@ A crossing is found by comparing the two chains' x at every vertex of
 either in the row (x1 - x2 takes both signs); coincident or touching chains
 do not count.  Cases 1-4 cost a few comparisons per entry; only resolved
 groups cost more, so the work grows with the path's crossings and
-near-overlaps, not with its size, and no path is too big for it.
+near-overlaps, not with its size.  The one limit: a group of over
+MAX_GROUP_PIECES pieces in a row (thousands of edges crossing in a few
+pixels) keeps plain accumulation, since its cut would cost their square.
 
 Resolving a group
 -----------------
@@ -67,6 +69,13 @@ import numpy as np
 
 from ._jit import kernel
 from .scan import _row_piece
+
+#: Most pieces of one resolved group (module notes): the cut checks every
+#: pair of pieces in a pixel column for a crossing, so a group of k pieces
+#: costs up to k^2 / 2 in time and memory (60,000 segments of a zigzag in a
+#: 32 x 8 canvas made groups of some 20,000: gigabytes).  Bigger groups keep
+#: the accumulated cells.
+MAX_GROUP_PIECES = 2048
 
 # Columns of the chains table.
 _CONTOUR, _LENGTH, _FIRST, _EDGES, _SIGN = 0, 1, 2, 3, 4
@@ -793,9 +802,11 @@ def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
                 verts, chains, entries, order[first], order[first + 1], row, work_a, work_b))
             if not safe and count_in > 2:
                 safe = _safe_strips(verts, chains, entries, order, first, i, row, round(wind))
+            k = 0
             if not safe:
                 pieces, k = _group_pieces(verts, chains, entries, order, first, i, row, width,
                                           pieces)
+            if not safe and k <= MAX_GROUP_PIECES:
                 c0, c1 = int(col0), int(col1)
                 cut, col, colp, count, fw, iw = _work(pieces, k, c0, c1, cut, col, colp, count,
                                                       fw, iw)
