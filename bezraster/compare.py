@@ -19,7 +19,7 @@ What each reference draws:
   fixed joins and caps and no dashes; what it cannot draw is named in the
   sheet's notes (``Rendering.notes``).
 * the exact-area oracle (``oracle=True``, fill-only inputs): the true area of
-  every shape in every pixel (tests/oracle.py, which needs shapely),
+  every shape in every pixel (bezraster.testing.oracle, which needs shapely),
   composited in floating point: which renderer is closer to the truth.
 
 Metrics compare premultiplied RGBA8 (what blending uses; straight color is
@@ -38,11 +38,9 @@ import json
 import math
 import os
 import statistics
-import sys
 import time
 import warnings
 from dataclasses import dataclass, field
-from pathlib import Path as FilePath
 
 import numpy as np
 
@@ -537,24 +535,12 @@ class OracleUnavailable(Exception):
 
 
 def load_oracle():
-    """tests/oracle.py of the source checkout (exact area coverage by shapely)."""
+    """bezraster.testing.oracle (exact area coverage by shapely)."""
     if importlib.util.find_spec("shapely") is None:
-        raise OracleUnavailable("the exact-area oracle needs shapely: pip install shapely")
-    f = FilePath(__file__).resolve().parent.parent / "tests" / "oracle.py"
-    if not f.exists():
-        raise OracleUnavailable(f"the exact-area oracle is tests/oracle.py of a bezraster source "
-                                f"checkout, not found at {f}")
-    name = "_bezraster_exact_oracle"
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(name, f)
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[name] = module  # (dataclasses look their module up there)
-        try:
-            spec.loader.exec_module(module)
-        except BaseException:
-            del sys.modules[name]
-            raise
-    return sys.modules[name]
+        raise OracleUnavailable("the exact-area oracle needs shapely: "
+                                "pip install 'bezraster[compare]' (or pip install shapely)")
+    from .testing import oracle
+    return oracle
 
 
 def render_oracle(d: Drawing) -> Rendering:
@@ -568,7 +554,7 @@ def render_oracle(d: Drawing) -> Rendering:
         out[:] = _premul_float(d.background)
     out = _oracle_ops(oracle, d, d.ops, out)
     image = straight_rgba8(out * 255.0)
-    notes = ["exact area of every shape in every pixel (tests/oracle.py, shapely), "
+    notes = ["exact area of every shape in every pixel (bezraster.testing.oracle, shapely), "
              "composited in floating point"]
     return Rendering("exact", image, time.perf_counter() - t0, 1, notes, "exact area")
 

@@ -1,7 +1,7 @@
 """Draw the reference images of the paint goldens (goldens/cases/paint/) with skia-python.
 
-    python goldens/generate_paint.py              # every case
-    python goldens/generate_paint.py NAME ...     # some cases
+    python -m goldens.generate_paint              # every case
+    python -m goldens.generate_paint NAME ...     # some cases
 
 Each <name>.json gets <name>.png (Skia's render, straight RGBA8) and
 <name>.exact.png (the ideal image, goldens/paint_oracle.py: exact area
@@ -38,7 +38,8 @@ import numpy as np
 import skia
 from PIL import ImageColor
 
-import generate as g
+from goldens import generate as g
+from goldens import skia_scene
 
 CASES_DIR = Path(__file__).resolve().parent / "cases" / "paint"
 
@@ -71,7 +72,7 @@ def sk_color8(value) -> int:
 def shader(grad: dict):
     colors = [sk_color8(c) for _, c in grad["stops"]]
     offsets = [float(o) for o, _ in grad["stops"]]
-    local = g.skia_matrix(grad["transform"]) if "transform" in grad else None
+    local = skia_scene.skia_matrix(grad["transform"]) if "transform" in grad else None
     tile = TILE[grad.get("spread", "pad")]
     if grad["type"] == "linear":
         ends = [skia.Point(*grad["start"]), skia.Point(*grad["end"])]
@@ -97,18 +98,18 @@ def shape_paints(shape: dict) -> list:
     if shape.get("fill") is not None:
         paint = set_paint(skia.Paint(AntiAlias=True, Style=skia.Paint.kFill_Style), shape["fill"])
         paint.setBlendMode(mode)
-        out.append((g.shape_path(shape), paint))
+        out.append((skia_scene.shape_path(shape), paint))
     if shape.get("stroke") is not None:
-        paint = set_paint(g.stroke_paint({**shape, "stroke": "#000"}), shape["stroke"])
+        paint = set_paint(skia_scene.stroke_paint({**shape, "stroke": "#000"}), shape["stroke"])
         paint.setBlendMode(mode)
-        out.append((g.shape_path(shape), paint))
+        out.append((skia_scene.shape_path(shape), paint))
     return out
 
 
 def clip_path(clip: dict) -> skia.Path:
-    path = g.shape_path(clip)
+    path = skia_scene.shape_path(clip)
     if "transform" in clip:
-        path.transform(g.skia_matrix(clip["transform"]))
+        path.transform(skia_scene.skia_matrix(clip["transform"]))
     return path
 
 
@@ -121,7 +122,7 @@ def draw_items(canvas: skia.Canvas, items: list) -> None:
     for item in items:
         canvas.save()
         if "transform" in item:
-            canvas.concat(g.skia_matrix(item["transform"]))
+            canvas.concat(skia_scene.skia_matrix(item["transform"]))
         if "clip" in item:
             canvas.clipPath(clip_path(item["clip"]), skia.ClipOp.kIntersect,
                             bool(item["clip"].get("antialias", True)))
@@ -158,9 +159,9 @@ def render_scene(sc: dict) -> np.ndarray:
     surface = skia.Surface(int(sc["width"]), int(sc["height"]))
     canvas = surface.getCanvas()
     background = sc.get("background")
-    canvas.clear(skia.Color4f(0, 0, 0, 0) if background is None else g.skia_color(background))
+    canvas.clear(skia.Color4f(0, 0, 0, 0) if background is None else skia_scene.skia_color(background))
     draw_items(canvas, sc["shapes"])
-    return g.read_straight_rgba(surface)
+    return skia_scene.read_straight_rgba(surface)
 
 
 def main(argv=None) -> int:
@@ -171,11 +172,11 @@ def main(argv=None) -> int:
     for f in files:
         sc = json.loads(f.read_text())
         g.save_png(render_scene(sc), f.with_suffix(".png"), sc, f"skia-python {skia.__version__}")
-        import paint_oracle
-        g.save_png(g.straight_rgba8(paint_oracle.render_exact_cached(f.stem, sc)),
+        from goldens import paint_oracle
+        g.save_png(skia_scene.straight_rgba8(paint_oracle.render_exact_cached(f.stem, sc)),
                    f.with_name(f.stem + ".exact.png"), sc,
                    f"goldens/paint_oracle.py (shapely {paint_oracle.oracle.shapely.__version__}, "
-                   f"FLAT_TOL {paint_oracle.oracle.FLAT_TOL})")
+                   f"FLAT_TOL {paint_oracle.fill_oracle.FLAT_TOL})")
     print(f"skia-python {skia.__version__}: {len(files)} paint goldens in {CASES_DIR}")
     return 0
 

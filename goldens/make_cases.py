@@ -1,7 +1,7 @@
 """Write the golden scenes, goldens/cases/<name>.json, in the DESIGN.md scene format.
 
-Run `python goldens/make_cases.py` (from the repository root) to rewrite every
-JSON; then `python goldens/generate.py` draws the reference PNGs with Skia.
+Run `python -m goldens.make_cases` (from the repository root) to rewrite every
+JSON; then `python -m goldens.generate` draws the reference PNGs with Skia.
 The JSONs are committed, so nobody needs to run this unless a case changes.
 Everything random comes from `random.Random(SEED)` per case, so reruns write
 byte-identical files.

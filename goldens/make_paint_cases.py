@@ -1,7 +1,7 @@
 """Write the paint golden scenes, goldens/cases/paint/<name>.json.
 
-Run `python goldens/make_paint_cases.py` (from the repository root) to rewrite
-every JSON, then `python goldens/generate_paint.py` for Skia's references.
+Run `python -m goldens.make_paint_cases` (from the repository root) to rewrite
+every JSON, then `python -m goldens.generate_paint` for Skia's references.
 Conventions of make_cases.py: deterministic, one shape per line.
 
 The scenes use the paint keys of the scene format (gradient objects,
@@ -34,7 +34,7 @@ import math
 import sys
 from pathlib import Path
 
-from make_cases import to_json  # noqa: E402  (one shape per line, as the fill cases)
+from goldens.make_cases import to_json  # noqa: E402  (one shape per line, as the fill cases)
 
 CASES_DIR = Path(__file__).resolve().parent / "cases" / "paint"
 W, H = 128, 96

@@ -1,7 +1,7 @@
 """Write the stroke golden scenes, goldens/cases/stroke_<name>.json (DESIGN.md scene format).
 
-Run `python goldens/make_stroke_cases.py` (from the repository root) to rewrite
-them; then `python goldens/generate.py --exact-stale` draws Skia's references
+Run `python -m goldens.make_stroke_cases` (from the repository root) to rewrite
+them; then `python -m goldens.generate --exact-stale` draws Skia's references
 and the exact ones (goldens/stroke_oracle.py). The conventions are those of
 make_cases.py (whose helpers this uses): fixed seeds, byte-identical reruns,
 one shape per line in the JSON.
@@ -26,7 +26,7 @@ import math
 import random
 import sys
 
-from make_cases import (CASES_DIR, circle_cubics, circle_svg, glyph_path, pts,
+from goldens.make_cases import (CASES_DIR, circle_cubics, circle_svg, glyph_path, pts,
                         polygon_svg, scene, to_json)
 
 SEED = 20261213

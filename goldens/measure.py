@@ -1,10 +1,10 @@
 """Measure the figures the golden tolerance is derived from; print markdown tables.
 
-    python goldens/measure.py            # every case (needs the .exact.png references)
-    python goldens/measure.py NAME ...   # some cases
+    python -m goldens.measure            # every case (needs the .exact.png references)
+    python -m goldens.measure NAME ...   # some cases
 
 All figures are in 1/255 of a premultiplied channel value, per pixel the
-largest over the four channels (tests/golden_support.py). Per case:
+largest over the four channels (goldens/support.py). Per case:
 
 - Skia vs exact, bezraster vs exact, bezraster vs ideal accumulator: who is
   how far from the truth (max / mean over pixels).
@@ -14,7 +14,7 @@ largest over the four channels (tests/golden_support.py). Per case:
   max and mean, the figures a plain bezraster-vs-Skia tolerance would bound.
 - excess max / mean: the golden metric, and the verdict under TOLERANCE.
 
-Then the same for deliberately wrong bezraster renders (tests/golden_support.WRONG),
+Then the same for deliberately wrong bezraster renders (goldens.support.WRONG),
 and a summary of the gap between legit and wrong figures.
 """
 
@@ -22,15 +22,11 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 import numpy as np
 
-HERE = Path(__file__).resolve().parent
-sys.path[:0] = [str(HERE), str(HERE.parent), str(HERE.parent / "tests")]
-
-import golden_support as gs  # noqa: E402
-from generate import render_scene  # noqa: E402
+from goldens import support as gs
+from goldens.skia_scene import render_scene
 
 
 def max_mean(d: np.ndarray) -> str:

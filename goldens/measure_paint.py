@@ -1,14 +1,14 @@
 """Measure the paint goldens: the figures their tolerance is derived from.
 
-    python goldens/measure_paint.py            # every case, markdown tables
-    python goldens/measure_paint.py NAME ...   # some cases
+    python -m goldens.measure_paint            # every case, markdown tables
+    python -m goldens.measure_paint NAME ...   # some cases
 
 All figures in 1/255 of a premultiplied channel, per pixel the largest over
-the channels (tests/golden_support.py). Per case: Skia and bezraster
+the channels (goldens/support.py). Per case: Skia and bezraster
 against the exact image (goldens/paint_oracle.py), |bezraster - Skia|, the
 golden metric (excess max / mean) with its verdict, and PSNR against Skia.
 
-Then the wrong renders (tests/paint_golden_support.WRONG: the other spread,
+Then the wrong renders (goldens.paint_support.WRONG: the other spread,
 the other blend mode, a clip or a mask moved by half a pixel, an evenodd
 clip drawn nonzero, the focal point moved, the opacity x 0.9, the mask mode
 swapped), each drawn by bezraster and by Skia. A wrong render counts when
@@ -23,17 +23,13 @@ import argparse
 import statistics
 import sys
 from collections import defaultdict
-from pathlib import Path
 
 import numpy as np
 
-HERE = Path(__file__).resolve().parent
-sys.path[:0] = [str(HERE), str(HERE.parent), str(HERE.parent / "tests")]
-
-import golden_support as gs  # noqa: E402
-import paint_golden_support as ps  # noqa: E402
-import paint_oracle  # noqa: E402
-from generate_paint import render_scene  # noqa: E402
+from goldens import paint_oracle
+from goldens import paint_support as ps
+from goldens import support as gs
+from goldens.generate_paint import render_scene
 
 
 def max_mean(d: np.ndarray) -> str:

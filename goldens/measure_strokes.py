@@ -1,9 +1,9 @@
 """Measure the figures the stroke golden tolerance is derived from; print markdown tables.
 
-    python goldens/measure_strokes.py            # every stroke_* case
-    python goldens/measure_strokes.py NAME ...   # some cases
+    python -m goldens.measure_strokes            # every stroke_* case
+    python -m goldens.measure_strokes NAME ...   # some cases
 
-Same metric as the fills (tests/golden_support.py: excess of a render over
+Same metric as the fills (goldens/support.py: excess of a render over
 Skia's own error against the exact reference, 1/255 premultiplied). Renders:
 
 - bezraster: `bezraster.render(scene)`, the stroker under test.
@@ -14,7 +14,7 @@ Skia's own error against the exact reference, 1/255 premultiplied). Renders:
   stroke outline (nonzero, with its overlaps: inner joins through the pivot,
   round joins as circles), i.e. a near-perfect stroker whose outline
   overlaps itself.
-- wrong renders (tests/golden_support.WRONG_STROKE: width x1.1, half-pixel
+- wrong renders (goldens/support.WRONG_STROKE: width x1.1, half-pixel
   shifts, the other join, caps dropped, the dash moved by one pixel, the
   miter limit ignored), drawn by Skia itself and by bezraster. A wrong
   render counts only where it changes the *exact* picture by more than the
@@ -25,31 +25,26 @@ Skia's own error against the exact reference, 1/255 premultiplied). Renders:
 Then, for every stroked shape where bezraster is more than 8/255 from the
 reference, why (`why_table`): bezraster's own outline (Path.stroked, mapped
 to device space) has its exact coverage and its ideal-accumulator coverage
-computed by tests/oracle.py, which splits bezraster's error into geometry
+computed by bezraster.testing.oracle, which splits bezraster's error into geometry
 (the exact coverage of its outline against the reference), model (the
 accumulator against that exact coverage: outline pieces that overlap inside
 edge pixels count twice) and the rest (its render against the accumulator).
 
 bezraster is imported from sys.path, so `PYTHONPATH=/some/snapshot` measures
-a given version (the figures in goldens/README.md say which commit).
+a given version (the figures in docs/measurements.md say which commit).
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 import numpy as np
+import skia
 
-HERE = Path(__file__).resolve().parent
-sys.path[:0] = [str(HERE), str(HERE.parent / "tests")]
-sys.path.append(str(HERE.parent))
-
-import golden_support as gs  # noqa: E402
-import skia  # noqa: E402
-import stroke_oracle as so  # noqa: E402
-from generate import render_scene, skia_color, straight_rgba8  # noqa: E402
+from goldens import stroke_oracle as so
+from goldens import support as gs
+from goldens.skia_scene import render_scene, skia_color, straight_rgba8
 
 MOVE, LINE, QUAD, CLOSE = 0, 1, 2, 255
 
@@ -125,21 +120,10 @@ def proxy_render(scene: dict, which: str) -> np.ndarray:
     return canvas.to_array()
 
 
-def _tests_oracle():
-    """tests/oracle.py (the fill oracle on raw path arrays) under a name of its own."""
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("bezraster_tests_oracle",
-                                                  HERE.parent / "tests" / "oracle.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
-
-
 def why_table(names: list[str]) -> None:
     """Split bezraster's stroke error into geometry, model and the rest (module docstring)."""
     import bezraster as br
-    to = _tests_oracle()
+    from bezraster.testing import oracle as to
     print("\n### Why bezraster's strokes are off (per stroked shape more than 8/255 from the "
           "reference; max 1/255)\n")
     print("| case | shape | geometry (px^2 off) | model | rest | total |")

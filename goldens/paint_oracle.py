@@ -1,7 +1,7 @@
 """Exact references of the paint goldens: each scene drawn in float from closed forms.
 
 What the paint goldens need to tell Skia's own errors from bezraster's is
-the ideal picture (goldens/oracle.py for why): here, per pixel,
+the ideal picture (goldens/fill_oracle.py for why): here, per pixel,
 
 - coverage: the exact area of every fill (oracle.shape_coverage), stroke
   (stroke_oracle.stroke_coverage) and anti-aliased clip inside the pixel;
@@ -35,10 +35,10 @@ from __future__ import annotations
 
 import numpy as np
 
-import oracle
-import stroke_oracle
-from generate import shape_path, skia_matrix
-from generate_paint import is_layer, sk_color8
+from bezraster.testing import oracle
+from goldens import fill_oracle, stroke_oracle
+from goldens.generate_paint import is_layer, sk_color8
+from goldens.skia_scene import shape_path, skia_matrix
 
 IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
 #: Bump when the construction changes (invalidates the cache).
@@ -216,7 +216,7 @@ def composite(dst, src, cov, mode: str):
 # --- coverage ------------------------------------------------------------------------------
 
 def fill_coverage(item: dict, matrix, w: int, h: int) -> np.ndarray:
-    return oracle.shape_coverage({**item, "transform": list(matrix)}, w, h)[0]
+    return fill_oracle.shape_coverage({**item, "transform": list(matrix)}, w, h)[0]
 
 
 def clip_coverage(clip: dict, matrix, w: int, h: int) -> np.ndarray:
@@ -225,7 +225,7 @@ def clip_coverage(clip: dict, matrix, w: int, h: int) -> np.ndarray:
         return fill_coverage(clip, m, w, h)
     path = shape_path(clip)
     path.transform(skia_matrix(m))
-    rings = oracle.path_rings(path)
+    rings = oracle.skia_path_rings(path, fill_oracle.FLAT_TOL)
     xs = np.arange(w) + 0.5
     winding = np.array([oracle.winding_numbers(rings, np.column_stack([xs, np.full(w, y + 0.5)]))
                         for y in range(h)])  # a row at a time: bounded memory
@@ -278,10 +278,11 @@ def render_exact(sc: dict) -> np.ndarray:
 
 
 def render_exact_cached(name: str, sc: dict) -> np.ndarray:
-    f = oracle.CACHE / f"paint-{name}-{oracle.scene_key(sc)}-{oracle.FLAT_TOL}-v{VERSION}.npz"
+    key = f"{fill_oracle.scene_key(sc)}-{fill_oracle.FLAT_TOL}-v{VERSION}"
+    f = fill_oracle.CACHE / f"paint-{name}-{key}.npz"
     if f.exists():
         return np.load(f)["exact"]
     exact = render_exact(sc)
-    oracle.CACHE.mkdir(parents=True, exist_ok=True)
+    fill_oracle.CACHE.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(f, exact=exact)
     return exact

@@ -1,7 +1,7 @@
 """Check the stroke references (goldens/stroke_oracle.py) against geometry Skia did not make.
 
-    python goldens/stroke_check.py            # closed forms and every stroke case
-    python goldens/stroke_check.py NAME ...   # some cases
+    python -m goldens.stroke_check            # closed forms and every stroke case
+    python -m goldens.stroke_check NAME ...   # some cases
 
 The reference of a stroke is Skia's outline at resScale 1024 united with the
 SVG-definition region of goldens/svg_stroke.py. This script shows what each
@@ -29,10 +29,10 @@ import sys
 import numpy as np
 import shapely
 
-import oracle
-import stroke_oracle as so
-from generate import CASES_DIR
-from svg_stroke import join, segment_sweep
+from bezraster.testing import oracle
+from goldens import stroke_oracle as so
+from goldens.generate import CASES_DIR
+from goldens.svg_stroke import join, segment_sweep
 
 
 # --- comparisons ---------------------------------------------------------------------------------
@@ -50,7 +50,7 @@ def closed_forms() -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
 
     def add(label: str, d: str, width: float, region, **keys):
         shape = {"path": d, "stroke": "#000", "stroke_width": width, **keys}
-        exact = oracle.coverage(shapely.intersection(region, shapely.box(0, 0, W, H)), W, H)
+        exact = oracle.region_coverage(shapely.intersection(region, shapely.box(0, 0, W, H)), W, H)
         out.append((label, so.stroke_coverage(shape, W, H, "skia"),
                     so.stroke_coverage(shape, W, H), exact))
 

@@ -13,7 +13,7 @@ space, then mapped to device space by the shape's transform (so the pen is
 transformed too, as Skia and SVG do). SkStroke fits each offset curve with
 quadratics to within 1 / (4 resScale) user units; at RES_SCALE = 1024 that is
 below 2.5e-4 device px, and the round joins and caps are exact conics. The
-outline is then filled, nonzero, by goldens/oracle.py's exact machinery
+outline is then filled, nonzero, by the exact-area oracle (bezraster.testing.oracle)
 (flattened to FLAT_TOL = 5e-4 px, noded by shapely, area per pixel square).
 
 Why Skia's geometry: the issue asks for strokes drawn as Skia draws them, and
@@ -22,12 +22,12 @@ zero-length subpath with round or square caps (and its orientation), a circle
 at a cubic's cusp, a collinear cubic that doubles back stroked as lines with a
 180-degree join, how dashes wrap around a closed contour. Skia's drawPath
 renders exactly this outline, only at resScale 1 (offsets within 1/4 px) and
-with its own anti-aliasing; the golden metric (tests/golden_support.py) then
+with its own anti-aliasing; the golden metric (goldens/support.py) then
 measures Skia's render against this reference, i.e. Skia's anti-aliasing and
 low-resolution stroking error with Skia's geometry as the truth.
 
 The choice is checked against geometry built without Skia's stroker
-(`independent_region`, ``python goldens/stroke_oracle.py --check``): closed
+(`independent_region`, ``python -m goldens.stroke_check``): closed
 forms (capsule, annulus, rectangles, square caps, a dashed line) and, for every
 golden case without dashes, an SVG-definition stroke built in shapely
 (rectangles per line segment, the swept normals of each curve, miter / bevel /
@@ -58,7 +58,7 @@ by a look neither draws.)
 
 Accumulator
 -----------
-Fills keep oracle.py's ideal accumulator (the fill rasterizer's model). A
+Fills keep fill_oracle.py's ideal accumulator (the fill rasterizer's model). A
 stroke has none: its outline is bezraster's own construction, not Skia's, so
 stroke pixels are held to the true coverage (accumulated = exact).
 """
@@ -74,9 +74,10 @@ import shapely
 import shapely.affinity
 import skia
 
-import oracle
-import svg_stroke
-from generate import shape_path, skia_color, skia_matrix, stroke_paint
+from bezraster.testing import oracle
+from goldens import fill_oracle, svg_stroke
+from goldens.fill_oracle import FLAT_TOL
+from goldens.skia_scene import shape_path, skia_color, skia_matrix, stroke_paint
 
 #: Stroke outline precision: Skia's stroker tolerance is 1 / (4 resScale) user units.
 RES_SCALE = 1024.0
@@ -149,7 +150,7 @@ def hairline_polylines(shape: dict) -> list[tuple[np.ndarray, bool]]:
     for segs, closed, start in svg_stroke.subpaths(path):
         pts = [np.array([start])]
         for ctrl, w in segs:
-            n = oracle._pieces(ctrl, w)
+            n = oracle.pieces_for(ctrl, FLAT_TOL, w)
             pts.append(svg_stroke.evaluate(ctrl, w, np.arange(1, n + 1) / n)[0])
         out.append((np.vstack(pts), closed))
     return out
@@ -191,7 +192,8 @@ def hairline_region(shape: dict, width: int, height: int):
 
 def nonzero_region(outline: skia.Path, width: int, height: int):
     """The region (within the canvas) where the outline's winding is not 0."""
-    regions = oracle.winding_regions(oracle.path_rings(outline), shapely.box(0, 0, width, height))
+    regions = oracle.winding_regions(oracle.skia_path_rings(outline, FLAT_TOL),
+                                     shapely.box(0, 0, width, height))
     return shapely.union_all(list(regions.values())) if regions else shapely.Polygon()
 
 
@@ -237,7 +239,7 @@ def stroke_region(shape: dict, width: int, height: int, which: str = "reference"
 def stroke_coverage(shape: dict, width: int, height: int, which: str = "reference") -> np.ndarray:
     """Exact coverage (0..1) of the shape's stroke (see stroke_region), times the hairline factor."""
     region, factor = stroke_region(shape, width, height, which)
-    return oracle.coverage(region, width, height) * factor
+    return oracle.region_coverage(region, width, height) * factor
 
 
 # --- the scene -----------------------------------------------------------------------------
@@ -255,7 +257,7 @@ def render_exact(sc: dict) -> tuple[np.ndarray, np.ndarray]:
     for shape in sc["shapes"]:
         layers = []
         if shape.get("fill") is not None:
-            layers.append((shape["fill"], *oracle.shape_coverage(shape, w, h)))
+            layers.append((shape["fill"], *fill_oracle.shape_coverage(shape, w, h)))
         if shape.get("stroke") is not None:
             cov = stroke_coverage(shape, w, h)
             layers.append((shape["stroke"], cov, cov))
@@ -276,12 +278,12 @@ VERSION = 4
 
 
 def render_exact_cached(name: str, sc: dict) -> tuple[np.ndarray, np.ndarray]:
-    """render_exact, memoised on disk (oracle.CACHE) by scene, FLAT_TOL and RES_SCALE."""
-    f = oracle.CACHE / f"{name}-{_key(sc)}-{oracle.FLAT_TOL}-stroke{RES_SCALE:g}v{VERSION}.npz"
+    """render_exact, memoised on disk (fill_oracle.CACHE) by scene, FLAT_TOL and RES_SCALE."""
+    f = fill_oracle.CACHE / f"{name}-{_key(sc)}-{FLAT_TOL}-stroke{RES_SCALE:g}v{VERSION}.npz"
     if f.exists():
         z = np.load(f)
         return z["exact"], z["accumulated"]
     exact, accumulated = render_exact(sc)
-    oracle.CACHE.mkdir(parents=True, exist_ok=True)
+    fill_oracle.CACHE.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(f, exact=exact, accumulated=accumulated)
     return exact, accumulated

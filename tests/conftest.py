@@ -1,6 +1,6 @@
 """Shared pytest set-up.
 
-- The --regen-goldens option (see golden_support), and --regen-figures
+- The --regen-goldens option (see goldens/support.py), and --regen-figures
   (rewrites tests/figures/*.png, see test_figures.py).
 - Under CI (CI=true), hypothesis runs derandomized: the same examples on
   every run, so a submission's result does not depend on luck.  Local runs
@@ -12,7 +12,7 @@ import os
 
 from hypothesis import settings
 
-from golden_support import add_options as _golden_options
+from goldens.support import add_options as _golden_options
 
 
 def pytest_addoption(parser):

@@ -1,272 +1,32 @@
-"""Exact-area oracle: the true coverage of a filled path in each pixel.
+"""The oracle's test inputs, and bezraster's flattening-tolerance sweep against it.
 
-Used by tests/test_oracle.py to measure how far bezraster and Skia each are
-from the truth, and (``python tests/oracle.py``) to print the error of
-bezraster as a function of the flattening tolerance, from which
+The oracle itself (exact area per pixel, numpy and shapely only) is
+``bezraster.testing.oracle``; its names are re-exported here so that tests
+can keep writing ``oracle.truth(...)``.  This module adds what only the
+tests need: the glyph, blob and circle cases, bezraster's and Skia's
+coverage of them, and (``python tests/oracle.py``) the error of bezraster as
+a function of the flattening tolerance, from which
 ``bezraster.flatten.DEFAULT_TOLERANCE`` is chosen.
-
-Independence
-------------
-Nothing here uses bezraster's geometry code: the path is given as the raw
-verb/point arrays of the ``bezraster.path`` format, curves are sampled with
-the Bernstein sum written out in numpy, the fill rule is resolved by shapely
-and a ray-crossing count, and areas come from shapely (GEOS).  The only
-shared input is the outline itself (the same arrays are handed to bezraster,
-to Skia and to the oracle).
-
-Method
-------
-1. Rings.  Each segment of degree d is sampled at n + 1 uniform parameters.
-   The chord of a piece of parameter length h is within
-   h^2/8 * max|B''| of the curve, and |B''| <= d (d - 1) M with M the largest
-   second difference of the control points (Wang), so
-   n = ceil(sqrt(d (d - 1) M / (8 FLAT_TOL))) keeps every chord within
-   FLAT_TOL pixels.  Chords lie inside convex arcs, so the ring loses at most
-   about (2/3) FLAT_TOL of area per pixel of outline: with FLAT_TOL = 1e-4
-   that is below 0.02/255 of coverage, far under what is measured.
-2. Fill rule.  The rings are noded (shapely.union_all of their lines) and
-   polygonized into faces with disjoint interiors; the winding number of
-   each face is counted at a point inside it (ray crossings).  A face is
-   filled when it passes the rule (nonzero: != 0, evenodd: odd).  This is
-   exact for self-intersecting and overlapping contours alike.
-3. Coverage.  Each face is cut into one-pixel row strips and each strip into
-   its pixel squares (vectorised shapely.intersection over arrays of boxes);
-   coverage = the summed area of the filled faces in the pixel (a pixel has
-   area 1).
-4. The ideal accumulator.  From the same faces, sum(winding x area) per
-   pixel with the fill rule applied to that sum is what a perfect
-   area-accumulating rasterizer (bezraster's model) computes.  Where it
-   differs from the truth (``Truth.limited``) the error belongs to the model,
-   and the tests report those few pixels apart.
-
-Run ``python tests/oracle.py`` for the tolerance sweep (from the repository
-root, with the venv active).
 """
 
 from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
 
 import numpy as np
 import shapely
 
-#: Chord tolerance of the oracle's own flattening, in pixels.
-FLAT_TOL = 1e-4
-
-#: Verb codes of the bezraster.path format (restated: this file does not
-#: import bezraster's geometry).
-MOVE, LINE, QUAD, CUBIC, CLOSE = 0, 1, 2, 3, 255
-
-#: A pixel is an edge pixel when its exact coverage is strictly inside (0, 1).
-EDGE_EPS = 1e-9
+from bezraster.testing.oracle import (  # noqa: F401  (re-exported for the tests)
+    CLOSE, CUBIC, EDGE_EPS, FLAT_TOL, LINE, MODEL_EPS, MOVE, QUAD, Case, Truth,
+    bezier_points, error_stats, exact_coverage, faces_and_windings, fill_rule_keeps,
+    path_rings, pieces_for, polygon_areas, rings_truth, truth, winding_numbers)
 
 FONT_PATH = os.path.join(os.path.dirname(__file__), os.pardir, "bezraster", "data",
                          "DejaVuSans-subset.ttf")
 
 
-# ------------------------------------------------------------------ rings
-
-def bezier_points(ctrl: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """Points of the Bezier with control points ``ctrl`` (k, 2) at ``t`` (Bernstein sum)."""
-    d = len(ctrl) - 1
-    t = t[:, None]
-    return sum(math.comb(d, i) * t**i * (1.0 - t) ** (d - i) * ctrl[i] for i in range(d + 1))
-
-
-def pieces_for(ctrl: np.ndarray, flat_tol: float = FLAT_TOL) -> int:
-    """Uniform pieces that keep every chord within ``flat_tol`` of the curve."""
-    d = len(ctrl) - 1
-    if d < 2:
-        return 1
-    second = np.hypot(*(ctrl[2:] - 2.0 * ctrl[1:-1] + ctrl[:-2]).T).max()
-    return max(1, math.ceil(math.sqrt(d * (d - 1) * second / (8.0 * flat_tol))))
-
-
-def path_rings(verbs, points, flat_tol: float = FLAT_TOL) -> list[np.ndarray]:
-    """Closed rings (n, 2) of a path, first vertex not repeated; every contour closed."""
-    verbs = np.asarray(verbs)
-    points = np.asarray(points, dtype=np.float64)
-    rings: list[np.ndarray] = []
-    current: list[np.ndarray] = []
-    p = 0
-
-    def finish():
-        if current:
-            ring = np.vstack(current)
-            if len(ring) > 1 and np.array_equal(ring[0], ring[-1]):
-                ring = ring[:-1]
-            if len(ring) >= 3:
-                rings.append(ring)
-        current.clear()
-
-    for verb in verbs:
-        verb = int(verb)
-        if verb == MOVE:
-            finish()
-            current.append(points[p:p + 1])
-            p += 1
-        elif verb == CLOSE:
-            finish()
-        else:
-            ctrl = np.vstack([current[-1][-1:], points[p:p + verb]])
-            p += verb
-            n = pieces_for(ctrl, flat_tol)
-            current.append(bezier_points(ctrl, np.arange(1, n + 1) / n))
-    finish()
-    return rings
-
-
-# ------------------------------------------------------------- fill rule
-
-def winding_numbers(rings: list[np.ndarray], probes: np.ndarray) -> np.ndarray:
-    """Winding number of the rings around each probe point (crossing count)."""
-    total = np.zeros(len(probes), dtype=np.int64)
-    px, py = probes[:, 0][:, None], probes[:, 1][:, None]
-    for ring in rings:
-        a, b = ring, np.roll(ring, -1, axis=0)
-        for lo in range(0, len(a), 2048):
-            ax, ay = a[lo:lo + 2048, 0], a[lo:lo + 2048, 1]
-            bx, by = b[lo:lo + 2048, 0], b[lo:lo + 2048, 1]
-            cross = (bx - ax) * (py - ay) - (by - ay) * (px - ax)
-            up = (ay <= py) & (by > py) & (cross > 0)
-            down = (ay > py) & (by <= py) & (cross < 0)
-            total += up.sum(axis=1) - down.sum(axis=1)
-    return total
-
-
-def _noded(rings: list[np.ndarray]):
-    """The rings' lines split at every intersection (GEOS noding)."""
-    lines = shapely.MultiLineString([np.vstack([r, r[:1]]) for r in rings])
-    return shapely.union_all(shapely.get_parts(lines))
-
-
-def faces_and_windings(rings: list[np.ndarray]) -> tuple[list[shapely.Polygon], np.ndarray]:
-    """The faces of the noded outline (disjoint interiors) and the winding number in each."""
-    if not rings:
-        return [], np.zeros(0, dtype=np.int64)
-    faces = [f for f in shapely.get_parts(shapely.polygonize(shapely.get_parts(_noded(rings))))
-             if f.area > 0]
-    if not faces:
-        return [], np.zeros(0, dtype=np.int64)
-    probes = np.array([f.point_on_surface().coords[0] for f in faces])
-    return faces, winding_numbers(rings, probes)
-
-
-def fill_rule_keeps(w: np.ndarray, evenodd: bool) -> np.ndarray:
-    return (w % 2 == 1) if evenodd else (w != 0)
-
-
-# --------------------------------------------------------------- coverage
-
-def polygon_areas(poly: shapely.Polygon, width: int, height: int):
-    """Area of ``poly`` inside each pixel square it meets: (rows, cols, areas)."""
-    out = ([], [], [])
-    x0, y0, x1, y1 = poly.bounds
-    rows = np.arange(max(0, math.floor(y0)), min(height, math.ceil(y1)))
-    c0, c1 = max(0, math.floor(x0)), min(width, math.ceil(x1))
-    if rows.size and c0 < c1:
-        strips = shapely.intersection(poly, shapely.box(c0, rows, c1, rows + 1))
-        for row, strip in zip(rows, strips):
-            if strip.is_empty:
-                continue
-            sx0, _, sx1, _ = strip.bounds
-            cols = np.arange(max(c0, math.floor(sx0)), min(c1, math.ceil(sx1)))
-            out[0].append(np.full(cols.size, row))
-            out[1].append(cols)
-            out[2].append(shapely.area(shapely.intersection(
-                strip, shapely.box(cols, row, cols + 1, row + 1))))
-    if not out[0]:
-        return np.zeros(0, int), np.zeros(0, int), np.zeros(0)
-    return tuple(np.concatenate(part) for part in out)
-
-
-@dataclass
-class Truth:
-    """What the oracle knows about a case.
-
-    exact: the true coverage (area of the filled region in each pixel).
-    accumulated: what an *ideal* area-accumulating rasterizer gives (the
-        model of bezraster, FreeType and font-rs): the fill rule applied to
-        the pixel's integral of the winding number, instead of point by point.
-        The two differ only in pixels that hold regions of different winding
-        whose rule does not commute with averaging, e.g. a +1 and a -1 region
-        (both filled under nonzero, summing to 0), or a 1 and a 2 region under
-        evenodd: near self-intersections and overlapping contours.
-    limited: pixels where they differ by more than MODEL_EPS; errors there are
-        a property of the model, not of an implementation, and are reported
-        apart from the rest.
-    """
-    exact: np.ndarray
-    accumulated: np.ndarray
-    limited: np.ndarray
-
-
-#: Pixels where the ideal accumulator is off by more than this are "limited".
-MODEL_EPS = 0.5 / 255
-
-
-def truth(case: "Case", flat_tol: float = FLAT_TOL) -> Truth:
-    if case.fill_rule not in ("nonzero", "evenodd"):
-        raise ValueError(f"fill_rule must be 'nonzero' or 'evenodd', got {case.fill_rule!r}")
-    evenodd = case.fill_rule == "evenodd"
-    faces, w = faces_and_windings(path_rings(case.verbs, case.points, flat_tol))
-    keep = fill_rule_keeps(w, evenodd)
-    exact = np.zeros((case.height, case.width))
-    integral = np.zeros_like(exact)
-    for face, wi, k in zip(faces, w, keep):
-        if wi == 0:
-            continue
-        rows, cols, areas = polygon_areas(face, case.width, case.height)
-        np.add.at(integral, (rows, cols), wi * areas)
-        if k:
-            np.add.at(exact, (rows, cols), areas)
-    exact = np.clip(exact, 0.0, 1.0)
-    if evenodd:
-        folded = np.abs(integral) % 2.0
-        accumulated = np.where(folded > 1.0, 2.0 - folded, folded)
-    else:
-        accumulated = np.minimum(np.abs(integral), 1.0)
-    return Truth(exact, accumulated, np.abs(accumulated - exact) > MODEL_EPS)
-
-
-def exact_coverage(verbs, points, width: int, height: int, fill_rule: str = "nonzero",
-                   flat_tol: float = FLAT_TOL) -> np.ndarray:
-    """(height, width) float coverage in [0, 1]: the exact area in each pixel."""
-    return truth(Case("", np.asarray(verbs), np.asarray(points), width, height, fill_rule),
-                 flat_tol).exact
-
-
-def error_stats(approx: np.ndarray, exact: np.ndarray, exclude: np.ndarray | None = None) -> dict:
-    """Errors of ``approx`` against ``exact``, in units of 1/255.
-
-    mean: mean |error| over edge pixels (0 < exact < 1); max: over all
-    pixels; bias: mean signed error over edge pixels (negative: area lost);
-    edge_pixels: their count.  Pixels where ``exclude`` is True (the model-
-    limited pixels of Truth) are left out of all of them.
-    """
-    keep = np.ones(exact.shape, dtype=bool) if exclude is None else ~exclude
-    edge = (exact > EDGE_EPS) & (exact < 1.0 - EDGE_EPS) & keep
-    err = (approx - exact) * 255.0
-    return {"mean": float(np.abs(err[edge]).mean()) if edge.any() else 0.0,
-            "max": float(np.abs(err[keep]).max()) if keep.any() else 0.0,
-            "bias": float(err[edge].mean()) if edge.any() else 0.0,
-            "edge_pixels": int(edge.sum())}
-
-
 # ----------------------------------------------------------------- inputs
-
-@dataclass
-class Case:
-    """One oracle input: a path (raw arrays) on a canvas, with a fill rule."""
-    name: str
-    verbs: np.ndarray
-    points: np.ndarray
-    width: int
-    height: int
-    fill_rule: str = "nonzero"
-
 
 class _ArrayPen:
     """fontTools pen recording a glyph into bezraster.path arrays.
@@ -531,6 +291,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    import sys
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir))
     main()

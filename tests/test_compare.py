@@ -19,7 +19,7 @@ import pytest
 from click.testing import CliRunner
 from PIL import Image
 
-import golden_support as gs
+from goldens import support as gs
 from bezraster import compare as cmp
 from bezraster.compare_cli import compare as compare_command, sheet_names
 

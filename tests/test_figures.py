@@ -47,7 +47,7 @@ from bezraster.figures.make_docs import DOCS
 from bezraster.figures.motion import DEFAULT_POINTS as MOTION_POINTS
 from bezraster.figures.shape_grid import DEFAULT_CURVES, TITLES
 from bezraster.path import CIRCLE_K
-from golden_support import heat_map, pixel_diff
+from goldens.support import heat_map, pixel_diff
 
 HERE = Path(__file__).resolve().parent
 REGRESSION_DIR = HERE / "figures"

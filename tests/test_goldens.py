@@ -1,12 +1,12 @@
 """Golden tests: every scene in goldens/cases/ rendered by bezraster, compared with
-Skia's reference image beside it (metric and bounds: tests/golden_support.py,
+Skia's reference image beside it (metric and bounds: goldens/support.py,
 figures: goldens/README.md).
 
 A failure writes golden-failures/<name>.png (Skia | |bezraster - Skia| |
 excess over Skia's own error | bezraster) and names it in the message.
 
 Regenerate the references first with BEZRASTER_REGEN_GOLDENS=1 (or
---regen-goldens, where a conftest registers it: golden_support.add_options).
+--regen-goldens, where a conftest registers it: goldens.support.add_options).
 
 The second half renders deliberately wrong pictures (outline shifted half a
 pixel, the other fill rule, a contour dropped, alpha x 0.9; for strokes the
@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import golden_support as gs
+from goldens import support as gs
 
 CASES = gs.case_names()
 STROKE_CASES = [n for n in CASES if n.startswith("stroke_")]

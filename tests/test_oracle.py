@@ -15,20 +15,12 @@ instead.  Run with ``-s`` to see the tables.
 
 from __future__ import annotations
 
-import importlib.util
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-# Load tests/oracle.py under a name of its own: goldens/ has an oracle.py too.
-_spec = importlib.util.spec_from_file_location("bezraster_tests_oracle",
-                                               Path(__file__).with_name("oracle.py"))
-o = importlib.util.module_from_spec(_spec)
-sys.modules[_spec.name] = o
-_spec.loader.exec_module(o)
+import oracle as o  # tests/oracle.py: the cases, over bezraster.testing.oracle
 
 TARGET_MEAN = 2.0  # in 1/255
 TARGET_MAX = 8.0

@@ -3,7 +3,7 @@
 Every scene in goldens/cases/paint/ rendered by bezraster is compared with
 Skia's reference beside it, by the fill goldens' metric (bezraster may
 differ from Skia by Skia's own error against the exact image, no more;
-tests/paint_golden_support.py has the bounds, goldens/README.md the
+goldens/paint_support.py has the bounds, goldens/README.md the
 measurement). A failure writes golden-failures/<name>.png.
 
 The second half renders deliberately wrong pictures (the other spread
@@ -18,8 +18,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import golden_support as gs
-import paint_golden_support as ps
+from goldens import support as gs
+from goldens import paint_support as ps
 
 CASES = ps.case_names()
 

@@ -20,7 +20,7 @@ from bezraster import scene as scene_mod
 from bezraster.path import CLOSE, MOVE
 from bezraster.scene_schema import (SceneError, non_finite_numbers, plain_control_points,
                                     schema, schema_problems)
-from golden_support import case_names, load_scene
+from goldens.support import case_names, load_scene
 
 TRI = "M 2 2 L 30 4 L 16 14 Z"
 

@@ -6,11 +6,11 @@ Icons: every STEP-th icon of the 24 px outline set (stroked paths, round
 caps and joins, stroke-width 1.5) and of the solid set (filled paths, some
 even-odd), at 48 and 96 px.
 
-The comparison is tests/test_goldens.py's, through golden_support: the
+The comparison is tests/test_goldens.py's, through goldens.support: the
 *excess* of bezraster over Skia's own error, measured against the exact
-image (golden_support.measure, TOLERANCE).  The exact image is made here:
+image (goldens.support.measure, TOLERANCE).  The exact image is made here:
 
-- fills: tests/oracle.py's truth() (exact area per pixel, and the ideal
+- fills: bezraster.testing.oracle's truth() (exact area per pixel, and the ideal
   accumulator for the model allowance, as in the fill goldens);
 - strokes: every icon stroke has round caps and round joins, so the stroke
   region is exactly the set of points within width/2 of the path (the
@@ -18,7 +18,7 @@ image (golden_support.measure, TOLERANCE).  The exact image is made here:
   segment to its nearest path point is a normal of the path or ends at an
   endpoint, where the round cap is), built with shapely.buffer of the path
   flattened to 1e-4 px, circles as 256-gons (error 2e-4 px at these sizes);
-  area per pixel by tests/oracle.py.  No model allowance for strokes, as in
+  area per pixel by bezraster.testing.oracle.  No model allowance for strokes, as in
   the stroke goldens (goldens/stroke_oracle.py): accumulated = exact.
 
 The exact image is built from bezraster.svg's reading of the document (its
@@ -43,7 +43,7 @@ from importlib.resources import files
 import numpy as np
 import pytest
 
-import golden_support as gs
+from goldens import support as gs
 
 if importlib.util.find_spec("heroicons") is None:
     pytest.skip("heroicons is not installed (pip install 'bezraster[test]' or pip install "
@@ -52,7 +52,7 @@ if importlib.util.find_spec("heroicons") is None:
 pytest.importorskip("skia", reason="the icon check compares with skia.SVGDOM (skia-python)")
 shapely = pytest.importorskip("shapely", reason="the exact icon images need shapely")
 
-import oracle  # noqa: E402  (tests/oracle.py: needs shapely)
+from bezraster.testing import oracle  # noqa: E402  (needs shapely)
 
 from bezraster.compare import skia_svg, straight_rgba8  # noqa: E402
 from bezraster.svg import parse_svg, render_svg  # noqa: E402

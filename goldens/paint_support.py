@@ -8,7 +8,7 @@ render, and <name>.exact.png, the ideal image (goldens/paint_oracle.py:
 exact area coverage of every fill, stroke and clip, shading from the
 definitions, float compositing with the W3C formulas).
 
-The metric is the fill goldens' (golden_support.py): per pixel and
+The metric is the fill goldens' (goldens/support.py): per pixel and
 premultiplied channel, the excess of |bezraster - Skia| over Skia's own
 error |Skia - exact|, so that bezraster may differ from Skia where Skia is
 off the ideal (its anti-aliasing at edges, its 8-bit rounding) and nowhere
@@ -29,15 +29,13 @@ from __future__ import annotations
 import copy
 import json
 import math
-from pathlib import Path
 
 import numpy as np
 from PIL import Image
 
-import golden_support as gs
+from goldens import support as gs
 
 CASES_DIR = gs.REPO / "goldens" / "cases" / "paint"
-GENERATOR = gs.REPO / "goldens" / "generate_paint.py"
 
 TOLERANCE = gs.Tolerance(excess_max=6, excess_mean=0.3)
 #: The issue's target for the worst case.
@@ -61,13 +59,13 @@ def load_reference(name: str, which: str = "") -> np.ndarray:
     """<name>.png (Skia) or <name>.exact.png, refused when missing or stale."""
     f = CASES_DIR / (f"{name}.{which}.png" if which else f"{name}.png")
     if not f.exists():
-        raise gs.StaleReference(f"{f.name} is missing: run python goldens/generate_paint.py {name}")
+        raise gs.StaleReference(f"{f.name} is missing: run python -m goldens.generate_paint {name}")
     with Image.open(f) as im:
         recorded = im.text.get("scene-sha1")
         rgba = np.asarray(im.convert("RGBA")).copy()
     if recorded != gs.scene_sha1(load_scene(name)):
         raise gs.StaleReference(f"{f.name} was drawn from another version of {name}.json: "
-                                f"run python goldens/generate_paint.py {name}")
+                                f"run python -m goldens.generate_paint {name}")
     return rgba
 
 
@@ -233,9 +231,5 @@ WRONG = {
 
 def render_skia(scene: dict) -> np.ndarray:
     """Skia's straight RGBA8 render of a paint scene (goldens/generate_paint.py)."""
-    import sys
-    goldens = str(gs.REPO / "goldens")
-    if goldens not in sys.path:
-        sys.path.append(goldens)
-    from generate_paint import render_scene
+    from goldens.generate_paint import render_scene
     return render_scene(scene)

@@ -6,7 +6,7 @@ figures the bounds below come from; tables in goldens/README.md).
 Three references per case, all in goldens/cases/ beside the scene:
 
 - <name>.png: Skia's render (goldens/generate.py), the golden.
-- <name>.exact.png: exact area coverage (goldens/oracle.py, shapely).
+- <name>.exact.png: exact area coverage (goldens/fill_oracle.py, shapely).
 - <name>.accumulated.png (only where it differs from exact): the ideal area
   accumulator, i.e. bezraster's model of coverage computed exactly.
 
@@ -85,7 +85,6 @@ from PIL import Image
 REPO = Path(__file__).resolve().parent.parent
 CASES_DIR = REPO / "goldens" / "cases"
 FAILURES_DIR = REPO / "golden-failures"
-GENERATOR = REPO / "goldens" / "generate.py"
 
 
 # --- cases and references ------------------------------------------------------------
@@ -121,7 +120,7 @@ def load_reference(name: str, which: str = "", required: bool = True) -> np.ndar
     f = CASES_DIR / (f"{name}.{which}.png" if which else f"{name}.png")
     if not f.exists():
         if required:
-            raise StaleReference(f"{f.name} is missing: run python goldens/generate.py "
+            raise StaleReference(f"{f.name} is missing: run python -m goldens.generate "
                                  f"{'--exact ' if which else ''}{name}")
         return None
     with Image.open(f) as im:
@@ -129,7 +128,7 @@ def load_reference(name: str, which: str = "", required: bool = True) -> np.ndar
         rgba = np.asarray(im.convert("RGBA")).copy()
     if recorded != scene_sha1(load_scene(name)):
         raise StaleReference(f"{f.name} was drawn from another version of {name}.json: run "
-                             f"python goldens/generate.py {'--exact ' if which else ''}{name}")
+                             f"python -m goldens.generate {'--exact ' if which else ''}{name}")
     return rgba
 
 
@@ -158,14 +157,14 @@ def render_actual(scene) -> np.ndarray:
 
 def regenerate(names: list[str] | None = None) -> None:
     """Redraw the Skia references, and the exact ones where missing or stale
-    (goldens/generate.py --exact-stale, in a fresh process)."""
-    subprocess.run([sys.executable, str(GENERATOR), "--exact-stale", *(names or [])],
+    (python -m goldens.generate --exact-stale, in a fresh process)."""
+    subprocess.run([sys.executable, "-m", "goldens.generate", "--exact-stale", *(names or [])],
                    check=True, cwd=REPO)
 
 
 def add_options(parser) -> None:
     """The --regen-goldens option; a conftest.py enables it with
-    ``from golden_support import add_options as pytest_addoption``
+    ``from goldens.support import add_options as pytest_addoption``
     (or by calling it from its own pytest_addoption)."""
     parser.addoption("--regen-goldens", action="store_true", default=False,
                      help="redraw goldens/cases/*.png with skia-python before comparing")
@@ -363,10 +362,7 @@ WRONG_STROKE = {
 def render_skia(scene: dict) -> np.ndarray:
     """Skia's straight RGBA8 render of a scene, by goldens/generate.py (which never
     imports bezraster): how wrong strokes look when Skia itself draws them."""
-    goldens = str(REPO / "goldens")
-    if goldens not in sys.path:
-        sys.path.append(goldens)
-    from generate import render_scene
+    from goldens.skia_scene import render_scene
     return render_scene(scene)
 
 
