@@ -14,7 +14,14 @@ import importlib
 import importlib.util
 from typing import TYPE_CHECKING
 
-__version__ = "0.1.0"
+def _version() -> str:
+    """The installed distribution's version (pyproject.toml is the one source)."""
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version("bezraster")
+    except PackageNotFoundError:  # a source tree that was never installed
+        return "0+unknown"
+
 
 #: Public name -> the module that defines it (a module's own name: the module).
 _EXPORTS = {
@@ -37,6 +44,9 @@ __all__ = sorted(_EXPORTS)
 
 
 def __getattr__(name: str):
+    if name == "__version__":  # looked up on first use: importlib.metadata costs ~20 ms
+        globals()[name] = _version()
+        return globals()[name]
     module_name = _EXPORTS.get(name)
     if module_name is None:
         # Submodules (br.shapes, br.svg, ...) stay reachable as attributes, as
@@ -51,7 +61,7 @@ def __getattr__(name: str):
 
 
 def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_EXPORTS))
+    return sorted(set(globals()) | set(_EXPORTS) | {"__version__"})
 
 
 if TYPE_CHECKING:  # what static checkers and IDEs see; nothing is imported at run time

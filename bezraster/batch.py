@@ -35,7 +35,6 @@ import sys
 import time
 from dataclasses import dataclass, field
 
-from . import __version__
 from .atomic import write_atomically
 from .workers import Interrupted, map_unordered
 
@@ -229,6 +228,7 @@ def encode_png(canvas, text: dict[str, str]) -> bytes:
     """PNG bytes of a canvas, with a Software chunk and ``text`` chunks."""
     from PIL.PngImagePlugin import PngInfo
     info = PngInfo()
+    from . import __version__
     info.add_text("Software", f"bezraster {__version__}")
     for key, value in text.items():
         if value.isascii():

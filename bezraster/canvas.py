@@ -8,13 +8,11 @@ so that blending matches Skia's; ``to_array`` converts to straight RGBA.
 from __future__ import annotations
 
 import sys
-import threading
 from contextlib import contextmanager
 from functools import lru_cache
 
 import numpy as np
 
-from . import __version__
 from .atomic import write_atomically
 from .checks import check_numbers
 from .color import parse_color
@@ -23,9 +21,11 @@ from .kernels.composite import premultiplied_color
 from .kernels.fill import fill_path, stroke_path
 from . import layers as _layers
 from .paint import Gradient
-from .path import check_matrix
-from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule, path_arrays
+from .raster import MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule, path_arrays
+from .scratch import keep_scratch as _keep_scratch
+from .scratch import scratch as _scratch
 from .stroke import MAX_DASHES, MAX_OUTLINE_VERTICES, hairline_color, prepare_stroke, refusal
+from .transforms import check_matrix
 
 if sys.byteorder != "little":  # the uint32 <-> RGBA byte view below assumes it
     raise ImportError("bezraster needs a little-endian machine (pixels are RGBA bytes "
@@ -122,7 +122,7 @@ class Canvas:
         if verbs.size == 0 or plan is None:  # None: a singular transform, no area anywhere
             return self
         if transform is not None:
-            _check_device_reach(points, plan, "Canvas.stroke")
+            check_device_reach(points, plan, "Canvas.stroke")
         if plan.coverage < 1.0:
             premul = premultiplied_color(*hairline_color(parse_color(color), plan.coverage))
         else:
@@ -167,7 +167,7 @@ class Canvas:
         Canvas aligned with this one whose luminance, or alpha with
         ``mask_mode="alpha"``, multiplies the group.  The clip set inside
         ends with it; if the block raises, the group is dropped."""
-        layer = _layers.begin_layer(self, opacity, blend, mask, mask_mode)
+        layer = _layers.begin_layer(self, opacity, blend, mask, mask_mode, Canvas)
         try:
             yield self
         except BaseException:
@@ -222,6 +222,7 @@ class Canvas:
         """Write a PNG atomically: a temporary file renamed into place."""
         from PIL.PngImagePlugin import PngInfo
         info = PngInfo()
+        from . import __version__
         info.add_text("Software", f"bezraster {__version__}")
         if tolerance is not None:
             info.add_text("bezraster:tolerance", repr(check_tolerance(tolerance)))
@@ -260,42 +261,6 @@ def _pixels_from_array(array, premultiplied: bool) -> np.ndarray:
     rgba = rgba.astype(np.uint32)
     return np.ascontiguousarray(rgba[..., 0] | (rgba[..., 1] << 8) | (rgba[..., 2] << 16)
                                 | (rgba[..., 3] << 24))
-
-
-def _check_device_reach(points, plan, where: str) -> None:
-    """Refuse a transformed stroke whose outline would leave the supported
-    coordinate range (the user points themselves are checked by the kernel)."""
-    if not np.isfinite(points).all():
-        return  # the kernel names the bad point
-    a, b, c, d, e, f = plan.matrix
-    lo, hi = points.min(axis=0), points.max(axis=0)
-    corners = np.array([(x, y) for x in (lo[0], hi[0]) for y in (lo[1], hi[1])])
-    with np.errstate(over="ignore", invalid="ignore"):
-        xs = a * corners[:, 0] + c * corners[:, 1] + e
-        ys = b * corners[:, 0] + d * corners[:, 1] + f
-        reach = np.abs(plan.matrix[:4]).sum() * (plan.radius + 1.0)
-        extent = max(np.abs(xs).max(), np.abs(ys).max()) + reach
-    if not extent <= MAX_COORDINATE:
-        raise ValueError(f"{where}: the transformed stroke reaches {extent:.3g} px, beyond the "
-                         f"supported range of ±{MAX_COORDINATE:g}")
-
-
-# The dense sweep's accumulation buffer (kernels/scan.py sweep_dense), kept
-# all zero between fills and reused across canvases of one thread: fresh
-# memory costs a page fault per 4 KiB on first touch, as much as the sweep
-# itself.  Buffers over SCRATCH_KEEP_BYTES are not kept.
-SCRATCH_KEEP_BYTES = 64 << 20
-_scratch_pool = threading.local()
-
-
-def _scratch() -> np.ndarray:
-    buf = getattr(_scratch_pool, "buffer", None)
-    return buf if buf is not None else np.zeros(0)
-
-
-def _keep_scratch(buf: np.ndarray) -> None:
-    if buf.nbytes <= SCRATCH_KEEP_BYTES:
-        _scratch_pool.buffer = buf
 
 
 @lru_cache(maxsize=1024)

@@ -13,8 +13,6 @@ import sys
 
 import click
 
-from . import __version__
-
 
 class BadInput(click.ClickException):
     """A refused input: exit status 2, message on stderr."""
@@ -64,7 +62,7 @@ class _LazyGroup(click.Group):
 
 
 @click.group(cls=_LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
-@click.version_option(__version__, prog_name="bezraster")
+@click.version_option(package_name="bezraster", prog_name="bezraster")  # looked up when asked
 def main() -> None:
     """bezraster: exact-area anti-aliased rendering of Bezier curves."""
 

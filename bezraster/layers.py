@@ -40,15 +40,15 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import canvas as _canvas  # partly initialised here (it imports us): used at call time
 from .flatten import check_tolerance
 from .kernels import blend as _b
 from .kernels import fill as _fill
 from .kernels import paint as _k
 from .paint import Source, check_blend, source_of
-from .path import check_matrix
-from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule, path_arrays
+from .raster import MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule, path_arrays
+from . import scratch as _scratch_pool
 from .stroke import MAX_DASHES, MAX_OUTLINE_VERTICES, prepare_stroke, refusal
+from .transforms import check_matrix
 
 MASK_MODES = ("luminance", "alpha")
 
@@ -293,8 +293,8 @@ def fill_spans_in(verbs, points, box, evenodd: bool, antialias: bool, tol: float
     x0, y0, x1, y1 = box
     points = _translated(points, x0, y0)
     pos, cov, scratch = _fill.path_spans(verbs, points, float(x1 - x0), float(y1 - y0), tol,
-                                         evenodd, antialias, _canvas._scratch())
-    _canvas._keep_scratch(scratch)
+                                         evenodd, antialias, _scratch_pool.scratch())
+    _scratch_pool.keep_scratch(scratch)
     return pos, cov
 
 
@@ -334,10 +334,10 @@ def fill(canvas, path, paint, fill_rule, antialias, tolerance, transform, blend)
     runs, (cpos, ccov, crows), cy = _clip_args(canvas._clip)
     code, pos, cov, scratch = _k.fill_paint(
         target, int(tx), int(ty), verbs, raster, float(x1 - x0), float(y1 - y0), int(x0),
-        int(y0), MAX_COORDINATE, tol, evenodd, bool(antialias), _canvas._scratch(), cpos, ccov,
+        int(y0), MAX_COORDINATE, tol, evenodd, bool(antialias), _scratch_pool.scratch(), cpos, ccov,
         crows, cy, runs, source.shader, int(source.solid), source.params, source.ts, source.fs,
         source.bs, source.spread, _NO_IMAGE, 0, 0, 1.0, mode)
-    _canvas._keep_scratch(scratch)
+    _scratch_pool.keep_scratch(scratch)
     if code >= 0:
         raise bad_point_error(points, code, where)
     if code == _k.GROW:
@@ -359,8 +359,8 @@ def _fill_layer_flat(canvas, verbs, points, box, tol, evenodd, antialias, source
             return
     raster = _translated(points, layer.x0, layer.y0)
     bad, scratch = _fill.fill_path(layer.pixels, verbs, raster, MAX_COORDINATE, tol, evenodd,
-                                   bool(antialias), int(source.solid), _canvas._scratch())
-    _canvas._keep_scratch(scratch)
+                                   bool(antialias), int(source.solid), _scratch_pool.scratch())
+    _scratch_pool.keep_scratch(scratch)
     if bad >= 0:
         raise bad_point_error(points, bad, where)
 
@@ -368,7 +368,6 @@ def _fill_layer_flat(canvas, verbs, points, box, tol, evenodd, antialias, source
 def stroke(canvas, path, paint, width, join, cap, miter_limit, dash, dash_offset, antialias,
            tolerance, transform, blend) -> None:
     """Canvas.stroke beyond the fast path (see Canvas.stroke)."""
-    from .canvas import _check_device_reach
     where = "Canvas.stroke"
     mode = check_blend(blend, where)
     box = raster_box(canvas)
@@ -384,7 +383,7 @@ def stroke(canvas, path, paint, width, join, cap, miter_limit, dash, dash_offset
     if verbs.size == 0 or plan is None or source is None or box is None:
         return
     if matrix is not None:
-        _check_device_reach(points, plan, where)
+        check_device_reach(points, plan, where)
     if np.isfinite(points).all() and _outside(points, plan.clip):
         return  # plan.clip: the box grown by the pen's reach, in user space
     bad, refused, amount, pos, cov, scratch = _k.stroke_spans(
@@ -392,8 +391,8 @@ def stroke(canvas, path, paint, width, join, cap, miter_limit, dash, dash_offset
         style.cap, style.miter_limit, style.dash, style.dash_phase, float(MAX_DASHES),
         plan.hairline, plan.extend, plan.matrix, MAX_OUTLINE_VERTICES, plan.corners,
         float(x1 - x0),
-        float(y1 - y0), bool(antialias), _canvas._scratch())
-    _canvas._keep_scratch(scratch)
+        float(y1 - y0), bool(antialias), _scratch_pool.scratch())
+    _scratch_pool.keep_scratch(scratch)
     if bad >= 0:
         raise bad_point_error(points, bad, where)
     if refused:
@@ -433,22 +432,21 @@ def _opacity(value, where: str) -> float:
     return float(value)
 
 
-def _check_mask(mask, mask_mode, where: str):
-    from .canvas import Canvas
+def _check_mask(mask, mask_mode, where: str, canvas_type: type):
     if mask_mode not in MASK_MODES:
         raise ValueError(f"{where}: mask_mode must be 'luminance' or 'alpha', got {mask_mode!r}")
-    if mask is None or isinstance(mask, Canvas):
+    if mask is None or isinstance(mask, canvas_type):
         return mask
     verbs, points, _, _ = _device_path(mask, None, f"{where}: mask", None)
     return verbs, points
 
 
-def begin_layer(canvas, opacity, blend, mask, mask_mode) -> Layer:
-    """Push a new layer (see Canvas.layer)."""
+def begin_layer(canvas, opacity, blend, mask, mask_mode, canvas_type: type) -> Layer:
+    """Push a new layer (see Canvas.layer); a mask of ``canvas_type`` (Canvas) is an image."""
     where = "Canvas.layer"
     box = raster_box(canvas)
     layer = Layer(box, _opacity(opacity, where), check_blend(blend, where),
-                  _check_mask(mask, mask_mode, where), mask_mode, canvas._clip)
+                  _check_mask(mask, mask_mode, where, canvas_type), mask_mode, canvas._clip)
     canvas._layers = (*canvas._layers, layer)
     # Inside, the clip it began under only bounds the drawing: its coverage
     # applies once, when the layer is composited (as Skia's layers do).

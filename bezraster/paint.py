@@ -41,7 +41,8 @@ from .color import parse_color
 from .kernels import blend as _b
 from .kernels import paint as _k
 from .kernels.composite import premultiplied_color
-from .path import check_matrix
+from .transforms import IDENTITY as _IDENTITY
+from .transforms import check_matrix, compose, inverse as invert
 
 BLEND_MODES = {
     "normal": _b.BLEND_NORMAL, "multiply": _b.BLEND_MULTIPLY, "screen": _b.BLEND_SCREEN,
@@ -58,9 +59,6 @@ SPREADS = {"pad": _k.SPREAD_PAD, "reflect": _k.SPREAD_REFLECT, "repeat": _k.SPRE
 #: Skia's threshold for a degenerate gradient (SK_ScalarNearlyZero), in
 #: gradient units: ends closer than this, or a radius below it.
 DEGENERATE = 1.0 / 4096.0
-
-_IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
-
 
 def check_blend(blend, where: str) -> int:
     """The kernel code of a blend mode name; ValueError listing the names."""
@@ -142,22 +140,9 @@ def solid_source(rgba) -> Source:
                   _k.SPREAD_PAD)
 
 
-def _compose(m, n) -> tuple:
-    """m after n (each (a, b, c, d, e, f), SVG order)."""
-    a, b, c, d, e, f = m
-    p, q, r, s, t, u = n
-    return (a * p + c * q, b * p + d * q, a * r + c * s, b * r + d * s,
-            a * t + c * u + e, b * t + d * u + f)
-
-
-def _inverse(m) -> tuple | None:
-    a, b, c, d, e, f = m
-    det = a * d - b * c
-    scale = max(abs(a), abs(b), abs(c), abs(d)) ** 2
-    if not math.isfinite(det) or abs(det) <= 1e-14 * scale or det == 0.0:
-        return None
-    ia, ib, ic, id_ = d / det, -b / det, -c / det, a / det
-    return ia, ib, ic, id_, -(ia * e + ic * f), -(ib * e + id_ * f)
+#: A gradient whose transform's determinant is within this factor of zero
+#: (relative to its largest entry squared) draws nothing.
+SINGULAR = 1e-14
 
 
 class Gradient:
@@ -215,8 +200,8 @@ class Gradient:
             return solid_source(tuple(self.colors[0]))
         if self._is_degenerate():
             return self._degenerate()
-        to_device = _compose(matrix or _IDENTITY, self.transform or _IDENTITY)
-        inverse = _inverse(to_device)
+        to_device = compose(matrix or _IDENTITY, self.transform or _IDENTITY)
+        inverse = invert(to_device, SINGULAR)
         if inverse is None:
             return None
         params = np.zeros(_k.N_PARAMS)

@@ -30,28 +30,15 @@ from typing import Iterable, Iterator, NamedTuple, Sequence
 
 import numpy as np
 
+from . import svgpath
 from .checks import check_numbers, number, number_array
-
-MOVE = 0
-LINE = 1
-QUAD = 2
-CUBIC = 3
-CLOSE = 255
-MAX_DEGREE = 254  # degree d is stored as verb code d; 255 is CLOSE
+from .transforms import check_matrix  # noqa: F401  (re-exported: bezraster.path.check_matrix)
+from .verbs import CLOSE, CUBIC, LINE, MAX_DEGREE, MOVE, QUAD, points_per_verb  # noqa: F401
 
 # Control-point distance for a quarter circle of radius 1 as a cubic:
 # the curve passes through the arc's midpoint when k = 4/3 (sqrt(2) - 1).
 # The radial error peaks at about 2.7e-4 of the radius (measured in tests).
 CIRCLE_K = 4.0 / 3.0 * (math.sqrt(2.0) - 1.0)
-
-
-def points_per_verb(verb: int) -> int:
-    """Number of points the verb consumes from ``points``."""
-    if verb == CLOSE:
-        return 0
-    if verb == MOVE:
-        return 1
-    return verb  # LINE=1, QUAD=2, CUBIC=3, degree d -> d
 
 
 def _check_number(where: str, name: str, value) -> float:
@@ -67,17 +54,6 @@ def _check_point(where: str, name: str, p) -> tuple[float, float]:
     if n != 2:
         raise ValueError(f"{where}: {name} has {n} coordinates, expected 2")
     return (_check_number(where, f"{name}.x", p[0]), _check_number(where, f"{name}.y", p[1]))
-
-
-def check_matrix(where: str, matrix) -> tuple[float, ...]:
-    """Validate an SVG-order affine matrix (a, b, c, d, e, f)."""
-    try:
-        n = len(matrix)
-    except TypeError:
-        raise TypeError(f"{where}: matrix {matrix!r} is not a sequence of 6 numbers") from None
-    if n != 6:
-        raise ValueError(f"{where}: matrix has {n} entries, expected 6 (a, b, c, d, e, f)")
-    return tuple(_check_number(where, f"matrix[{i}]", v) for i, v in enumerate(matrix))
 
 
 class Contour(NamedTuple):
@@ -310,7 +286,6 @@ class Path:
     @classmethod
     def from_svg(cls, d: str) -> "Path":
         """Parse SVG path data (the full grammar, arcs become cubics)."""
-        from .svgpath import parse_svg_path
         return parse_svg_path(d)
 
     @classmethod
@@ -562,3 +537,11 @@ def _meets(p: tuple[float, float], q: tuple[float, float]) -> bool:
     """True when q equals p up to 1e-9 of their magnitude (1e-9 absolute below 1)."""
     tol = 1e-9 * max(1.0, abs(p[0]), abs(p[1]), abs(q[0]), abs(q[1]))
     return abs(p[0] - q[0]) <= tol and abs(p[1] - q[1]) <= tol
+
+
+def parse_svg_path(d: str, strict: bool = True, command_ends: list | None = None) -> Path:
+    """Parse SVG path data into a new ``Path`` (``bezraster.svgpath.parse_svg_data``
+    has the grammar, the errors and the meaning of ``strict`` and ``command_ends``)."""
+    verbs, coords = svgpath.parse_svg_data(d, strict, command_ends)
+    points = np.array(coords, dtype=np.float64).reshape(-1, 2)
+    return Path._from_trusted_arrays(np.array(verbs, dtype=np.uint8), points, verbs, coords)

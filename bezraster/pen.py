@@ -21,7 +21,8 @@ from __future__ import annotations
 
 from fontTools.pens.basePen import BasePen
 
-from .path import Path, check_matrix
+from .path import Path
+from .transforms import check_matrix
 
 
 class PathPen(BasePen):

@@ -94,3 +94,21 @@ def coverage_mask(path, width: int, height: int, fill_rule: str = "nonzero",
     for (row, x0, x1), c in zip(pos, cov):
         mask[row, x0:x1] = c
     return mask
+
+
+def check_device_reach(points, plan, where: str) -> None:
+    """Refuse a transformed stroke whose outline would leave the supported
+    coordinate range (the user points themselves are checked by the kernel)."""
+    if not np.isfinite(points).all():
+        return  # the kernel names the bad point
+    a, b, c, d, e, f = plan.matrix
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    corners = np.array([(x, y) for x in (lo[0], hi[0]) for y in (lo[1], hi[1])])
+    with np.errstate(over="ignore", invalid="ignore"):
+        xs = a * corners[:, 0] + c * corners[:, 1] + e
+        ys = b * corners[:, 0] + d * corners[:, 1] + f
+        reach = np.abs(plan.matrix[:4]).sum() * (plan.radius + 1.0)
+        extent = max(np.abs(xs).max(), np.abs(ys).max()) + reach
+    if not extent <= MAX_COORDINATE:
+        raise ValueError(f"{where}: the transformed stroke reaches {extent:.3g} px, beyond the "
+                         f"supported range of ±{MAX_COORDINATE:g}")

@@ -53,8 +53,7 @@ from .path import Path
 from .raster import MAX_COORDINATE
 from .scene_schema import SceneError, load, validate
 from .stroke import stroke_style
-
-IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+from .transforms import IDENTITY, compose
 
 
 @dataclass
@@ -230,11 +229,8 @@ def _shape_calls(shape: dict, where: str, parent: tuple, problems: list) -> list
 
 
 def _compose(m: tuple, n) -> tuple:
-    """The SVG matrix of m after n (a scale s as m gives every entry of n times s)."""
-    a, b, c, d, e, f = m
-    p, q, r, t, u, v = (float(x) for x in n)
-    return (a * p + c * q, b * p + d * q, a * r + c * t, b * r + d * t,
-            a * u + c * v + e, b * u + d * v + f)
+    """The SVG matrix of m after n (n from the scene: any numbers, made floats)."""
+    return compose(m, tuple(float(x) for x in n))
 
 
 def _pen_options(shape: dict, matrix: tuple) -> dict:

@@ -1,4 +1,8 @@
-"""SVG path data ("M 10 10 C 20 0 ...") to ``Path``.
+"""SVG path data ("M 10 10 C 20 0 ...") to path verbs and coordinates.
+
+A leaf of the geometry: it returns the verb list and the flat coordinate
+list of the ``bezraster.path`` format (``parse_svg_data``), and
+``bezraster.path.parse_svg_path`` / ``Path.from_svg`` wrap them in a Path.
 
 The grammar is the one of SVG 1.1/2 (section "Path data"): commands
 M L H V C S Q T A Z and their relative (lowercase) forms, implicit repeats of
@@ -29,7 +33,7 @@ import re
 
 import numpy as np
 
-from .path import CLOSE, CUBIC, LINE, MOVE, QUAD, Path
+from .verbs import CLOSE, CUBIC, LINE, MOVE, QUAD
 
 _WSP = " \t\r\n\f"
 _CMD = "MmZzLlHhVvCcSsQqTtAa"
@@ -77,8 +81,9 @@ def _token_offset(d: str, index: int, comma: bool = False) -> int:
     return len(d.rstrip(_WSP))  # past the last token: the end of the data
 
 
-def parse_svg_path(d: str, strict: bool = True, command_ends: list | None = None) -> Path:
-    """Parse SVG path data into a new ``Path``.
+def parse_svg_data(d: str, strict: bool = True,
+                   command_ends: list | None = None) -> tuple[list[int], list[float]]:
+    """Parse SVG path data into (verbs, flat coordinates) of the path format.
 
     Errors raise ``SVGPathError`` (a ValueError) naming the offending token
     and its character offset.  With ``strict=False`` the path is instead
@@ -94,13 +99,53 @@ def parse_svg_path(d: str, strict: bool = True, command_ends: list | None = None
         return fast
     if command_ends is not None:
         command_ends.clear()
-    path = Path()
+    out = _Builder()
     try:
-        _Parser(d, path, command_ends).run()
+        _Parser(d, out, command_ends).run()
     except SVGPathError:
         if strict:
             raise
-    return path
+    return out.verbs, out.coords
+
+
+class _Builder:
+    """Verbs and flat coordinates, with the contour rules of ``Path``'s builder:
+    a MOVE right after a MOVE replaces it, and a drawing verb after a CLOSE
+    re-emits the contour's MOVE first."""
+
+    __slots__ = ("verbs", "coords", "start", "current", "needs_move")
+
+    def __init__(self):
+        self.verbs: list[int] = []
+        self.coords: list[float] = []
+        self.start = self.current = None
+        self.needs_move = False
+
+    def move(self, x: float, y: float) -> None:
+        if self.verbs and self.verbs[-1] == MOVE:  # collapse an empty contour
+            self.coords[-2:] = (x, y)
+        else:
+            self.verbs.append(MOVE)
+            self.coords.extend((x, y))
+        self.start = self.current = (x, y)
+        self.needs_move = False
+
+    def append(self, verb: int, coords) -> None:
+        if self.needs_move:
+            self.verbs.append(MOVE)
+            self.coords.extend(self.start)
+            self.needs_move = False
+        self.verbs.append(verb)
+        self.coords.extend(coords)
+        self.current = (coords[-2], coords[-1])
+
+    def close(self) -> None:
+        if self.current is None:
+            return
+        if self.verbs[-1] != CLOSE:
+            self.verbs.append(CLOSE)
+        self.current = self.start
+        self.needs_move = True
 
 
 def _unpack_arc_flags(toks: list[str]) -> list[str] | None:
@@ -129,7 +174,7 @@ def _split_numbers(argstr: str) -> list[str] | None:
     return toks if sum(map(len, toks)) + separators == len(argstr) else None
 
 
-def _parse_fast(d: str, ends: list | None = None) -> Path | None:
+def _parse_fast(d: str, ends: list | None = None) -> tuple[list[int], list[float]] | None:
     """Parse ``d`` in one pass over its commands, or return None when
     anything is irregular: the token parser then reports the error.
 
@@ -242,13 +287,14 @@ def _parse_fast(d: str, ends: list | None = None) -> Path | None:
     points = np.array(coords, dtype=np.float64).reshape(-1, 2)
     if not np.isfinite(points).all() or not (math.isfinite(cx) and math.isfinite(cy)):
         return None  # "1e999", or relative coordinates summing past the float range
-    return Path._from_trusted_arrays(np.array(verbs, dtype=np.uint8), points, verbs, coords)
+    return verbs, coords
 
 
 class _Parser:
-    """One pass over the tokens, appending segments to ``path`` as they complete."""
+    """One pass over the tokens, appending segments to ``path`` (a ``_Builder``)
+    as they complete."""
 
-    def __init__(self, d: str, path: Path, ends: list | None = None):
+    def __init__(self, d: str, path: _Builder, ends: list | None = None):
         self.d = d
         self.path = path
         self.ends = ends           # verbs after each command, if asked for
@@ -334,12 +380,11 @@ class _Parser:
             first = False
 
     def close(self) -> None:
-        if self.path._current is not None:
-            self.path.close()
+        self.path.close()
         self.x, self.y = self.sx, self.sy
         self.last = "Z"
         if self.ends is not None:
-            self.ends.append(len(self.path._verbs))
+            self.ends.append(len(self.path.verbs))
 
     def segment(self, cmd: str, upper: str, a: list[float]) -> None:
         """Append one command's segment(s); ``a`` holds its arguments."""
@@ -380,15 +425,15 @@ class _Parser:
                 not all(math.isfinite(v) for _, c in segs for v in c):
             raise self.error("coordinates overflow to infinity", self.group)
         if upper == "M":
-            self.path._move(*end)
+            self.path.move(*end)
             self.sx, self.sy = end
         for verb, c in segs:
-            self.path._append(verb, c)
+            self.path.append(verb, c)
         self.x, self.y = end
         self.cx, self.cy = ctrl
         self.last = upper
         if self.ends is not None:
-            self.ends.append(len(self.path._verbs))
+            self.ends.append(len(self.path.verbs))
 
 
 def arc_to_cubics(x1: float, y1: float, rx: float, ry: float, phi_deg: float,

@@ -203,7 +203,7 @@ def test_paint_order_splits_a_shape():
 # ------------------------------------------------------------------ markers
 
 def test_marker_vertices_of_an_open_and_a_closed_subpath():
-    from bezraster.svgpath import parse_svg_path
+    from bezraster.path import parse_svg_path
     ends = []
     path = parse_svg_path("M 0 0 L 10 0 A 5 5 0 0 1 10 10 L 0 10 M 20 0 l 10 0 l 0 10 z",
                           command_ends=ends)

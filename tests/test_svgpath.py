@@ -10,8 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from bezraster import svgpath
-from bezraster.path import CLOSE, CUBIC, LINE, MOVE, QUAD, Path
-from bezraster.svgpath import SVGPathError, arc_to_cubics, parse_svg_path
+from bezraster.path import CLOSE, CUBIC, LINE, MOVE, QUAD, Path, parse_svg_path
+from bezraster.svgpath import SVGPathError, arc_to_cubics
 
 
 def svg(d):
@@ -20,9 +20,11 @@ def svg(d):
 
 def token_parse(d):
     """The token parser alone (the fast path bypassed)."""
-    p = Path()
-    svgpath._Parser(d, p).run()
-    return p
+    out = svgpath._Builder()
+    svgpath._Parser(d, out).run()
+    return Path._from_trusted_arrays(np.array(out.verbs, dtype=np.uint8),
+                                     np.array(out.coords, dtype=float).reshape(-1, 2),
+                                     out.verbs, out.coords)
 
 
 def bezier_samples(ctrl, n=64):
@@ -383,10 +385,14 @@ def path_data(draw):
 @given(path_data())
 def test_fast_and_token_parsers_agree(d):
     fast = svgpath._parse_fast(d)
-    ref = token_parse(d)
     assert fast is not None, d
-    assert fast == ref
-    assert fast._current == ref._current and fast._needs_move == ref._needs_move
+    fast = Path._from_trusted_arrays(np.array(fast[0], dtype=np.uint8),
+                                     np.array(fast[1], dtype=float).reshape(-1, 2), *fast)
+    assert fast == token_parse(d)
+    # The token parser's builder state is what the Path rebuilds from the arrays.
+    builder = svgpath._Builder()
+    svgpath._Parser(d, builder).run()
+    assert fast._current == builder.current and fast._needs_move == builder.needs_move
 
 
 @settings(deadline=None, max_examples=300)

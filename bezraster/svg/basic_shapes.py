@@ -17,9 +17,7 @@ import math
 
 import tinycss2
 
-from ..path import Path
-from ..svgpath import parse_svg_path
-from .geometry import rounded_rect
+from ..path import CIRCLE_K, Path, parse_svg_path
 from .units import FONT_RELATIVE, UNITS, Length, to_px
 
 SHAPES = ("circle", "ellipse", "inset", "polygon", "path")
@@ -184,3 +182,15 @@ def _path(args, x0, y0, w, h, font_px):
 
 _BUILDERS = {"circle": _circle, "ellipse": _ellipse, "inset": _inset, "polygon": _polygon,
              "path": _path}
+
+
+def rounded_rect(x: float, y: float, w: float, h: float, rx: float, ry: float) -> Path:
+    if rx <= 0 or ry <= 0:
+        return Path.rect(x, y, w, h)
+    kx, ky = (1 - CIRCLE_K) * rx, (1 - CIRCLE_K) * ry
+    r, b = x + w, y + h
+    return (Path().move_to(x + rx, y).line_to(r - rx, y)
+            .cubic_to(r - kx, y, r, y + ky, r, y + ry).line_to(r, b - ry)
+            .cubic_to(r, b - ky, r - kx, b, r - rx, b).line_to(x + rx, b)
+            .cubic_to(x + kx, b, x, b - ky, x, b - ry).line_to(x, y + ry)
+            .cubic_to(x, y + ky, x + kx, y, x + rx, y).close())

@@ -21,8 +21,8 @@ from __future__ import annotations
 
 from xml.etree import ElementTree as ET
 
-from ..path import CIRCLE_K, LINE, MOVE, Path
-from ..svgpath import parse_svg_path
+from ..path import LINE, MOVE, Path, parse_svg_path
+from .basic_shapes import rounded_rect
 from .report import Report
 from .style import Style
 from .units import parse_numbers
@@ -103,18 +103,6 @@ def _rect(style: Style, el: ET.Element) -> Path | None:
     ry = None if ry is not None and ry < 0 else ry
     rx, ry = (rx if rx is not None else ry or 0.0), (ry if ry is not None else rx or 0.0)
     return rounded_rect(x, y, w, h, min(rx, w / 2), min(ry, h / 2))
-
-
-def rounded_rect(x: float, y: float, w: float, h: float, rx: float, ry: float) -> Path:
-    if rx <= 0 or ry <= 0:
-        return Path.rect(x, y, w, h)
-    kx, ky = (1 - CIRCLE_K) * rx, (1 - CIRCLE_K) * ry
-    r, b = x + w, y + h
-    return (Path().move_to(x + rx, y).line_to(r - rx, y)
-            .cubic_to(r - kx, y, r, y + ky, r, y + ry).line_to(r, b - ry)
-            .cubic_to(r, b - ky, r - kx, b, r - rx, b).line_to(x + rx, b)
-            .cubic_to(x + kx, b, x, b - ky, x, b - ry).line_to(x, y + ry)
-            .cubic_to(x, y + ky, x + kx, y, x + rx, y).close())
 
 
 def _ellipse(style: Style, el: ET.Element) -> Path | None:

@@ -19,43 +19,13 @@ import tinycss2
 
 from ..canvas import MAX_PIXELS, MAX_SIDE
 from ..checks import number
+from ..transforms import compose, inverse, rotate, scale, translate  # noqa: F401  (svg/ imports them from here)
 from .units import FONT_RELATIVE, UNITS, Length, parse_length, parse_numbers, to_px
 
 IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
 #: CSS's default object size, for a document with neither size nor viewBox.
 DEFAULT_SIZE = (300.0, 150.0)
 _ANGLES = {"": 1.0, "deg": 1.0, "rad": 180.0 / math.pi, "grad": 0.9, "turn": 360.0}
-
-
-def compose(outer, inner) -> tuple[float, ...]:
-    """outer after inner, both (a, b, c, d, e, f) tuples."""
-    a, b, c, d, e, f = outer
-    ma, mb, mc, md, me, mf = inner
-    return (a * ma + c * mb, b * ma + d * mb, a * mc + c * md, b * mc + d * md,
-            a * me + c * mf + e, b * me + d * mf + f)
-
-
-def inverse(m) -> tuple[float, ...] | None:
-    a, b, c, d, e, f = m
-    det = a * d - b * c
-    if det == 0 or not math.isfinite(det):
-        return None
-    ia, ib, ic, id_ = d / det, -b / det, -c / det, a / det
-    return (ia, ib, ic, id_, -(ia * e + ic * f), -(ib * e + id_ * f))
-
-
-def translate(x: float, y: float):
-    return (1.0, 0.0, 0.0, 1.0, x, y)
-
-
-def scale(sx: float, sy: float):
-    return (sx, 0.0, 0.0, sy, 0.0, 0.0)
-
-
-def rotate(degrees: float, cx: float = 0.0, cy: float = 0.0):
-    t = math.radians(degrees)
-    c, s = math.cos(t), math.sin(t)
-    return compose(translate(cx, cy), compose((c, s, -s, c, 0.0, 0.0), translate(-cx, -cy)))
 
 
 def parse_transform(text: str | None, font_px: float):
