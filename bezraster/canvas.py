@@ -14,6 +14,7 @@ from functools import lru_cache
 import numpy as np
 
 from .atomic import write_atomically
+from . import stroke_defaults as pen
 from .checks import check_numbers
 from .color import parse_color
 from .flatten import check_tolerance
@@ -97,18 +98,23 @@ class Canvas:
             raise bad_point_error(points, bad, "Canvas.fill")
         return self
 
-    def stroke(self, path, color, width: float = 1.0, join: str = "miter", cap: str = "butt",
-               miter_limit: float = 4.0, dash=None, dash_offset: float = 0.0,
-               antialias: bool = True, tolerance: float | None = None,
-               transform=None, blend: str = "normal") -> "Canvas":
+    def stroke(self, path, color, width: float = pen.WIDTH, join: str = pen.JOIN,
+               cap: str = pen.CAP, miter_limit: float = pen.MITER_LIMIT, dash=pen.DASH,
+               dash_offset: float = pen.DASH_OFFSET, antialias: bool = True,
+               tolerance: float | None = None, transform=None, blend: str = "normal",
+               style=None) -> "Canvas":
         """Stroke ``path`` with ``color``; returns self.
 
         Style arguments as in bezraster.stroke (SVG semantics; width 0 is a
-        one-pixel hairline).  ``transform`` maps the path *and the pen* to
-        device pixels (a non-uniform scale makes the stroke thicker one way);
-        ``tolerance`` is in device pixels whatever the transform.  ``color``
-        and ``blend`` as in fill.
+        one-pixel hairline), or ``style``, a bezraster.display.StrokeStyle
+        (then the six pen keywords must be left out).  ``transform`` maps the
+        path *and the pen* to device pixels (a non-uniform scale makes the
+        stroke thicker one way); ``tolerance`` is in device pixels whatever
+        the transform.  ``color`` and ``blend`` as in fill.
         """
+        if style is not None:
+            width, join, cap, miter_limit, dash, dash_offset = _pen_of(
+                style, (width, join, cap, miter_limit, dash, dash_offset))
         check_numbers("Canvas.stroke", width=width, miter_limit=miter_limit, dash=dash,
                       dash_offset=dash_offset)  # before the cache, where True == 1
         if blend != "normal" or self._clip is not None or self._layers \
@@ -261,6 +267,20 @@ def _pixels_from_array(array, premultiplied: bool) -> np.ndarray:
     rgba = rgba.astype(np.uint32)
     return np.ascontiguousarray(rgba[..., 0] | (rgba[..., 1] << 8) | (rgba[..., 2] << 16)
                                 | (rgba[..., 3] << 24))
+
+
+def _pen_of(style, keywords: tuple) -> tuple:
+    """The six pen arguments of a StrokeStyle; TypeError if keywords were given too."""
+    if not all(hasattr(style, k) for k in ("width", "join", "cap", "miter_limit", "dash",
+                                           "dash_offset")):
+        raise TypeError(f"Canvas.stroke: style must be a bezraster.display.StrokeStyle, "
+                        f"got {type(style).__name__}")
+    defaults = (pen.WIDTH, pen.JOIN, pen.CAP, pen.MITER_LIMIT, pen.DASH, pen.DASH_OFFSET)
+    if any(k is not d and k != d for k, d in zip(keywords, defaults)):
+        raise TypeError("Canvas.stroke: give style= or the pen keywords (width, join, cap, "
+                        "miter_limit, dash, dash_offset), not both")
+    return (style.width, style.join, style.cap, style.miter_limit,
+            None if style.dash is None else list(style.dash), style.dash_offset)
 
 
 @lru_cache(maxsize=1024)

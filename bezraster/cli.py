@@ -28,22 +28,16 @@ class _LazyGroup(click.Group):
     lazy = {
         "figure": (".figures.cli", "figure", "Draw an explanatory figure NAME: anatomy, shapes, "
                    "motion, easing, circle, or all (the documentation set, into the folder -o)."),
-        "compare": (".compare_cli", "compare", "Render INPUT (.json scene or .svg) with "
+        "compare": (".compare.cli", "compare", "Render INPUT (.json scene or .svg) with "
                     "bezraster and reference renderers; write comparison sheets (images, "
                     "difference heat map, metrics, times)."),
     }
 
-    def _available(self) -> list[str]:
-        # ``compare`` lives in its own module (another task's): listed when
-        # present.  Only the top module is probed: find_spec imports parents.
-        return [name for name, (module, _, _) in self.lazy.items()
-                if importlib.util.find_spec(f"{__package__}.{module.split('.')[1]}")]
-
     def list_commands(self, ctx):
-        return sorted(set(super().list_commands(ctx)) | set(self._available()))
+        return sorted(set(super().list_commands(ctx)) | set(self.lazy))
 
     def get_command(self, ctx, name):
-        if name not in self.commands and name in self._available():
+        if name not in self.commands and name in self.lazy:
             module, command, _ = self.lazy[name]
             self.add_command(getattr(importlib.import_module(module, __package__), command), name)
         return super().get_command(ctx, name)

@@ -30,6 +30,7 @@ from typing import Iterable, Iterator, NamedTuple, Sequence
 
 import numpy as np
 
+from . import stroke_defaults as pen
 from . import svgpath
 from .checks import check_numbers, number, number_array
 from .transforms import check_matrix  # noqa: F401  (re-exported: bezraster.path.check_matrix)
@@ -426,9 +427,9 @@ class Path:
         return (float(b[:, 0].min()), float(b[:, 1].min()),
                 float(b[:, 2].max()), float(b[:, 3].max()))
 
-    def stroked(self, width: float = 1.0, join: str = "miter", cap: str = "butt",
-                miter_limit: float = 4.0, dash=None, dash_offset: float = 0.0,
-                tolerance: float | None = None) -> "Path":
+    def stroked(self, width: float = pen.WIDTH, join: str = pen.JOIN, cap: str = pen.CAP,
+                miter_limit: float = pen.MITER_LIMIT, dash=pen.DASH,
+                dash_offset: float = pen.DASH_OFFSET, tolerance: float | None = None) -> "Path":
         """The outline of this path's stroke, as closed polygons to fill with
         the nonzero rule (they may overlap; see bezraster/kernels/stroke.py).
 

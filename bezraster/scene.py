@@ -16,7 +16,8 @@ Rendering happens in two steps, and only the second touches pixels:
    MAX_COORDINATE once mapped to the canvas, the canvas within the Canvas
    limits.  Any problem anywhere refuses the whole scene (SceneError, a
    ValueError, listing each problem by its place).
-2. ``paint``: the planned calls, in order, on a Canvas: for each shape its
+2. ``paint``: the planned display list (bezraster/display.py), played in
+   order on a Canvas: for each shape its
    fill (Canvas.fill, on the path mapped to the canvas), then its stroke
    (Canvas.stroke with the path in shape coordinates and ``transform=``, so
    that the pen is mapped too: a scaled or skewed pen draws a scaled or
@@ -30,16 +31,15 @@ Paint beyond flat colour (bezraster/paint.py, bezraster/layers.py): ``fill``
 and ``stroke`` may be gradient objects (in shape coordinates); a shape may
 have a ``blend`` mode and a ``clip``; an item with ``group`` holds items
 drawn together, with its own ``transform``, ``clip``, ``opacity``,
-``blend``, ``mask`` and ``isolate``.  A group becomes a "group" Call whose
-``children`` are drawn between Canvas.saved() and its end, or in a
+``blend``, ``mask`` and ``isolate``.  A group becomes a display.Layer whose
+operations are drawn between Canvas.saved() and its end, or in a
 Canvas.layer() when it needs one (opacity < 1, a blend mode, a mask, or
-isolate); a clipped shape becomes such a group of its own calls.
+isolate); a clipped shape becomes such a Layer of its own operations.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -52,30 +52,13 @@ from .paint import LinearGradient, RadialGradient
 from .path import Path
 from .raster import MAX_COORDINATE
 from .scene_schema import SceneError, load, validate
+from .display import DEFAULT_STROKE, Clip, Document, Fill, Layer, Mask, Stroke, StrokeStyle, play
 from .stroke import stroke_style
 from .transforms import IDENTITY, compose
 
 
-@dataclass
-class Call:
-    """One drawing call: ``getattr(canvas, method)(path, color, **options)``;
-    or, for method "group", ``children`` drawn in a group (see paint_group)."""
-    method: str          # "fill", "stroke" or "group"
-    path: Path | None    # fill: canvas coordinates; stroke: shape coordinates
-    color: object        # a color, or a bezraster.paint gradient
-    options: dict = field(default_factory=dict)
-    where: str = ""      # the shape's place, for error messages
-    children: list = field(default_factory=list)
-
-
-@dataclass
-class Plan:
-    """A checked scene, ready to paint."""
-    width: int
-    height: int
-    background: object
-    calls: list[Call]
-    source: str | None = None
+#: A planned scene: the display list's Document (bezraster/display.py).
+Plan = Document
 
 
 def render(scene, tolerance: float | None = None, scale: float | None = None,
@@ -94,28 +77,18 @@ def render(scene, tolerance: float | None = None, scale: float | None = None,
     return paint(canvas, drawing, tol)
 
 
-def paint(canvas, drawing: Plan, tolerance: float | None = None):
-    """Make the planned calls on ``canvas`` (any object with fill/stroke).
+def paint(canvas, drawing: Document, tolerance: float | None = None):
+    """Play the planned operations on ``canvas`` (any object with fill/stroke).
 
     What the plan cannot know before drawing (a dash pattern that would make
     more than stroke.MAX_DASHES dashes along its path) is refused here, as a
     SceneError naming the shape; the canvas is then half drawn and should
     be thrown away, as render does.
     """
-    _paint_calls(canvas, drawing.calls, tolerance, drawing.source)
+    def refuse(where: str, exc: Exception) -> SceneError:
+        return SceneError([f"{where}: {exc}"], drawing.source)
+    play(canvas, drawing.ops, tolerance, refuse)
     return canvas
-
-
-def _paint_calls(canvas, calls: list, tolerance, source) -> None:
-    for call in calls:
-        if call.method == "group":
-            paint_group(canvas, call, tolerance, source)
-            continue
-        try:
-            getattr(canvas, call.method)(call.path, call.color, tolerance=tolerance,
-                                         **call.options)
-        except ValueError as exc:
-            raise SceneError([f"{call.where}: {exc}"], source) from exc
 
 
 def plan(scene, scale: float | None = None, background=None, *,
@@ -139,13 +112,13 @@ def plan(scene, scale: float | None = None, background=None, *,
         background = _paint(doc.get("background"), "background", problems)
     else:
         background = override
-    calls: list[Call] = []
+    ops: list = []
     root = (s, 0.0, 0.0, s, 0.0, 0.0)
     for i, item in enumerate(doc["shapes"]):
-        calls.extend(_item_calls(item, f"shapes[{i}]", root, problems))
+        ops.extend(_item_ops(item, f"shapes[{i}]", root, problems))
     if problems:
         raise SceneError(problems, source)
-    return Plan(width, height, background, calls, source)
+    return Document(width, height, background, ops, source)
 
 
 # ---------------------------------------------------------------- document level
@@ -201,8 +174,8 @@ def _paint(value, where: str, problems: list):
 
 
 # ---------------------------------------------------------------------- shapes
-def _shape_calls(shape: dict, where: str, parent: tuple, problems: list) -> list[Call]:
-    """The fill and stroke calls of one shape (none if it has a problem);
+def _shape_ops(shape: dict, where: str, parent: tuple, problems: list) -> list:
+    """The Fill and Stroke of one shape (none if it has a problem);
     ``parent`` maps the shape's parent coordinates to the canvas."""
     before = len(problems)
     matrix = _compose(parent, shape.get("transform", IDENTITY))
@@ -214,18 +187,18 @@ def _shape_calls(shape: dict, where: str, parent: tuple, problems: list) -> list
     clip = _clip_spec(shape.get("clip"), f"{where}.clip", matrix, problems)
     if len(problems) > before or path is None:
         return []
-    blend = {} if shape.get("blend", "normal") == "normal" else {"blend": shape["blend"]}
-    calls = []
+    blend = shape.get("blend", "normal")
+    ops = []
     if fill is not None:
         device = path if matrix == IDENTITY else path.transformed(matrix)
-        calls.append(Call("fill", device, fill,
-                          {"fill_rule": shape.get("fill_rule", "nonzero"), **blend}, where))
+        ops.append(Fill(device, fill, shape.get("fill_rule", "nonzero"), blend=blend,
+                        where=where))
     if stroke is not None:
-        calls.append(Call("stroke", path, stroke, {**_pen_options(shape, matrix), **blend},
-                          where))
-    if clip is not None and calls:
-        return [Call("group", None, None, _group_options(clip=clip), where, calls)]
-    return calls
+        ops.append(Stroke(path, stroke, StrokeStyle(**_pen_options(shape)),
+                          None if matrix == IDENTITY else matrix, blend=blend, where=where))
+    if clip is not None and ops:
+        return [Layer(tuple(ops), clip=clip, where=where)]
+    return ops
 
 
 def _compose(m: tuple, n) -> tuple:
@@ -233,16 +206,17 @@ def _compose(m: tuple, n) -> tuple:
     return compose(m, tuple(float(x) for x in n))
 
 
-def _pen_options(shape: dict, matrix: tuple) -> dict:
+def _pen_options(shape: dict) -> dict:
+    """A shape's stroke keys as StrokeStyle's fields (its defaults where absent)."""
+    d = DEFAULT_STROKE
     dash = shape.get("dash") or None
     return {
-        "width": float(shape.get("stroke_width", 1.0)),
-        "join": shape.get("line_join", "miter"),
-        "cap": shape.get("line_cap", "butt"),
-        "miter_limit": float(shape.get("miter_limit", 4.0)),
-        "dash": None if dash is None else [float(v) for v in dash],
-        "dash_offset": float(shape.get("dash_offset", 0.0)),
-        "transform": None if matrix == IDENTITY else matrix,
+        "width": float(shape.get("stroke_width", d.width)),
+        "join": shape.get("line_join", d.join),
+        "cap": shape.get("line_cap", d.cap),
+        "miter_limit": float(shape.get("miter_limit", d.miter_limit)),
+        "dash": None if dash is None else tuple(float(v) for v in dash),
+        "dash_offset": float(shape.get("dash_offset", d.dash_offset)),
     }
 
 
@@ -250,16 +224,14 @@ def _check_pen(shape: dict, where: str, matrix: tuple, problems: list) -> None:
     """The stroker's own checks of the style (a dash pattern of zeros, ...),
     and pen sizes on the canvas within MAX_COORDINATE (bounded by the matrix
     norm |a| + |b| + |c| + |d|, which is at least its largest stretch)."""
-    options = _pen_options(shape, matrix)
-    del options["transform"]
+    options = _pen_options(shape)
     try:
         stroke_style(**options, where=where)
     except (ValueError, TypeError) as exc:
         problems.append(_in_scene_terms(str(exc), where))
         return
     stretch = sum(abs(v) for v in matrix[:4])
-    lengths = [("stroke_width", shape.get("stroke_width", 1.0)),
-               ("dash_offset", shape.get("dash_offset", 0.0))]
+    lengths = [("stroke_width", options["width"]), ("dash_offset", options["dash_offset"])]
     lengths += [(f"dash[{k}]", v) for k, v in enumerate(shape.get("dash") or ())]
     for key, value in lengths:
         if abs(value) * stretch > MAX_COORDINATE:
@@ -377,38 +349,30 @@ def _nesting_problem(doc) -> str | None:
     return None
 
 
-def _item_calls(item: dict, where: str, parent: tuple, problems: list) -> list[Call]:
+def _item_ops(item: dict, where: str, parent: tuple, problems: list) -> list:
     if "group" in item:
-        return _group_calls(item, where, parent, problems)
-    return _shape_calls(item, where, parent, problems)
+        return _group_ops(item, where, parent, problems)
+    return _shape_ops(item, where, parent, problems)
 
 
-def _group_options(opacity: float = 1.0, blend: str = "normal", isolate: bool = False,
-                   clip=None, mask=None) -> dict:
-    """A group call's options; "layer": whether it needs an isolated layer."""
-    layer = opacity < 1.0 or blend != "normal" or isolate or mask is not None
-    return {"layer": layer, "opacity": opacity, "blend": blend, "clip": clip, "mask": mask}
-
-
-def _group_calls(group: dict, where: str, parent: tuple, problems: list) -> list[Call]:
+def _group_ops(group: dict, where: str, parent: tuple, problems: list) -> list:
     matrix = _compose(parent, group.get("transform", IDENTITY))
-    children: list[Call] = []
+    children: list = []
     for j, item in enumerate(group["group"]):
-        children.extend(_item_calls(item, f"{where}.group[{j}]", matrix, problems))
+        children.extend(_item_ops(item, f"{where}.group[{j}]", matrix, problems))
     clip = _clip_spec(group.get("clip"), f"{where}.clip", matrix, problems)
     mask = None
     if "mask" in group:
-        mask_calls: list[Call] = []
+        mask_ops: list = []
         for j, item in enumerate(group["mask"]["shapes"]):
-            mask_calls.extend(_item_calls(item, f"{where}.mask.shapes[{j}]", matrix, problems))
-        mask = (mask_calls, group["mask"].get("mode", "luminance"))
-    options = _group_options(float(group.get("opacity", 1.0)), group.get("blend", "normal"),
-                             bool(group.get("isolate", False)), clip, mask)
-    return [Call("group", None, None, options, where, children)]
+            mask_ops.extend(_item_ops(item, f"{where}.mask.shapes[{j}]", matrix, problems))
+        mask = Mask(tuple(mask_ops), group["mask"].get("mode", "luminance"))
+    return [Layer(tuple(children), float(group.get("opacity", 1.0)), group.get("blend", "normal"),
+                  clip, mask, bool(group.get("isolate", False)), where)]
 
 
 def _clip_spec(clip, where: str, matrix: tuple, problems: list):
-    """(path on the canvas, fill rule, antialias) of a clip object, or None."""
+    """The Clip (path on the canvas, fill rule, antialias) of a clip object, or None."""
     if clip is None:
         return None
     cmatrix = _compose(matrix, clip.get("transform", IDENTITY))
@@ -416,7 +380,7 @@ def _clip_spec(clip, where: str, matrix: tuple, problems: list):
     if path is None:
         return None
     device = path if cmatrix == IDENTITY else path.transformed(cmatrix)
-    return device, clip.get("fill_rule", "nonzero"), bool(clip.get("antialias", True))
+    return Clip(device, clip.get("fill_rule", "nonzero"), bool(clip.get("antialias", True)))
 
 
 def _shape_paint(value, where: str, problems: list, matrix: tuple):
@@ -440,28 +404,4 @@ def _shape_paint(value, where: str, problems: list, matrix: tuple):
         return None
 
 
-def paint_group(canvas, call: Call, tolerance, source=None) -> None:
-    """Draw a group call: in a layer (opacity, blend, mask) when it needs
-    one, else between saved() and its end; its clip first."""
-    options = call.options
-    mask = mode = None
-    if options["mask"] is not None:
-        mask_calls, mode = options["mask"]
-        mask = type(canvas)(canvas.width, canvas.height)
-        _paint_calls(mask, mask_calls, tolerance, source)
-    if options["layer"]:
-        scope = canvas.layer(options["opacity"], options["blend"], mask, mode or "luminance")
-    else:
-        scope = canvas.saved()
-    with scope:
-        if options["clip"] is not None:
-            path, fill_rule, antialias = options["clip"]
-            try:
-                canvas.clip(path, fill_rule=fill_rule, antialias=antialias,
-                            tolerance=tolerance)
-            except ValueError as exc:
-                raise SceneError([f"{call.where}.clip: {exc}"], source) from exc
-        _paint_calls(canvas, call.children, tolerance, source)
-
-
-__all__ = ["Call", "Plan", "SceneError", "paint", "plan", "render"]
+__all__ = ["Plan", "SceneError", "paint", "plan", "render"]

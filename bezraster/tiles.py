@@ -44,6 +44,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .batch import Job, Options
+from .display import Fill, Stroke
+from .transforms import IDENTITY
 
 #: Largest tiled canvas side: pixel centres stay exact in float64 far
 #: beyond this; the bound keeps tile counts (and index loops) sane.
@@ -108,38 +110,36 @@ class Tiled:
     def __init__(self, drawing, tile: int):
         self.plan = drawing
         self.grid = Grid(drawing.width, drawing.height, tile)
-        self.boxes = np.array([_call_box(c) for c in drawing.calls],
+        self.boxes = np.array([op_box(op) for op in drawing.ops],
                               dtype=np.float64).reshape(-1, 4)
         self._bands: dict[int, np.ndarray] = {}
 
-    def calls_in(self, column: int, row: int) -> list:
-        """The calls whose box crosses tile (column, row), in drawing order."""
+    def ops_in(self, column: int, row: int) -> list:
+        """The operations whose box crosses tile (column, row), in drawing order."""
         x0, y0, x1, y1 = self.grid.box(column, row)
         band = self._bands.get(row)
-        if band is None:  # calls crossing this row of tiles, found once per row
+        if band is None:  # operations crossing this row of tiles, found once per row
             b = self.boxes
             band = np.nonzero((b[:, 1] <= y1) & (b[:, 3] >= y0))[0]
             self._bands = {row: band}  # rows are rendered in order: keep one
         b = self.boxes[band]
         hit = band[(b[:, 0] <= x1) & (b[:, 2] >= x0)]
-        return [self.plan.calls[i] for i in hit]
+        return [self.plan.ops[i] for i in hit]
 
 
-def _call_box(call) -> tuple[float, float, float, float]:
-    """Device box of a call, grown by one pixel (anti-aliasing) and, for
+def op_box(op) -> tuple[float, float, float, float]:
+    """Device box of a display operation, grown by one pixel (anti-aliasing) and, for
     strokes, by the pen's reach: half the width, times the matrix's largest
     stretch, times the miter limit (or sqrt 2, for square caps)."""
-    points = call.path.points
+    points = op.path.points
     if len(points) == 0:
         return (math.inf, math.inf, -math.inf, -math.inf)  # crosses nothing
     reach = 1.0
-    if call.method == "stroke":
-        o = call.options
-        matrix = o.get("transform") or (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
-        a, b, c, d, e, f = matrix
+    if isinstance(op, Stroke):
+        a, b, c, d, e, f = op.transform or IDENTITY
         points = points @ np.array([[a, b], [c, d]]) + (e, f)
         stretch = abs(a) + abs(b) + abs(c) + abs(d)  # >= the largest singular value
-        reach += 0.5 * o["width"] * stretch * max(o["miter_limit"], math.sqrt(2.0)) + 1.0
+        reach += 0.5 * op.style.width * stretch * max(op.style.miter_limit, math.sqrt(2.0)) + 1.0
     lo, hi = points.min(axis=0), points.max(axis=0)
     return (lo[0] - reach, lo[1] - reach, hi[0] + reach, hi[1] + reach)
 
@@ -200,17 +200,18 @@ def render_tile(scene: Tiled, column: int, row: int, tolerance: float):
     from .scene_schema import SceneError
     x0, y0, x1, y1 = scene.grid.box(column, row)
     canvas = Canvas(x1 - x0, y1 - y0, scene.plan.background)
-    for call in scene.calls_in(column, row):
-        options = dict(call.options)
-        if call.method == "fill":
-            options["transform"] = (1.0, 0.0, 0.0, 1.0, -x0, -y0)
-        else:
-            a, b, c, d, e, f = options.get("transform") or (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
-            options["transform"] = (a, b, c, d, e - x0, f - y0)
+    for op in scene.ops_in(column, row):
+        extra = {} if op.blend == "normal" else {"blend": op.blend}
         try:
-            getattr(canvas, call.method)(call.path, call.color, tolerance=tolerance, **options)
+            if isinstance(op, Fill):
+                canvas.fill(op.path, op.paint, fill_rule=op.fill_rule, tolerance=tolerance,
+                            transform=(1.0, 0.0, 0.0, 1.0, -x0, -y0), **extra)
+            else:
+                a, b, c, d, e, f = op.transform or IDENTITY
+                canvas.stroke(op.path, op.paint, **op.style.keywords(), tolerance=tolerance,
+                              transform=(a, b, c, d, e - x0, f - y0), **extra)
         except ValueError as exc:
-            raise SceneError([f"{call.where}: {exc}"], scene.plan.source) from exc
+            raise SceneError([f"{op.where}: {exc}"], scene.plan.source) from exc
     return canvas
 
 

@@ -1,4 +1,4 @@
-"""bezraster.compare and the `bezraster compare` command (compare_cli.compare).
+"""bezraster.compare and the `bezraster compare` command (compare/cli.py).
 
 The reference adapters are checked against what is known independently:
 Skia's drawing of a golden scene must equal the golden PNG that
@@ -21,7 +21,7 @@ from PIL import Image
 
 from goldens import support as gs
 from bezraster import compare as cmp
-from bezraster.compare_cli import compare as compare_command, sheet_names
+from bezraster.compare.cli import compare as compare_command, sheet_names
 
 skia = pytest.importorskip("skia")
 CASES = gs.CASES_DIR

@@ -264,10 +264,10 @@ def test_curves_of_each_degree(curve, build):
 
 def test_curves_that_meet_form_one_subpath_and_others_start_new_ones():
     shape = {"curves": [[[0, 0], [4, 0]], [[4, 0], [4, 4]], [[9, 9], [12, 9]]], "stroke": "red"}
-    path = scene_mod.plan({"width": 16, "height": 16, "shapes": [shape]}).calls[0].path
+    path = scene_mod.plan({"width": 16, "height": 16, "shapes": [shape]}).ops[0].path
     assert list(path.verbs).count(MOVE) == 2
     closed = scene_mod.plan({"width": 16, "height": 16,
-                             "shapes": [{**shape, "closed": True}]}).calls[0].path
+                             "shapes": [{**shape, "closed": True}]}).ops[0].path
     assert list(closed.verbs).count(CLOSE) == 2
 
 
@@ -304,7 +304,7 @@ def test_postscript_cubic_coefficients_as_written_in_the_issue():
     # x(t) = ax t^3 + bx t^2 + cx t + x0 for the cubic (10,200) (60,20) (200,20) (246,200)
     curve = {"coefficients": {"x": [10, 150, 270, -184], "y": [200, -540, 540, 0]}}
     path = scene_mod.plan({"width": 8, "height": 8,
-                           "shapes": [{"curves": [curve], "stroke": "red"}]}).calls[0].path
+                           "shapes": [{"curves": [curve], "stroke": "red"}]}).ops[0].path
     assert np.allclose(path.points, [[10, 200], [60, 20], [200, 20], [246, 200]], atol=1e-12)
 
 

@@ -10,6 +10,7 @@ import pytest
 
 import bezraster as br
 from bezraster.path import Path
+from bezraster.display import Layer
 from bezraster.scene import plan
 from bezraster.scene_schema import SceneError, schema_problems
 
@@ -74,11 +75,11 @@ def test_group_layer_with_transform_clip_mask():
 
 def test_group_without_effects_is_not_a_layer_unless_isolated():
     inner = [{"path": "M 0 0 H 10 V 10 H 0 Z", "fill": "#ff0000", "blend": "difference"}]
-    plain = plan({"width": 10, "height": 10, "shapes": [{"group": inner}]}).calls[0]
+    plain = plan({"width": 10, "height": 10, "shapes": [{"group": inner}]}).ops[0]
     isolated = plan({"width": 10, "height": 10,
-                     "shapes": [{"group": inner, "isolate": True}]}).calls[0]
-    assert plain.method == isolated.method == "group"
-    assert not plain.options["layer"] and isolated.options["layer"]
+                     "shapes": [{"group": inner, "isolate": True}]}).ops[0]
+    assert isinstance(plain, Layer) and isinstance(isolated, Layer)
+    assert not plain.needs_layer and isolated.needs_layer
     backdrop = {"path": "M 0 0 H 10 V 10 H 0 Z", "fill": "#00ff00"}
     a = br.render({"width": 10, "height": 10, "shapes": [backdrop, {"group": inner}]})
     b = br.render({"width": 10, "height": 10,

@@ -20,6 +20,7 @@ from PIL import Image
 import bezraster as br
 from bezraster import tiles
 from bezraster.cli import main
+from bezraster.display import play
 from bezraster.scene import plan
 
 COLORS = ["#1f77b4", "#ff7f0ecc", "#2ca02c80", "#d6272840", "black"]
@@ -183,13 +184,13 @@ def test_a_calls_box_holds_every_pixel_it_draws(seed):
         shape["transform"] = [float(v) for v in rng.uniform(-1.5, 1.5, 4)] + [80.0, 60.0]
     doc = {"width": 160, "height": 120, "shapes": [shape]}
     drawing = plan(doc)
-    for call in drawing.calls:
+    for op in drawing.ops:
         canvas = br.Canvas(160, 120)
-        getattr(canvas, call.method)(call.path, call.color, **call.options)
+        play(canvas, [op])
         ys, xs = np.nonzero(canvas.to_array()[..., 3])
         if xs.size == 0:
             continue
-        x0, y0, x1, y1 = tiles._call_box(call)
+        x0, y0, x1, y1 = tiles.op_box(op)
         assert x0 <= xs.min() and xs.max() + 1 <= x1 and y0 <= ys.min() and ys.max() + 1 <= y1
 
 
@@ -207,7 +208,7 @@ def test_a_tile_draws_only_what_crosses_it(tmp_path, monkeypatch):
         return real_fill(self, *args, **kwargs)
     monkeypatch.setattr(br.Canvas, "fill", counting_fill)
     scene = tiles.Tiled(plan(doc), 256)
-    per_tile = {(c, r): len(scene.calls_in(c, r))
+    per_tile = {(c, r): len(scene.ops_in(c, r))
                 for r in range(scene.grid.rows) for c in range(scene.grid.columns)}
     assert sum(per_tile[(0, r)] for r in range(4)) >= 1000  # seams: some in two tiles
     assert all(n == 0 for (c, _), n in per_tile.items() if c > 0)

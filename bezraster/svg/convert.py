@@ -21,6 +21,7 @@ from dataclasses import replace
 from types import MappingProxyType
 from xml.etree import ElementTree as ET
 
+from .. import stroke_defaults as pen
 from .css import Cascade
 from .display import ClipShape, SVGGroup, SVGShape
 from .geometry import MARKABLE, SHAPES, Geometry
@@ -273,7 +274,8 @@ class Converter:
 
     def _shape(self, path, matrix, style: Style, fill, stroke, element: str) -> SVGShape:
         stroke_style = self._stroke_style(style) if stroke is not None else dict(
-            width=1.0, join="miter", cap="butt", miter_limit=4.0, dash=None, dash_offset=0.0)
+            width=pen.WIDTH, join=pen.JOIN, cap=pen.CAP, miter_limit=pen.MITER_LIMIT,
+            dash=pen.DASH, dash_offset=pen.DASH_OFFSET)
         shape = SVGShape(path, matrix, fill, style["fill-rule"], stroke,
                          MappingProxyType(stroke_style),
                          style["vector-effect"] == "non-scaling-stroke",

@@ -14,6 +14,7 @@ from typing import NamedTuple
 
 import tinycss2
 
+from .. import stroke_defaults as pen
 from .colors import css_color
 from .units import Length, font_size_px, parse_length
 from .viewport import parse_transform
@@ -202,12 +203,12 @@ PROPERTIES: dict[str, Property] = {
     "fill-rule": Property(True, "nonzero", keywords("nonzero", "evenodd")),
     "stroke": Property(True, NO_PAINT, paint),
     "stroke-opacity": Property(True, 1.0, alpha),
-    "stroke-width": Property(True, Length(1.0, ""), nonnegative_length),
-    "stroke-linecap": Property(True, "butt", keywords("butt", "round", "square")),
-    "stroke-linejoin": Property(True, "miter", _LINEJOIN),
-    "stroke-miterlimit": Property(True, 4.0, miter_limit),
+    "stroke-width": Property(True, Length(pen.WIDTH, ""), nonnegative_length),
+    "stroke-linecap": Property(True, pen.CAP, keywords("butt", "round", "square")),
+    "stroke-linejoin": Property(True, pen.JOIN, _LINEJOIN),
+    "stroke-miterlimit": Property(True, pen.MITER_LIMIT, miter_limit),
     "stroke-dasharray": Property(True, None, dash_array),
-    "stroke-dashoffset": Property(True, Length(0.0, ""), length),
+    "stroke-dashoffset": Property(True, Length(pen.DASH_OFFSET, ""), length),
     "color": Property(True, (0.0, 0.0, 0.0, 1.0), color),
     "visibility": Property(True, "visible", keywords("visible", "hidden", "collapse")),
     "display": Property(False, "inline", any_ident),

@@ -48,7 +48,7 @@ def sheet_names(output: str, references: list[str]) -> dict[str, str]:
 def compare(input, output, scale, tolerance, references, oracle, repeats, as_json) -> None:
     """Render INPUT (.json scene or .svg) with bezraster and reference renderers;
     write comparison sheets (images, difference heat map, metrics, times)."""
-    from . import compare as cmp
+    from .. import compare as cmp
     if scale is not None and not (scale > 0 and scale < float("inf")):
         raise click.BadParameter(f"must be a finite number > 0, got {scale!r}",
                                  param_hint="--scale")

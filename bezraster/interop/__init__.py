@@ -1,0 +1,1 @@
+"""Adapters between bezraster's types and other libraries' (skia-python)."""
