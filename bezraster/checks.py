@@ -116,6 +116,17 @@ def number_array(values, name: str, where: str = "") -> np.ndarray:
     return arr.astype(np.float64)
 
 
+def check_length(value, n: int, where: str, not_a_sequence: str, wrong_length: str) -> None:
+    """TypeError ``where: not_a_sequence`` when ``value`` has no length, ValueError
+    ``where: wrong_length`` (its ``{n}`` the length found) when it is not ``n``."""
+    try:
+        found = len(value)
+    except TypeError:
+        raise TypeError(f"{where}: {not_a_sequence}") from None
+    if found != n:
+        raise ValueError(f"{where}: {wrong_length.format(n=found)}")
+
+
 def read_limited(filename, limit: int = MAX_INPUT_BYTES) -> bytes:
     """The bytes of an input file, or ValueError when it is over ``limit``:
     refused from its size before reading when the file system knows it, and

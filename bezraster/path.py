@@ -32,7 +32,7 @@ import numpy as np
 
 from . import stroke_defaults as pen
 from . import svgpath
-from .checks import check_numbers, number, number_array
+from .checks import check_length, check_numbers, number, number_array
 from .transforms import check_matrix  # noqa: F401  (re-exported: bezraster.path.check_matrix)
 from .verbs import CLOSE, CUBIC, LINE, MAX_DEGREE, MOVE, QUAD, points_per_verb  # noqa: F401
 
@@ -48,12 +48,8 @@ def _check_number(where: str, name: str, value) -> float:
 
 
 def _check_point(where: str, name: str, p) -> tuple[float, float]:
-    try:
-        n = len(p)
-    except TypeError:
-        raise TypeError(f"{where}: {name}={p!r} is not an (x, y) pair") from None
-    if n != 2:
-        raise ValueError(f"{where}: {name} has {n} coordinates, expected 2")
+    check_length(p, 2, where, f"{name}={p!r} is not an (x, y) pair",
+                 f"{name} has {{n}} coordinates, expected 2")
     return (_check_number(where, f"{name}.x", p[0]), _check_number(where, f"{name}.y", p[1]))
 
 

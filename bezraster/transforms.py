@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 
-from .checks import number
+from .checks import check_length, number
 
 IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
 
@@ -16,12 +16,8 @@ IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
 def check_matrix(where: str, matrix) -> tuple[float, ...]:
     """Validate an SVG-order affine matrix (a, b, c, d, e, f); the floats, or an
     error naming ``where`` and the entry."""
-    try:
-        n = len(matrix)
-    except TypeError:
-        raise TypeError(f"{where}: matrix {matrix!r} is not a sequence of 6 numbers") from None
-    if n != 6:
-        raise ValueError(f"{where}: matrix has {n} entries, expected 6 (a, b, c, d, e, f)")
+    check_length(matrix, 6, where, f"matrix {matrix!r} is not a sequence of 6 numbers",
+                 "matrix has {n} entries, expected 6 (a, b, c, d, e, f)")
     return tuple(number(v, f"matrix[{i}]", where) for i, v in enumerate(matrix))
 
 

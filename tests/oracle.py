@@ -181,7 +181,7 @@ def skia_coverage(case: Case) -> np.ndarray:
     """Skia's coverage: alpha of opaque black drawn anti-aliased on transparent."""
     import skia
 
-    from bezraster.bench import skia_path  # the benchmark's verb-by-verb converter
+    from bezraster.interop.skia import skia_path
     surface = skia.Surface(case.width, case.height)
     canvas = surface.getCanvas()
     canvas.clear(skia.ColorTRANSPARENT)

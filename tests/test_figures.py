@@ -3,9 +3,11 @@ regression images, what they print is right, and the CLI refuses bad options.
 
 Regression images
 -----------------
-tests/figures/<name>.png is bezraster's own rendering of each figure's
-default.  Rewrite them after an intended change with ``--regen-figures``
-(or BEZRASTER_REGEN_FIGURES=1), look at them, and commit them.
+docs/figures/<name>.png, the documentation's pictures, is bezraster's own
+rendering of each figure's default, and the regression image too (one copy).
+Rewrite them after an intended change with ``--regen-figures`` (or
+BEZRASTER_REGEN_FIGURES=1, or ``bezraster figure all -o docs/figures``),
+look at them, and commit them.
 
 The comparison is near-exact: every pixel within MAX_LEVELS (of 255,
 premultiplied, any channel) and at most MAX_CHANGED_FRACTION of the pixels
@@ -50,7 +52,7 @@ from bezraster.path import CIRCLE_K
 from goldens.support import heat_map, pixel_diff
 
 HERE = Path(__file__).resolve().parent
-REGRESSION_DIR = HERE / "figures"
+REGRESSION_DIR = HERE.parent / "docs" / "figures"  # the documentation's pictures
 FAILURES_DIR = HERE.parent / "golden-failures" / "figures"
 
 MAX_LEVELS = 2
@@ -75,7 +77,7 @@ def _regen_requested(config) -> bool:
 @pytest.fixture(scope="module")
 def rendered(request):
     """Each figure's default, drawn once for the module (and written to
-    tests/figures/ first when regeneration is asked for)."""
+    docs/figures/ first when regeneration is asked for)."""
     out = {name: fn() for name, fn in FIGURES.items()}
     if _regen_requested(request.config):
         REGRESSION_DIR.mkdir(exist_ok=True)

@@ -8,9 +8,8 @@ import math
 import numpy as np
 
 from ...display import Fill, Layer
-from ...verbs import CUBIC, LINE, MOVE
 from ..core import Drawing
-from .cairo import segments
+from .cairo import replay
 
 
 def aggdraw_drawing(d: Drawing, notes: list):
@@ -25,15 +24,7 @@ def aggdraw_drawing(d: Drawing, notes: list):
 
     def agg_path(path):
         p = aggdraw.Path()
-        for verb, pts in segments(path):
-            if verb == MOVE:
-                p.moveto(*pts[0])
-            elif verb == LINE:
-                p.lineto(*pts[0])
-            elif verb == CUBIC:
-                p.curveto(*pts[0], *pts[1], *pts[2])
-            else:
-                p.close()
+        replay(path, p.moveto, p.lineto, p.curveto, p.close)
         return p
 
     def rgba8(color):

@@ -50,6 +50,19 @@ def segments(path):
             raise ValueError(f"this reference renderer has no Bezier of degree {verb}")
 
 
+def replay(path, move_to, line_to, curve_to, close) -> None:
+    """Call a library's path-building methods for each segment (quadratics as cubics)."""
+    for verb, p in segments(path):
+        if verb == MOVE:
+            move_to(*p[0])
+        elif verb == LINE:
+            line_to(*p[0])
+        elif verb == CUBIC:
+            curve_to(*p[0], *p[1], *p[2])
+        else:
+            close()
+
+
 def cairo_drawing(d: Drawing):
     """A function drawing ``d`` with cairo (cairocffi, else pycairo)."""
     cairo = importlib.import_module(cairo_module() or "cairocffi")
@@ -60,15 +73,7 @@ def cairo_drawing(d: Drawing):
 
     def trace(ctx, path):
         ctx.new_path()
-        for verb, p in segments(path):
-            if verb == MOVE:
-                ctx.move_to(*p[0])
-            elif verb == LINE:
-                ctx.line_to(*p[0])
-            elif verb == CUBIC:
-                ctx.curve_to(*p[0], *p[1], *p[2])
-            else:
-                ctx.close_path()
+        replay(path, ctx.move_to, ctx.line_to, ctx.curve_to, ctx.close_path)
 
     def play(ctx, ops):
         for op in ops:
