@@ -1,4 +1,4 @@
-"""Scenes: the JSON format of DESIGN.md (data/scene.schema.json) drawn onto a Canvas.
+"""Scenes: the JSON scene format (data/scene.schema.json, docs/usage.md) drawn onto a Canvas.
 
 A scene is a dict, or a .json file holding one::
 

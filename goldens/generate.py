@@ -13,7 +13,7 @@ Each goldens/cases/<name>.json gets goldens/cases/<name>.png beside it: straight
 
 With --exact it also gets <name>.exact.png, the scene drawn with exact area
 coverage by goldens/fill_oracle.py (shapely), and, where they differ,
-<name>.accumulated.png, the ideal area accumulator's image (see oracle.py).
+<name>.accumulated.png, the ideal area accumulator's image (see fill_oracle.py).
 The golden test uses them to tell Skia's own errors from bezraster's. Every
 PNG records the SHA-1 of its scene ("scene-sha1" text chunk) so that a
 reference older than its scene is detected, not trusted.
@@ -27,7 +27,7 @@ checks would agree with its bugs. So the scene geometry goes straight into a
   into a polyline, DENSE_SEGMENTS segments per curve: its chords are then within
   ~1e-4 px of the curve for the scene sizes used here, far below an 8-bit step.
 - `path`: skia-python does not expose Skia's SVG path parser (SkParsePath), so
-  `svg_to_skia_path` below is a small SVG path-data tokenizer that calls Skia's
+  `svg_to_skia_path` (skia_scene.py) is a small SVG path-data tokenizer that calls Skia's
   own path verbs, including Skia's SVG-semantics `arcTo(rx, ry, rotation,
   large, sweep, x, y)` for arcs. `--check-svg` renders every path-data shape
   a second time through Skia's SVG DOM (which does use SkParsePath) and checks
@@ -36,15 +36,15 @@ checks would agree with its bugs. So the scene geometry goes straight into a
   float tuples go in as skia.Color4f.
 - transform: SVG order (a, b, c, d, e, f) concatenated on the canvas as the
   matrix [[a, c, e], [b, d, f], [0, 0, 1]].
-- strokes (`stroke` and the stroke keys of DESIGN.md): a Skia stroke paint,
-  `stroke_paint` below; a shape with both is filled first, then stroked (SVG
+- strokes (`stroke` and the stroke keys of the scene format): a Skia stroke paint,
+  `stroke_paint` (skia_scene.py); a shape with both is filled first, then stroked (SVG
   order). Skia strokes in user space, so the transform maps the pen too, and
   it draws device widths <= 1 px as hairlines; goldens/stroke_oracle.py
   makes the exact references of strokes.
 
 Paint: anti-alias on, fill style, kWinding (nonzero) or kEvenOdd, default
 source-over blending on an N32 premultiplied surface without a color space
-(so sRGB values are blended as stored, as DESIGN.md asks).
+(so sRGB values are blended as stored, as the scene format says).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Write the golden scenes, goldens/cases/<name>.json, in the DESIGN.md scene format.
+"""Write the golden scenes, goldens/cases/<name>.json, in the scene format (docs/usage.md).
 
 Run `python -m goldens.make_cases` (from the repository root) to rewrite every
 JSON; then `python -m goldens.generate` draws the reference PNGs with Skia.

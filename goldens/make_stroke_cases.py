@@ -1,4 +1,4 @@
-"""Write the stroke golden scenes, goldens/cases/stroke_<name>.json (DESIGN.md scene format).
+"""Write the stroke golden scenes, goldens/cases/stroke_<name>.json (the scene format of docs/usage.md).
 
 Run `python -m goldens.make_stroke_cases` (from the repository root) to rewrite
 them; then `python -m goldens.generate --exact-stale` draws Skia's references
@@ -17,7 +17,7 @@ non-uniform, skewed and mirroring transforms), and general ones (`curves`,
 
 Stroke keys are written out in full (`stroke_width`, `line_join`, `line_cap`,
 and `miter_limit` where it matters) except in `stroke_defaults`, which relies
-on the DESIGN.md defaults (width 1, miter join, butt cap, limit 4).
+on the default pen (width 1, miter join, butt cap, limit 4: bezraster/stroke_defaults.py).
 """
 
 from __future__ import annotations

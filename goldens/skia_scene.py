@@ -220,7 +220,7 @@ def dash_intervals(dash) -> list[float]:
 
 
 def stroke_paint(shape: dict) -> skia.Paint:
-    """Skia's paint for a shape's stroke keys, with the DESIGN.md defaults
+    """Skia's paint for a shape's stroke keys, with the default pen
     (width 1, miter join, butt cap, miter limit 4, no dash)."""
     paint = skia.Paint(AntiAlias=True, Style=skia.Paint.kStroke_Style,
                        StrokeWidth=float(shape.get("stroke_width", 1.0)),
