@@ -1,15 +1,18 @@
 """The display list: what a scene draws, renderer-neutral, and ``play`` onto a canvas.
 
-A scene (scene.plan) becomes a ``Document`` of operations; ``play(canvas,
-ops)`` draws them with the Canvas methods, and the reference renderers of
+A scene (scene.plan) becomes a ``Document`` of operations, and an SVG
+document's tree is lowered to them (svg/play.py); ``play(canvas, ops)``
+draws them with the Canvas methods, and the reference renderers of
 ``bezraster.compare`` (Skia, cairo, aggdraw) and the exact-area oracle draw
 the same operations their own way.  Nothing here draws pixels itself.
 
-- ``Fill``: a path already in canvas pixels, its paint (a colour or a
-  bezraster.paint gradient), fill rule, anti-aliasing and blend mode.
+- ``Fill``: a path in canvas pixels (or mapped to them by ``transform``),
+  its paint (a colour or a bezraster.paint gradient), fill rule,
+  anti-aliasing and blend mode.
 - ``Stroke``: a path in its own coordinates, drawn through ``transform``
   (None: identity) so that the pen is mapped too, with a ``StrokeStyle``.
-- ``Clip``: a path in canvas pixels that clips what follows in its Layer.
+- ``Clip``: a path (in canvas pixels, or through ``transform``) that clips
+  what its Layer draws.
 - ``Layer``: operations drawn together; composited through a layer of their
   own (``needs_layer``: opacity, a blend mode, a mask or ``isolate``), or
   else drawn directly between ``Canvas.saved()`` and its end.
@@ -75,13 +78,14 @@ DEFAULT_STROKE = StrokeStyle()
 
 @dataclass(frozen=True)
 class Fill:
-    """A fill of a path in canvas pixels."""
+    """A fill of a path in canvas pixels (or mapped to them by ``transform``)."""
     path: object
     paint: object
     fill_rule: str = "nonzero"
     antialias: bool = True
     blend: str = "normal"
     where: str = ""
+    transform: tuple | None = None
 
 
 @dataclass(frozen=True)
@@ -98,10 +102,11 @@ class Stroke:
 
 @dataclass(frozen=True)
 class Clip:
-    """A clip path in canvas pixels."""
+    """A clip path in canvas pixels (or mapped to them by ``transform``)."""
     path: object
     fill_rule: str = "nonzero"
     antialias: bool = True
+    transform: tuple | None = None
 
 
 @dataclass(frozen=True)
@@ -145,7 +150,7 @@ class Document:
 
 
 def _fill_only(ops) -> bool:
-    return all(isinstance(op, Fill) or (isinstance(op, Layer) and op.clip is None
+    return all((isinstance(op, Fill) and op.transform is None) or (isinstance(op, Layer) and op.clip is None
                                         and op.mask is None and _fill_only(op.ops))
                for op in ops)
 
@@ -155,14 +160,18 @@ def _extra(op) -> dict:
     extra = {} if op.blend == "normal" else {"blend": op.blend}
     if not op.antialias:
         extra["antialias"] = False
+    if isinstance(op, Fill) and op.transform is not None:
+        extra["transform"] = op.transform
     return extra
 
 
 def play(canvas, ops, tolerance: float | None = None, refuse=None) -> None:
     """Draw ``ops`` with ``canvas``'s fill, stroke, clip, saved and layer methods.
 
-    ``refuse(where, error)``, when given, turns a ValueError of the canvas into
-    the exception to raise (a scene names the shape); otherwise it propagates.
+    ``refuse(where, error)``, when given, turns a ValueError of the canvas in a
+    Fill or Stroke into the exception to raise (a scene names the shape), or
+    returns None to skip that operation (an SVG document reports it and goes
+    on); without it the error propagates.
     """
     for op in ops:
         try:
@@ -179,7 +188,9 @@ def play(canvas, ops, tolerance: float | None = None, refuse=None) -> None:
         except ValueError as exc:
             if refuse is None or not isinstance(op, (Fill, Stroke)):
                 raise
-            raise refuse(op.where, exc) from exc
+            error = refuse(op.where, exc)
+            if error is not None:
+                raise error from exc
 
 
 def _play_layer(canvas, layer: Layer, tolerance, refuse) -> None:
@@ -195,11 +206,13 @@ def _play_layer(canvas, layer: Layer, tolerance, refuse) -> None:
     with scope:
         if layer.clip is not None:
             clip = layer.clip
+            extra = {} if clip.transform is None else {"transform": clip.transform}
             try:
                 canvas.clip(clip.path, fill_rule=clip.fill_rule, antialias=clip.antialias,
-                            tolerance=tolerance)
+                            tolerance=tolerance, **extra)
             except ValueError as exc:
-                if refuse is None:
-                    raise
-                raise refuse(f"{layer.where}.clip", exc) from exc
+                error = None if refuse is None else refuse(f"{layer.where}.clip", exc)
+                if error is None:
+                    raise  # a clip is never skipped: what it hides would show
+                raise error from exc
         play(canvas, layer.ops, tolerance, refuse)

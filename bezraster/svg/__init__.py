@@ -13,7 +13,8 @@ The stages, each a module of this package:
    geometry.py (shapes), servers.py (paints and gradients), masking.py
    (clip-path, mask, viewport clips) and markers.py, recovering from
    broken and recursive references as browsers do.
-4. play.py: the display list drawn on a Canvas.
+4. play.py: the display list lowered to the package's (bezraster/display.py)
+   and played on a Canvas.
 
 Sizes are viewport.py's (see there).
 """
