@@ -28,7 +28,6 @@ as invalid.
 from __future__ import annotations
 
 import functools
-import io
 import os
 import signal
 import sys
@@ -36,12 +35,10 @@ import time
 from dataclasses import dataclass, field
 
 from .atomic import write_atomically
+from .png import encode_png
 from .workers import Interrupted, map_unordered
 
 INPUT_TYPES = {".json": "scene", ".svg": "svg"}
-#: zlib level for PNGs. Measured on 512-1280 px renders: level 9 is 3 to 9
-#: times slower than 6 for 2 to 4 % smaller files; level 6 is Pillow's default.
-PNG_COMPRESS_LEVEL = 6
 
 
 class UsageError(Exception):
@@ -222,22 +219,6 @@ def _explain(exc: Exception, name: str) -> str:
     if isinstance(exc, SceneError):
         return exc.describe()
     return str(exc).removeprefix(f"{name}: ")
-
-
-def encode_png(canvas, text: dict[str, str]) -> bytes:
-    """PNG bytes of a canvas, with a Software chunk and ``text`` chunks."""
-    from PIL.PngImagePlugin import PngInfo
-    info = PngInfo()
-    from . import __version__
-    info.add_text("Software", f"bezraster {__version__}")
-    for key, value in text.items():
-        if value.isascii():
-            info.add_text(key, value)
-        else:  # tEXt is Latin-1; iTXt holds UTF-8 (a file name in any script)
-            info.add_itxt(key, value)
-    buf = io.BytesIO()
-    canvas.to_image().save(buf, format="PNG", pnginfo=info, compress_level=PNG_COMPRESS_LEVEL)
-    return buf.getvalue()
 
 
 def write_atomic(filename: str, data: bytes) -> None:

@@ -22,6 +22,7 @@ from .kernels.composite import premultiplied_color
 from .kernels.fill import fill_path, stroke_path
 from . import layers as _layers
 from .paint import Gradient
+from .png import encode_png
 from .raster import MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule, path_arrays
 from .scratch import keep_scratch as _keep_scratch
 from .scratch import scratch as _scratch
@@ -226,14 +227,10 @@ class Canvas:
 
     def save(self, filename, tolerance: float | None = None) -> None:
         """Write a PNG atomically: a temporary file renamed into place."""
-        from PIL.PngImagePlugin import PngInfo
-        info = PngInfo()
-        from . import __version__
-        info.add_text("Software", f"bezraster {__version__}")
-        if tolerance is not None:
-            info.add_text("bezraster:tolerance", repr(check_tolerance(tolerance)))
-        write_atomically(filename, lambda fh: self.to_image().save(
-            fh, format="PNG", pnginfo=info, compress_level=6), suffix=".png")
+        text = {} if tolerance is None else {"bezraster:tolerance":
+                                             repr(check_tolerance(tolerance))}
+        data = encode_png(self, text)
+        write_atomically(filename, lambda fh: fh.write(data), suffix=".png")
 
 
 def _pixels_from_array(array, premultiplied: bool) -> np.ndarray:

@@ -369,14 +369,10 @@ def render_skia(scene: dict) -> np.ndarray:
 # --- failure images ---------------------------------------------------------------------
 
 def heat_map(diff: np.ndarray) -> np.ndarray:
-    """Diff (0..255) to RGB: black 0, then blue, red, yellow, white at 255;
-    sqrt scale so that small differences show next to large ones."""
-    t = np.sqrt(np.clip(diff / 255.0, 0.0, 1.0))
-    stops = np.array([0.0, 0.25, 0.5, 0.75, 1.0])
-    colors = np.array([[0, 0, 0], [30, 60, 255], [230, 30, 30], [255, 220, 0], [255, 255, 255]])
-    rgb = np.stack([np.interp(t, stops, colors[:, c]) for c in range(3)], axis=-1)
-    rgb[diff == 0] = 0
-    return rgb.astype(np.uint8)
+    """Diff (0..255) to RGB8 on the compare sheets' scale (bezraster.compare.heat_colors:
+    inferno on a log scale, 0 black), so that failure images read like the sheets."""
+    from bezraster.compare import heat_colors
+    return heat_colors(diff)
 
 
 def _on_checkerboard(rgba: np.ndarray) -> np.ndarray:
