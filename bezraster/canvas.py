@@ -23,7 +23,8 @@ from .kernels.fill import fill_path, stroke_path
 from . import layers as _layers
 from .paint import Gradient
 from .png import encode_png
-from .raster import MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule, path_arrays
+from .raster import (MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule,
+                     path_arrays)
 from .scratch import keep_scratch as _keep_scratch
 from .scratch import scratch as _scratch
 from .stroke import MAX_DASHES, MAX_OUTLINE_VERTICES, hairline_color, prepare_stroke, refusal

@@ -150,8 +150,9 @@ class Document:
 
 
 def _fill_only(ops) -> bool:
-    return all((isinstance(op, Fill) and op.transform is None) or (isinstance(op, Layer) and op.clip is None
-                                        and op.mask is None and _fill_only(op.ops))
+    return all((isinstance(op, Fill) and op.transform is None)
+               or (isinstance(op, Layer) and op.clip is None and op.mask is None
+                   and _fill_only(op.ops))
                for op in ops)
 
 

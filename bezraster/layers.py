@@ -45,7 +45,8 @@ from .kernels import blend as _b
 from .kernels import fill as _fill
 from .kernels import paint as _k
 from .paint import Source, check_blend, source_of
-from .raster import MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule, path_arrays
+from .raster import (MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule,
+                     path_arrays)
 from . import scratch as _scratch_pool
 from .stroke import MAX_DASHES, MAX_OUTLINE_VERTICES, prepare_stroke, refusal
 from .transforms import check_matrix

@@ -159,7 +159,8 @@ def render_scene(sc: dict) -> np.ndarray:
     surface = skia.Surface(int(sc["width"]), int(sc["height"]))
     canvas = surface.getCanvas()
     background = sc.get("background")
-    canvas.clear(skia.Color4f(0, 0, 0, 0) if background is None else skia_scene.skia_color(background))
+    canvas.clear(skia.Color4f(0, 0, 0, 0) if background is None
+                 else skia_scene.skia_color(background))
     draw_items(canvas, sc["shapes"])
     return skia_scene.read_straight_rgba(surface)
 

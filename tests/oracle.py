@@ -4,9 +4,10 @@ The oracle itself (exact area per pixel, numpy and shapely only) is
 ``bezraster.testing.oracle``; its names are re-exported here so that tests
 can keep writing ``oracle.truth(...)``.  This module adds what only the
 tests need: the glyph, blob and circle cases, bezraster's and Skia's
-coverage of them, and (``python tests/oracle.py``) the error of bezraster as
-a function of the flattening tolerance, from which
-``bezraster.flatten.DEFAULT_TOLERANCE`` is chosen.
+coverage of them, and (``python tests/oracle.py``, with this checkout
+installed or ``PYTHONPATH=.``) the error of bezraster as a function of the
+flattening tolerance, from which ``bezraster.flatten.DEFAULT_TOLERANCE`` is
+chosen.
 """
 
 from __future__ import annotations

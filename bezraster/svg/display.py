@@ -3,8 +3,9 @@
 Everything is in device pixels by the time it is here: each shape carries
 its user-to-device ``transform`` (strokes are drawn in user space through
 it, so a non-uniform scale makes them thicker one way), gradients carry
-theirs, clip shapes theirs.  So the list can be lowered to bezraster.display and drawn (play.py), compared
-with other renderers (bezraster.compare), or inspected, with no state.
+theirs, clip shapes theirs.  So the list can be lowered to bezraster.display
+and drawn (play.py), compared with other renderers (bezraster.compare), or
+inspected, with no state.
 
 - ``SVGShape``: one path, filled then stroked (either may be None).  Paint
   order other than fill-then-stroke is two shapes.

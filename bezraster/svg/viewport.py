@@ -19,7 +19,8 @@ import tinycss2
 
 from ..canvas import MAX_PIXELS, MAX_SIDE
 from ..checks import number
-from ..transforms import compose, inverse, rotate, scale, translate  # noqa: F401  (svg/ imports them from here)
+# svg/ imports the transforms from here.
+from ..transforms import compose, inverse, rotate, scale, translate  # noqa: F401
 from .units import FONT_RELATIVE, UNITS, Length, parse_length, parse_numbers, to_px
 
 IDENTITY = (1.0, 0.0, 0.0, 1.0, 0.0, 0.0)
