@@ -34,15 +34,13 @@ import sys
 import time
 from dataclasses import dataclass, field
 
+from . import storage
 from .atomic import write_atomically
+from .errors import UsageError
 from .png import encode_png
 from .workers import Interrupted, map_unordered
 
 INPUT_TYPES = {".json": "scene", ".svg": "svg"}
-
-
-class UsageError(Exception):
-    """Bad options or inputs, found before anything is rendered (exit status 2)."""
 
 
 @dataclass(frozen=True)
@@ -190,16 +188,10 @@ def render_job(job: Job, options: Options) -> Outcome:
 def _render(job: Job, options: Options):
     from .flatten import check_tolerance
     tolerance = check_tolerance(options.tolerance)
-    if job.kind == "tile":  # one tile of a big scene (bezraster.tiles.TileJob)
-        from .tiles import render_tile_job
-        return render_tile_job(job, options, tolerance), tolerance
+    if job.kind == "tile":  # one tile of a big scene: a bezraster.tiles.TileJob draws itself
+        return job.render(options, tolerance), tolerance
     if job.kind == "svg":
-        try:
-            from .svg import render_svg
-        except ModuleNotFoundError as exc:
-            if exc.name != f"{__package__}.svg":
-                raise  # bezraster.svg is there, something it needs is not
-            raise ImportError("SVG input needs bezraster.svg, which this version lacks") from None
+        from .svg import render_svg
         canvas = render_svg(job.name, options.width, options.height, tolerance=tolerance,
                             background=options.background, scale=options.scale)
         return canvas, tolerance
@@ -225,6 +217,42 @@ def write_atomic(filename: str, data: bytes) -> None:
     """Write ``data`` to ``filename`` atomically (bezraster.atomic): on any
     failure (Ctrl-C included) the temporary file goes."""
     write_atomically(filename, lambda fh: fh.write(data), suffix=".png.part")
+
+
+# ------------------------------------------ on a worker: one task (many.py, dask_backend.py)
+def render_and_store(job: Job, options: Options, run_id: str) -> Outcome:
+    """Read the input where this runs, render it (batch.render_job) and write
+    the PNG to its target atomically; the Outcome carries no PNG bytes."""
+    with storage.scratch_folder() as scratch:
+        try:
+            local = job if job.kind == "tile" else _local_job(job, scratch)
+        except OSError as exc:
+            return Outcome(job, error=f"cannot read: {exc.strerror or exc}")
+        except ValueError as exc:  # over the size limit
+            return Outcome(job, error=_explain(exc, job.name), refused=True)
+        outcome = render_job(local, options)
+    outcome.job = job
+    if local is not job and outcome.error:
+        outcome.error = outcome.error.replace(local.name, job.name)
+    if outcome.png is not None:
+        try:
+            storage.write_atomic(job.target, outcome.png, run_id)
+        except OSError as exc:
+            outcome.error = f"cannot write {job.target}: {exc.strerror or exc}"
+        outcome.png = None
+    return outcome
+
+
+def render_and_store_batch(jobs: list[Job], options: Options, run_id: str) -> list[Outcome]:
+    """render_and_store for each of ``jobs``: one dask task for several scenes."""
+    return [render_and_store(job, options, run_id) for job in jobs]
+
+
+def _local_job(job: Job, scratch: str) -> Job:
+    """The job with a URL input replaced by a local copy under the same base name."""
+    if job.kind == "example" or not storage.is_url(job.name):
+        return job
+    return Job(storage.local_copy(job.name, scratch), job.kind, job.target)
 
 
 # -------------------------------------------------------------- the batch run

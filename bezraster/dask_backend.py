@@ -7,7 +7,7 @@ Imported only when a cluster is asked for (``--dask``, ``client=``), so that
   dask.distributed accepts), or a LocalCluster of N worker processes for
   ``local[:N]``, as a context manager that closes what it opened.  An
   unreachable scheduler is a DaskError within CONNECT_TIMEOUT seconds.
-- ``run_on_dask``: a task per batch of jobs (many.render_and_store_batch:
+- ``run_on_dask``: a task per batch of jobs (batch.render_and_store_batch:
   the worker reads each input, renders, writes the PNG atomically, returns
   small Outcomes), reported as tasks complete, in the order they complete.
   Small scenes go up to MAX_BATCH to a task, because a task's own cost is
@@ -109,14 +109,13 @@ def run_on_dask(client, work, options, run_id: str, report, progress, err) -> No
     A batch whose task killed every worker it ran on (KilledWorker) is run
     again one job a task, so that only the job that kills workers fails."""
     distributed = _distributed()
-    from .many import render_and_store_batch
     if progress is None:
         progress = len(work) > 1 and hasattr(err, "isatty") and err.isatty()
     summary = report.summary
     reporter = batch._Reporter(summary, len(work), progress, err)
     size = batch_size(len(work), len(client.scheduler_info().get("workers", {})))
     batches = [work[i:i + size] for i in range(0, len(work), size)]
-    futures = client.map(render_and_store_batch, batches,
+    futures = client.map(batch.render_and_store_batch, batches,
                          key=[f"bezraster-{run_id}-{i}" for i in range(len(batches))],
                          options=options, run_id=run_id)
     jobs_of = {f.key: jobs for f, jobs in zip(futures, batches)}
@@ -129,7 +128,7 @@ def run_on_dask(client, work, options, run_id: str, report, progress, err) -> No
             outcomes = _outcomes(future, jobs, distributed)
             future.release()
             if outcomes is None:  # a batch killed its workers: find the job that does
-                singles = client.map(render_and_store_batch, [[job] for job in jobs],
+                singles = client.map(batch.render_and_store_batch, [[job] for job in jobs],
                                      key=[f"{future.key}-{k}" for k in range(len(jobs))],
                                      options=options, run_id=run_id)
                 retried += singles

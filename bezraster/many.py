@@ -5,7 +5,7 @@ processes or on a Dask cluster; what ``bezraster render`` calls.
     report = br.render_many(["s3://bucket/scenes/"], "s3://bucket/png/", client=client)
     report = br.render_many(["big.json"], "tiles/", tile=4096)
 
-The work is batch.py's: the same job planning (storage.plan_jobs, which is
+The work is batch.py's: the same job planning (planning.plan_jobs, which is
 batch.plan_jobs for plain paths), rendering and encoding (batch.render_job),
 summary line and exit status (batch.Summary).  What differs is where it runs
 and who writes:
@@ -29,7 +29,7 @@ import time
 from dataclasses import dataclass, field
 from functools import partial
 
-from . import batch, storage
+from . import batch, planning, storage
 from .batch import Job, Options, Outcome, Summary
 from .workers import Interrupted
 
@@ -88,7 +88,7 @@ def render_many(inputs, output: str, *, client=None, jobs: int | None = None,
     """
     opts = _options(options)
     err = err or sys.stderr
-    work = storage.plan_jobs([str(i) for i in inputs], str(output), example)
+    work = planning.plan_jobs([str(i) for i in inputs], str(output), example)
     if (opts.width or opts.height) and any(j.kind != "svg" for j in work):
         print("bezraster: --width/--height apply to SVG inputs only; scenes keep their "
               "own size (use --scale)", file=err)
@@ -100,7 +100,7 @@ def render_many(inputs, output: str, *, client=None, jobs: int | None = None,
             if tile is not None:
                 from .tile_run import run_tiles
                 run_tiles(work, str(output), tile, opts, client, jobs, run_id, report,
-                          progress, err, targets)
+                          progress, err, targets, run_jobs)
             else:
                 targets.extend(j.target for j in work)
                 run_jobs(work, opts, client, jobs, run_id, report, progress, err)
@@ -140,7 +140,7 @@ def run_jobs(work: list[Job], opts: Options, client, jobs, run_id: str, report: 
         run_on_dask(client, work, opts, run_id, report, progress, err)
         return
     urls = any(storage.is_url(j.name) or storage.is_url(j.target) for j in work)
-    render = partial(render_and_store, run_id=run_id) if urls else None
+    render = partial(batch.render_and_store, run_id=run_id) if urls else None
     summary = batch.run(work, opts, workers=jobs, progress=progress, err=err,
                         render=render, on_outcome=report.add)
     _merge(report.summary, summary)
@@ -151,39 +151,3 @@ def _merge(into: Summary, summary: Summary) -> None:
     into.refused += summary.refused
     into.failed += summary.failed
     into.messages.extend(summary.messages)
-
-
-# ------------------------------------------------------- on a worker: one task
-def render_and_store(job: Job, options: Options, run_id: str) -> Outcome:
-    """Read the input where this runs, render it (batch.render_job) and write
-    the PNG to its target atomically; the Outcome carries no PNG bytes."""
-    with storage.scratch_folder() as scratch:
-        try:
-            local = job if job.kind == "tile" else _local_job(job, scratch)
-        except OSError as exc:
-            return Outcome(job, error=f"cannot read: {exc.strerror or exc}")
-        except ValueError as exc:  # over the size limit
-            return Outcome(job, error=batch._explain(exc, job.name), refused=True)
-        outcome = batch.render_job(local, options)
-    outcome.job = job
-    if local is not job and outcome.error:
-        outcome.error = outcome.error.replace(local.name, job.name)
-    if outcome.png is not None:
-        try:
-            storage.write_atomic(job.target, outcome.png, run_id)
-        except OSError as exc:
-            outcome.error = f"cannot write {job.target}: {exc.strerror or exc}"
-        outcome.png = None
-    return outcome
-
-
-def render_and_store_batch(jobs: list[Job], options: Options, run_id: str) -> list[Outcome]:
-    """render_and_store for each of ``jobs``: one dask task for several scenes."""
-    return [render_and_store(job, options, run_id) for job in jobs]
-
-
-def _local_job(job: Job, scratch: str) -> Job:
-    """The job with a URL input replaced by a local copy under the same base name."""
-    if job.kind == "example" or not storage.is_url(job.name):
-        return job
-    return Job(storage.local_copy(job.name, scratch), job.kind, job.target)

@@ -20,7 +20,9 @@ from .batch import Job, Options, Outcome, UsageError
 
 
 def run_tiles(work: list[Job], output: str, tile, opts: Options, client, jobs, run_id: str,
-              report, progress, err, targets: list[str]) -> None:
+              report, progress, err, targets: list[str], run_jobs) -> None:
+    """Plan each scene's grid, render its tiles with ``run_jobs`` (many.run_jobs)
+    and write its index; what is refused goes to ``report``."""
     try:
         tile = tiles.check_tile(tile)
     except ValueError as exc:
@@ -37,7 +39,6 @@ def run_tiles(work: list[Job], output: str, tile, opts: Options, client, jobs, r
     targets.extend(j.target for j in tile_work)
     targets.extend(storage.join(f, tiles.INDEX_NAME) for _, f, _ in planned)
     if tile_work:
-        from .many import run_jobs
         run_jobs(tile_work, opts, client, jobs, run_id, report, progress, err)
     failed = {f.input for f in report.failed}
     tolerance = _tolerance(opts)

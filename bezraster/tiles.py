@@ -94,6 +94,10 @@ class TileJob(Job):
     source_kind: str = "scene"   # "scene" or "example"
     run: str = ""                # the run's id: a planned scene is kept for its run only
 
+    def render(self, options: Options, tolerance: float):
+        """This tile's Canvas (batch.render_job calls this for kind "tile")."""
+        return render_tile_job(self, options, tolerance)
+
 
 def check_tile(tile) -> int:
     if isinstance(tile, bool) or not isinstance(tile, (int, np.integer)) \

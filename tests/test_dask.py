@@ -302,8 +302,8 @@ class _PoisonPlugin(distributed.WorkerPlugin):
     poison.json kills the worker process (as a crash in native code would)."""
 
     def setup(self, worker):
-        from bezraster import many
-        original = many.render_and_store
+        from bezraster import batch
+        original = batch.render_and_store
         if getattr(original, "poisoned", False):
             return
 
@@ -312,7 +312,7 @@ class _PoisonPlugin(distributed.WorkerPlugin):
                 os._exit(1)
             return original(job, options, run_id)
         render_and_store.poisoned = True
-        many.render_and_store = render_and_store
+        batch.render_and_store = render_and_store
 
 
 def test_a_job_that_kills_every_worker_fails_alone_not_its_batch(tmp_path):

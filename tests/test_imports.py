@@ -27,11 +27,6 @@ DEFERRED_CYCLES = {
     # Path.stroked imports stroke; stroke.prepare_stroke imports check_matrix
     # from path (it lives in transforms.py now): the stroker's rework changes it.
     frozenset({"bezraster.path", "bezraster.stroke"}),
-    # The batch tools: batch renders tiles, tiles read through storage, and
-    # storage plans URL inputs with batch's rules.
-    frozenset({"bezraster.batch", "bezraster.storage", "bezraster.tiles"}),
-    # many dispatches to tile_run and dask_backend, which run jobs through many.
-    frozenset({"bezraster.dask_backend", "bezraster.many", "bezraster.tile_run"}),
     # The two benchmark modules share their runner both ways.
     frozenset({"bezraster.bench", "bezraster.bench_paint"}),
 }

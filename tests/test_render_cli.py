@@ -289,19 +289,7 @@ def test_schema_command_prints_the_schema():
 
 
 # ----------------------------------------------------------------- SVG inputs
-def test_svg_input_without_the_svg_module_fails_clearly(tmp_path, monkeypatch):
-    monkeypatch.setitem(sys.modules, "bezraster.svg", None)  # import fails as if absent
-    src = write(tmp_path, "icon.svg", '<svg xmlns="http://www.w3.org/2000/svg" width="8" '
-                                      'height="8"><rect width="8" height="8"/></svg>')
-    out = tmp_path / "icon.png"
-    result = invoke("render", src, "-o", out, "--jobs", "1")
-    assert result.exit_code == 1
-    assert "icon.svg: SVG input needs bezraster.svg" in result.output
-    assert not out.exists()
-
-
 def test_bad_svg_is_named_once_and_skipped(tmp_path):
-    pytest.importorskip("bezraster.svg", reason="bezraster.svg (another task) not there yet")
     bad = write(tmp_path, "broken.svg", "<svg")
     good = write(tmp_path, "good.json", GOOD)
     out = tmp_path / "out"
@@ -313,7 +301,7 @@ def test_bad_svg_is_named_once_and_skipped(tmp_path):
 
 
 def test_svg_input_renders_through_render_svg(tmp_path):
-    svg = pytest.importorskip("bezraster.svg", reason="bezraster.svg (another task) not there yet")
+    from bezraster import svg
     src = write(tmp_path, "icon.svg", '<svg xmlns="http://www.w3.org/2000/svg" width="8" '
                                       'height="6"><rect width="8" height="6" fill="#0f0"/></svg>')
     out = tmp_path / "icon.png"
