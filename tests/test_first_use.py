@@ -282,3 +282,22 @@ def test_cold_jobs_run_and_report(tmp_path):
     # os.devnull, which an atomic write (a file renamed over it) would replace.
     bench._child(bench.COLD_BEZRASTER, None)
     assert stat.S_ISCHR(os.stat(os.devnull).st_mode)
+
+
+@needs_jit
+def test_loading_kernels_does_not_import_scipy_linalg():
+    """numba's array-math module imports scipy.linalg to look for BLAS when
+    the first cached kernel loads (0.33 s of a 0.6 s warm start); bezraster
+    hides it for that import only, and numba's own linear algebra still
+    finds BLAS afterwards."""
+    pytest.importorskip("scipy.linalg")
+    out = _python("""
+        import sys
+        import bezraster as br
+        br.Canvas(8, 8).fill(br.Path.circle(4, 4, 2), "red")
+        print("scipy.linalg" in sys.modules)
+        import numba, numpy as np, scipy.linalg
+        dot = numba.njit(lambda a, b: np.dot(a, b))
+        print(dot(np.eye(2), np.full((2, 2), 3.0))[0, 0])
+    """).stdout
+    assert out.split()[-2:] == ["False", "3.0"]
