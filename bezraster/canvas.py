@@ -8,14 +8,13 @@ so that blending matches Skia's; ``to_array`` converts to straight RGBA.
 from __future__ import annotations
 
 import sys
-import threading
 from contextlib import contextmanager
 from functools import lru_cache
 
 import numpy as np
 
-from . import __version__
 from .atomic import write_atomically
+from . import stroke_defaults as pen
 from .checks import check_numbers
 from .color import parse_color
 from .flatten import check_tolerance
@@ -23,9 +22,13 @@ from .kernels.composite import premultiplied_color
 from .kernels.fill import fill_path, stroke_path
 from . import layers as _layers
 from .paint import Gradient
-from .path import check_matrix
-from .raster import MAX_COORDINATE, bad_point_error, check_fill_rule, path_arrays
+from .png import encode_png
+from .raster import (MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule,
+                     path_arrays)
+from .scratch import keep_scratch as _keep_scratch
+from .scratch import scratch as _scratch
 from .stroke import MAX_DASHES, MAX_OUTLINE_VERTICES, hairline_color, prepare_stroke, refusal
+from .transforms import check_matrix
 
 if sys.byteorder != "little":  # the uint32 <-> RGBA byte view below assumes it
     raise ImportError("bezraster needs a little-endian machine (pixels are RGBA bytes "
@@ -97,18 +100,23 @@ class Canvas:
             raise bad_point_error(points, bad, "Canvas.fill")
         return self
 
-    def stroke(self, path, color, width: float = 1.0, join: str = "miter", cap: str = "butt",
-               miter_limit: float = 4.0, dash=None, dash_offset: float = 0.0,
-               antialias: bool = True, tolerance: float | None = None,
-               transform=None, blend: str = "normal") -> "Canvas":
+    def stroke(self, path, color, width: float = pen.WIDTH, join: str = pen.JOIN,
+               cap: str = pen.CAP, miter_limit: float = pen.MITER_LIMIT, dash=pen.DASH,
+               dash_offset: float = pen.DASH_OFFSET, antialias: bool = True,
+               tolerance: float | None = None, transform=None, blend: str = "normal",
+               style=None) -> "Canvas":
         """Stroke ``path`` with ``color``; returns self.
 
         Style arguments as in bezraster.stroke (SVG semantics; width 0 is a
-        one-pixel hairline).  ``transform`` maps the path *and the pen* to
-        device pixels (a non-uniform scale makes the stroke thicker one way);
-        ``tolerance`` is in device pixels whatever the transform.  ``color``
-        and ``blend`` as in fill.
+        one-pixel hairline), or ``style``, a bezraster.display.StrokeStyle
+        (then the six pen keywords must be left out).  ``transform`` maps the
+        path *and the pen* to device pixels (a non-uniform scale makes the
+        stroke thicker one way); ``tolerance`` is in device pixels whatever
+        the transform.  ``color`` and ``blend`` as in fill.
         """
+        if style is not None:
+            width, join, cap, miter_limit, dash, dash_offset = _pen_of(
+                style, (width, join, cap, miter_limit, dash, dash_offset))
         check_numbers("Canvas.stroke", width=width, miter_limit=miter_limit, dash=dash,
                       dash_offset=dash_offset)  # before the cache, where True == 1
         if blend != "normal" or self._clip is not None or self._layers \
@@ -122,7 +130,7 @@ class Canvas:
         if verbs.size == 0 or plan is None:  # None: a singular transform, no area anywhere
             return self
         if transform is not None:
-            _check_device_reach(points, plan, "Canvas.stroke")
+            check_device_reach(points, plan, "Canvas.stroke")
         if plan.coverage < 1.0:
             premul = premultiplied_color(*hairline_color(parse_color(color), plan.coverage))
         else:
@@ -167,7 +175,7 @@ class Canvas:
         Canvas aligned with this one whose luminance, or alpha with
         ``mask_mode="alpha"``, multiplies the group.  The clip set inside
         ends with it; if the block raises, the group is dropped."""
-        layer = _layers.begin_layer(self, opacity, blend, mask, mask_mode)
+        layer = _layers.begin_layer(self, opacity, blend, mask, mask_mode, Canvas)
         try:
             yield self
         except BaseException:
@@ -220,13 +228,10 @@ class Canvas:
 
     def save(self, filename, tolerance: float | None = None) -> None:
         """Write a PNG atomically: a temporary file renamed into place."""
-        from PIL.PngImagePlugin import PngInfo
-        info = PngInfo()
-        info.add_text("Software", f"bezraster {__version__}")
-        if tolerance is not None:
-            info.add_text("bezraster:tolerance", repr(check_tolerance(tolerance)))
-        write_atomically(filename, lambda fh: self.to_image().save(
-            fh, format="PNG", pnginfo=info, compress_level=6), suffix=".png")
+        text = {} if tolerance is None else {"bezraster:tolerance":
+                                             repr(check_tolerance(tolerance))}
+        data = encode_png(self, text)
+        write_atomically(filename, lambda fh: fh.write(data), suffix=".png")
 
 
 def _pixels_from_array(array, premultiplied: bool) -> np.ndarray:
@@ -262,40 +267,18 @@ def _pixels_from_array(array, premultiplied: bool) -> np.ndarray:
                                 | (rgba[..., 3] << 24))
 
 
-def _check_device_reach(points, plan, where: str) -> None:
-    """Refuse a transformed stroke whose outline would leave the supported
-    coordinate range (the user points themselves are checked by the kernel)."""
-    if not np.isfinite(points).all():
-        return  # the kernel names the bad point
-    a, b, c, d, e, f = plan.matrix
-    lo, hi = points.min(axis=0), points.max(axis=0)
-    corners = np.array([(x, y) for x in (lo[0], hi[0]) for y in (lo[1], hi[1])])
-    with np.errstate(over="ignore", invalid="ignore"):
-        xs = a * corners[:, 0] + c * corners[:, 1] + e
-        ys = b * corners[:, 0] + d * corners[:, 1] + f
-        reach = np.abs(plan.matrix[:4]).sum() * (plan.radius + 1.0)
-        extent = max(np.abs(xs).max(), np.abs(ys).max()) + reach
-    if not extent <= MAX_COORDINATE:
-        raise ValueError(f"{where}: the transformed stroke reaches {extent:.3g} px, beyond the "
-                         f"supported range of ±{MAX_COORDINATE:g}")
-
-
-# The dense sweep's accumulation buffer (kernels/scan.py sweep_dense), kept
-# all zero between fills and reused across canvases of one thread: fresh
-# memory costs a page fault per 4 KiB on first touch, as much as the sweep
-# itself.  Buffers over SCRATCH_KEEP_BYTES are not kept.
-SCRATCH_KEEP_BYTES = 64 << 20
-_scratch_pool = threading.local()
-
-
-def _scratch() -> np.ndarray:
-    buf = getattr(_scratch_pool, "buffer", None)
-    return buf if buf is not None else np.zeros(0)
-
-
-def _keep_scratch(buf: np.ndarray) -> None:
-    if buf.nbytes <= SCRATCH_KEEP_BYTES:
-        _scratch_pool.buffer = buf
+def _pen_of(style, keywords: tuple) -> tuple:
+    """The six pen arguments of a StrokeStyle; TypeError if keywords were given too."""
+    if not all(hasattr(style, k) for k in ("width", "join", "cap", "miter_limit", "dash",
+                                           "dash_offset")):
+        raise TypeError(f"Canvas.stroke: style must be a bezraster.display.StrokeStyle, "
+                        f"got {type(style).__name__}")
+    defaults = (pen.WIDTH, pen.JOIN, pen.CAP, pen.MITER_LIMIT, pen.DASH, pen.DASH_OFFSET)
+    if any(k is not d and k != d for k, d in zip(keywords, defaults)):
+        raise TypeError("Canvas.stroke: give style= or the pen keywords (width, join, cap, "
+                        "miter_limit, dash, dash_offset), not both")
+    return (style.width, style.join, style.cap, style.miter_limit,
+            None if style.dash is None else list(style.dash), style.dash_offset)
 
 
 @lru_cache(maxsize=1024)
