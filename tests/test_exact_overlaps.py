@@ -24,7 +24,11 @@ pytestmark = pytest.mark.kernels
 W, H = 40, 32
 POLYGON_MAX = 0.5 + 1e-6   # 1/255: 8-bit rounding
 
-coordinate = st.floats(-6.0, 46.0, allow_nan=False)
+#: Coordinates below 1e-100 in size are taken as 0: the oracle's GEOS noding
+#: loses a lobe at such products (measured: a corner at (1e-246, 1e-257)
+#: for (0, 0) gave pixel (0, 0) 0/255 instead of 63.75, which it gives at
+#: (1e-30, 1e-40) and at (0, 0); bezraster drew 64 in every case).
+coordinate = st.floats(-6.0, 46.0, allow_nan=False).map(lambda v: v if abs(v) >= 1e-100 else 0.0)
 point = st.tuples(coordinate, coordinate)
 
 
