@@ -221,13 +221,25 @@ def _segments(px, py, m, closed, seg):
 
 
 @kernel(inline=True)
-def _clip_ok(cx, cy, tx, ty, length, r):
+def _clip_ok(cx, cy, tx, ty, length, r, share):
     """Whether the clip of a chord (unit c) by the normal of tangent t cuts
-    off at most half the chord: r tan(angle) <= length / 2."""
+    off at most ``share`` of the chord: r tan(angle) <= share x length (a
+    half when the chord's other end may be clipped too, so that the two
+    cuts cannot meet inside it; all of it when that end is inside a curve)."""
     cos = cx * tx + cy * ty
     if cos <= 1e-9:
         return False
-    return r * abs(cx * ty - cy * tx) <= 0.5 * length * cos
+    return r * abs(cx * ty - cy * tx) <= share * length * cos
+
+
+@kernel(inline=True)
+def _clip_share(pc, v, m, closed):
+    """How much of a chord a clip at one end may cut (_clip_ok), v being the
+    chord's other end: all of it unless v can be clipped (a corner, or an
+    open polyline's end)."""
+    if pc[v] == 1 or (not closed and (v == 0 or v == m - 1)):
+        return 0.5
+    return 1.0
 
 
 @kernel(inline=True)
@@ -269,7 +281,8 @@ def _directions(k, m, closed, pc, tg, seg, r, dirs, kinds):
         if has_in:
             tx, ty = _tangent(tg, k, 0, seg, i)
             dirs[k, q, 0], dirs[k, q, 1] = tx, ty
-            ok = _clip_ok(seg[i, 0], seg[i, 1], tx, ty, seg[i, 2], r)
+            share = _clip_share(pc, i, m, closed)
+            ok = _clip_ok(seg[i, 0], seg[i, 1], tx, ty, seg[i, 2], r, share)
             kinds[k, q - 1] = _CLIP_IN if ok else _INTERIOR
             q += 1
         if has_out:
@@ -279,7 +292,9 @@ def _directions(k, m, closed, pc, tg, seg, r, dirs, kinds):
             dirs[k, q, 0], dirs[k, q, 1] = tx, ty
             q += 1
             dirs[k, q, 0], dirs[k, q, 1] = seg[k, 0], seg[k, 1]
-            ok = _clip_ok(seg[k, 0], seg[k, 1], tx, ty, seg[k, 2], r)
+            j = k + 1 if k + 1 < m else 0
+            share = _clip_share(pc, j, m, closed)
+            ok = _clip_ok(seg[k, 0], seg[k, 1], tx, ty, seg[k, 2], r, share)
             kinds[k, q - 1] = _CLIP_OUT if ok else _INTERIOR
             q += 1
     else:
