@@ -39,12 +39,12 @@ from __future__ import annotations
 import json
 import math
 from collections import OrderedDict
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from .batch import Job, Options
-from .display import Fill, Stroke
+from .display import Layer, Stroke, play
 from .transforms import IDENTITY
 
 #: Largest tiled canvas side: pixel centres stay exact in float64 far
@@ -131,21 +131,48 @@ class Tiled:
         return [self.plan.ops[i] for i in hit]
 
 
+_NOWHERE = (math.inf, math.inf, -math.inf, -math.inf)
+
+
 def op_box(op) -> tuple[float, float, float, float]:
     """Device box of a display operation, grown by one pixel (anti-aliasing) and, for
     strokes, by the pen's reach: half the width, times the matrix's largest
-    stretch, times the miter limit (or sqrt 2, for square caps)."""
+    stretch, times the miter limit (or sqrt 2, for square caps).  A layer's box
+    is its operations' (a layer draws nothing where they draw nothing: its
+    opacity, mask and blend mode act on what they drew), cut by its clip's."""
+    if isinstance(op, Layer):
+        boxes = [op_box(child) for child in op.ops]
+        box = (min((b[0] for b in boxes), default=math.inf),
+               min((b[1] for b in boxes), default=math.inf),
+               max((b[2] for b in boxes), default=-math.inf),
+               max((b[3] for b in boxes), default=-math.inf))
+        if op.clip is not None:
+            clip = op_box(op.clip)
+            box = (max(box[0], clip[0]), max(box[1], clip[1]),
+                   min(box[2], clip[2]), min(box[3], clip[3]))
+        return box if box[0] <= box[2] and box[1] <= box[3] else _NOWHERE
     points = op.path.points
     if len(points) == 0:
-        return (math.inf, math.inf, -math.inf, -math.inf)  # crosses nothing
+        return _NOWHERE  # crosses nothing
+    a, b, c, d, e, f = op.transform or IDENTITY
+    points = points @ np.array([[a, b], [c, d]]) + (e, f)
     reach = 1.0
     if isinstance(op, Stroke):
-        a, b, c, d, e, f = op.transform or IDENTITY
-        points = points @ np.array([[a, b], [c, d]]) + (e, f)
         stretch = abs(a) + abs(b) + abs(c) + abs(d)  # >= the largest singular value
         reach += 0.5 * op.style.width * stretch * max(op.style.miter_limit, math.sqrt(2.0)) + 1.0
     lo, hi = points.min(axis=0), points.max(axis=0)
     return (lo[0] - reach, lo[1] - reach, hi[0] + reach, hi[1] + reach)
+
+
+def translated(op, dx: float, dy: float):
+    """``op`` moved by (dx, dy) device pixels: its transform composed with the
+    translation (a layer's operations, clip and mask likewise)."""
+    if isinstance(op, Layer):
+        mask = op.mask and replace(op.mask, ops=tuple(translated(o, dx, dy) for o in op.mask.ops))
+        return replace(op, ops=tuple(translated(o, dx, dy) for o in op.ops), mask=mask,
+                       clip=op.clip and translated(op.clip, dx, dy))
+    a, b, c, d, e, f = op.transform or IDENTITY
+    return replace(op, transform=(a, b, c, d, e + dx, f + dy))
 
 
 #: Planned scenes kept per process (workers render many tiles of one scene).
@@ -199,23 +226,17 @@ def _check_grid(grid: Grid, name: str) -> None:
 
 # --------------------------------------------------------------- one tile
 def render_tile(scene: Tiled, column: int, row: int, tolerance: float):
-    """Tile (column, row) of a planned scene, as a Canvas of its own size."""
+    """Tile (column, row) of a planned scene, as a Canvas of its own size: the
+    operations that cross it, moved to the tile's origin and played."""
     from .canvas import Canvas
     from .scene_schema import SceneError
     x0, y0, x1, y1 = scene.grid.box(column, row)
     canvas = Canvas(x1 - x0, y1 - y0, scene.plan.background)
-    for op in scene.ops_in(column, row):
-        extra = {} if op.blend == "normal" else {"blend": op.blend}
-        try:
-            if isinstance(op, Fill):
-                canvas.fill(op.path, op.paint, fill_rule=op.fill_rule, tolerance=tolerance,
-                            transform=(1.0, 0.0, 0.0, 1.0, -x0, -y0), **extra)
-            else:
-                a, b, c, d, e, f = op.transform or IDENTITY
-                canvas.stroke(op.path, op.paint, **op.style.keywords(), tolerance=tolerance,
-                              transform=(a, b, c, d, e - x0, f - y0), **extra)
-        except ValueError as exc:
-            raise SceneError([f"{op.where}: {exc}"], scene.plan.source) from exc
+
+    def refuse(where, exc):
+        return SceneError([f"{where}: {exc}"], scene.plan.source)
+    play(canvas, [translated(op, -x0, -y0) for op in scene.ops_in(column, row)], tolerance,
+         refuse)
     return canvas
 
 

@@ -314,3 +314,38 @@ def test_grid_zoom_level_holds_the_canvas():
         grid = tiles.Grid(width, height, tile)
         assert 2 ** grid.z >= max(grid.columns, grid.rows) > 2 ** (grid.z - 1) or grid.z == 0
         assert grid.columns == math.ceil(width / tile)
+
+
+# Groups (opacity, blend, mask, clip), clipped shapes, gradients and fills with
+# a transform: tiles once crashed on a group ('Layer' has no 'path') and culled
+# a transformed fill by its untransformed box.
+PAINTED = [
+    {"group": [{"path": "M 4 4 H 90 V 60 H 4 Z", "fill": "#d62728"},
+               {"path": "M 20 10 C 90 0 90 70 20 60 Z", "fill": "#1f77b4", "blend": "multiply"}],
+     "opacity": 0.6, "clip": {"path": "M 0 0 H 70 V 70 H 0 Z"}},
+    {"path": "M 0 0 H 30 V 30 H 0 Z", "transform": [1, 0.3, -0.2, 1.2, 100, 30],
+     "fill": {"type": "linear", "start": [0, 0], "end": [30, 0],
+              "stops": [[0, "blue"], [1, "#2ca02c80"]], "spread": "reflect"}},
+    {"group": [{"path": "M 60 40 H 150 V 95 H 60 Z", "fill": "#9467bd"}],
+     "mask": {"shapes": [{"path": "M 60 40 L 150 95 L 60 95 Z", "fill": "white"}],
+              "mode": "alpha"}},
+    {"path": "M 120 5 L 155 20 L 125 50 Z", "fill": "#ff7f0e",
+     "clip": {"path": "M 110 0 H 140 V 60 H 110 Z"}},
+]
+
+
+@pytest.mark.parametrize("tile", [16, 37])
+def test_painted_tiles_equal_the_single_canvas(tmp_path, tile):
+    """Equal up to rounding: a tile draws its operations with the tile's
+    translation folded into their transforms, so a transformed fill's points
+    (and a gradient's inverse matrix) and a clipped fill round differently
+    in a few edge pixels, by 1/255 (measured: 2 and 6 of 16000 pixels);
+    everything else is bit for bit."""
+    doc = {"width": 160, "height": 100, "background": "white", "shapes": PAINTED}
+    whole = br.render(doc).to_array().astype(int)
+    diff = np.abs(render_tiled(doc, tile, tmp_path).astype(int) - whole).max(axis=-1)
+    assert diff.max() <= 1 and (diff > 0).sum() <= 16, (diff.max(), (diff > 0).sum())
+    plain = {**doc, "shapes": [PAINTED[0], PAINTED[2]]}  # groups, blend, mask, clip
+    (tmp_path / "plain").mkdir()
+    assert np.array_equal(render_tiled(plain, tile, tmp_path / "plain"),
+                          br.render(plain).to_array())
