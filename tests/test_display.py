@@ -118,15 +118,20 @@ def test_play_names_the_operation_that_fails():
                 min_size=1, max_size=4),
        st.floats(0.1, 1.0))
 def test_played_scene_equals_the_canvas_drawn_by_hand(rects, opacity):
-    """A Document played on a Canvas is the picture of the same Canvas calls by hand."""
+    """A Document played on a Canvas is the picture of the same Canvas calls by
+    hand.  A Layer at opacity 1 (and no blend, mask or isolation) is drawn
+    straight onto the canvas, as play draws it: source-over is associative,
+    but not in 8 bits, so an isolated group differs by rounding (1/255)."""
     ops = [Fill(br.Path.rect(x, y, w, h), color) for x, y, w, h, color in rects]
-    doc = Document(24, 24, "white", [ops[0], Layer(tuple(ops[1:]), opacity)])
+    layer = Layer(tuple(ops[1:]), opacity)
+    doc = Document(24, 24, "white", [ops[0], layer])
     played = br.Canvas(doc.width, doc.height, doc.background)
     play(played, doc.ops)
     by_hand = br.Canvas(24, 24, "white")
     x, y, w, h, color = rects[0]
     by_hand.fill(br.Path.rect(x, y, w, h), color)
-    with by_hand.layer(opacity):
+    assert layer.needs_layer == (opacity < 1.0)
+    with by_hand.layer(opacity) if opacity < 1.0 else by_hand.saved():
         for x, y, w, h, color in rects[1:]:
             by_hand.fill(br.Path.rect(x, y, w, h), color)
     assert np.array_equal(played.to_array(), by_hand.to_array())

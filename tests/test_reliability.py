@@ -79,29 +79,6 @@ def test_a_symlink_loop_is_an_error_and_leaves_nothing(tmp_path):
 
 
 # ---------------------------------------------------------- not regular files
-def _read_fifo_in_background(fifo, into: list):
-    def read():
-        with open(fifo, "rb") as fh:
-            into.append(fh.read())
-    reader = threading.Thread(target=read, daemon=True)
-    reader.start()
-    return reader
-
-
-def _wait_for_reader(fifo, timeout=5.0):
-    """Until a reader has the FIFO open (a non-blocking open for writing
-    then succeeds)."""
-    import time
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        try:
-            os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))
-            return
-        except OSError:
-            time.sleep(0.01)
-    raise AssertionError("the reader never opened the FIFO")
-
-
 @pytest.mark.parametrize("through_link", [False, True])
 def test_a_fifo_is_written_into_not_replaced(tmp_path, through_link):
     fifo = tmp_path / "pipe"
@@ -110,13 +87,19 @@ def test_a_fifo_is_written_into_not_replaced(tmp_path, through_link):
     if through_link:
         name = tmp_path / "pipe.png"
         name.symlink_to(fifo)
-    got: list = []
-    reader = _read_fifo_in_background(fifo, got)
-    _wait_for_reader(fifo)
-    write_atomically(name, put)
-    reader.join(5)
+    # The reader is open before the write and stays open (a non-blocking open
+    # for reading needs no writer), so the writer always finds it; the bytes
+    # wait in the pipe's buffer.  (A reader thread, and a probe that opened
+    # and closed the FIFO for writing to see it there, once raced: the probe's
+    # close was the reader's end of file, and the write then found no reader.)
+    reader = os.open(fifo, os.O_RDONLY | os.O_NONBLOCK)
+    try:
+        write_atomically(name, put)
+        got = os.read(reader, 1 << 16)
+    finally:
+        os.close(reader)
     assert stat.S_ISFIFO(os.stat(fifo).st_mode)
-    assert got and got[-1].endswith(PAYLOAD)
+    assert got == PAYLOAD
     assert leftovers(tmp_path) == []
 
 
