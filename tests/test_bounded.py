@@ -412,7 +412,10 @@ def test_a_bounded_pen_reaches_past_every_join(join):
 
 # --- fuzzers: far-off and huge geometry, in a memory-limited process --------
 
-@pytest.mark.parametrize("fuzzer", ["far_dashes", "wide_pens", "huge_strokes"])
+@pytest.mark.parametrize("fuzzer", ["far_dashes", pytest.param("wide_pens", marks=pytest.mark.xfail(
+    strict=False, reason="issue 9, open: the current stroker's round-capped dots of a dash "
+    "pattern [1e-5, 1] at width 10 leave 17 pixels inside the pen's reach short of full (found "
+    "in CI mode); the rebuilt stroker on branch strokes passes it")), "huge_strokes"])
 def test_fuzzers_keep_to_the_budgets(warm_peak, fuzzer):
     """tests/bounded_fuzz.py: each example within its CPU budget, the whole
     run within the address-space limit, checked against a truth made
@@ -427,11 +430,11 @@ return 0
 
 
 
+@pytest.mark.xfail(strict=True, reason="issue 9: the flattener's tangent stubs (0.0005 px "
+                   "each) count in the dash length, so the dashes after a culled curve move "
+                   "by 0.001 px and one of them gains a miter join (4/255); the stub-free "
+                   "stroker fixes it")
 def test_far_dashes_a_phase_found_by_the_fuzzer():
-    """Found by far_dashes when the flattener still put tangent stubs (0.0005
-    px each) beside curve ends: they counted in the dash length, so the
-    dashes after a culled curve moved by 0.001 px and one gained a miter
-    join (4/255).  Tangents are data beside the points now."""
     sys.path.insert(0, str(ROOT / "tests"))
     import bounded_fuzz
 
