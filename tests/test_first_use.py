@@ -301,3 +301,51 @@ def test_loading_kernels_does_not_import_scipy_linalg():
         print(dot(np.eye(2), np.full((2, 2), 3.0))[0, 0])
     """).stdout
     assert out.split()[-2:] == ["False", "3.0"]
+
+
+def _build_modules() -> set[str]:
+    """Top-level modules of pyproject's build requirements and of what they
+    require in turn (as pip installs them into the build environment)."""
+    import re
+    import tomllib
+    from importlib import metadata
+    with open(os.path.join(ROOT, "pyproject.toml"), "rb") as fh:
+        todo = list(tomllib.load(fh)["build-system"]["requires"])
+    seen: set[str] = set()
+    while todo:
+        name = re.split(r"[<>=!~ ;\[]", todo.pop())[0].strip().lower().replace("_", "-")
+        if name in seen:
+            continue
+        seen.add(name)
+        try:
+            todo += [r for r in metadata.requires(name) or [] if "extra ==" not in r]
+        except metadata.PackageNotFoundError:
+            pass
+    return {module for module, dists in metadata.packages_distributions().items()
+            if any(d.lower().replace("_", "-") in seen for d in dists)}
+
+
+@needs_jit
+def test_the_build_time_warm_up_needs_only_the_build_requirements():
+    """setup.py runs bezraster.warmup in pip's build environment, which has
+    only pyproject's build requirements; a module it imports from elsewhere
+    made the build hook fail silently (tinycss2, once: the wheel carried no
+    kernels and the first render compiled for 37 s)."""
+    allowed = sorted(_build_modules())
+    out = _python(f"""
+        import sys
+        allowed = {allowed!r}
+
+        class Refuse:
+            def find_spec(self, name, path=None, target=None):
+                top = name.split(".")[0]
+                if (top in sys.stdlib_module_names or top in ("bezraster", "_distutils_hack")
+                        or top in allowed or top.startswith("_")):
+                    return None
+                raise ImportError(f"{{name}} is not a build requirement")
+        sys.meta_path.insert(0, Refuse())
+        import bezraster.warmup as w
+        w.warm_up(out=None)
+        print("ok")
+    """).stdout
+    assert out.split()[-1] == "ok"
