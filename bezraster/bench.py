@@ -45,7 +45,8 @@ from typing import Callable
 
 import numpy as np
 
-from .path import CLOSE, CUBIC, LINE, MOVE, QUAD, Path
+from .interop.skia import skia_path
+from .path import CLOSE, CUBIC, MOVE, Path
 
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
@@ -95,34 +96,6 @@ def _skia():
     except ImportError:
         return None
     return skia
-
-
-def skia_path(verbs: np.ndarray, points: np.ndarray, fill_rule: str = "nonzero"):
-    """A skia.Path with the segments of a bezraster path (lines, quads, cubics)."""
-    skia = _skia()
-    path = skia.Path()
-    pts = np.asarray(points, dtype=np.float64).tolist()
-    p = 0
-    for verb in np.asarray(verbs).tolist():
-        if verb == MOVE:
-            path.moveTo(*pts[p])
-            p += 1
-        elif verb == LINE:
-            path.lineTo(*pts[p])
-            p += 1
-        elif verb == QUAD:
-            path.quadTo(*pts[p], *pts[p + 1])
-            p += 2
-        elif verb == CUBIC:
-            path.cubicTo(*pts[p], *pts[p + 1], *pts[p + 2])
-            p += 3
-        elif verb == CLOSE:
-            path.close()
-        else:
-            raise ValueError(f"skia_path: Skia has no Bezier of degree {verb}")
-    path.setFillType(skia.PathFillType.kEvenOdd if fill_rule == "evenodd"
-                     else skia.PathFillType.kWinding)
-    return path
 
 
 def _blend2d():
