@@ -32,11 +32,9 @@ MIN_TOLERANCE = 1e-4
 #: radius 20 is drawn as a square (800 of its 1257 px², measured), and
 #: round caps and joins narrower than the tolerance become polygons; and
 #: nothing is gained (pieces grow as 1/sqrt(tolerance), and are few by
-#: then).  Beyond it, geometry breaks: the stroker's tangent stubs grow
-#: with the tolerance, and a straight stroke vanishes once the tolerance
-#: is about 1000 times its length (measured: a 16 px line at 16001, a
-#: 0.01 px one at 16).  At 10 px every straight stroke of 0.01 px or more
-#: is still drawn whole (tests/test_input_meaning.py).
+#: then).  The stroker also merges centre-line points closer than a
+#: thousandth of the tolerance, so at 10 px a stroke must be 0.01 px long
+#: to be drawn whole (tests/test_input_meaning.py).
 MAX_TOLERANCE = 10.0
 
 _NO_CLIP = np.array([-np.inf, -np.inf, np.inf, np.inf])
@@ -91,5 +89,5 @@ def flatten_path(verbs: np.ndarray, points: np.ndarray, tolerance: float,
     Inputs must already be checked (finite points, valid verbs).
     """
     box = _NO_CLIP if clip is None else np.asarray(clip, dtype=np.float64)
-    verts, starts, _, _ = _k.flatten_path_sized(verbs, points, tolerance, box, False)
+    verts, starts, _, _ = _k.flatten_path_sized(verbs, points, tolerance, box)
     return verts, starts

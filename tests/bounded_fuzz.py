@@ -37,7 +37,9 @@ SETTINGS = settings(deadline=None, max_examples=60, database=None,
                     derandomize=os.environ.get("CI", "").lower() in ("1", "true", "yes"),
                     suppress_health_check=list(HealthCheck))
 
-REFUSALS = ("dashes, over the limit", "MAX_OUTLINE_VERTICES")
+#: Refusals by name: too many dashes, the outline budget, and a transform
+#: that takes the stroke beyond the supported coordinates (canvas.py).
+REFUSALS = ("dashes, over the limit", "MAX_OUTLINE_VERTICES", "beyond the supported range")
 
 
 def timed(draw):

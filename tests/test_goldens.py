@@ -72,12 +72,11 @@ def test_stroke_cases_cover_every_rule():
 # Stroke cases bezraster still misses, measured (excess max), strict expected
 # failures of both golden tests so that a fix, or a change, is noticed.
 STROKE_KNOWN = {
-    "stroke_cusp_near_and_loop": "35: the near-cusp's round end, a pixel lighter than the "
-                                 "reference's (Skia's rounding of it)",
-    "stroke_hairline_width_0": "21: hairline parallelograms change axis at other points "
-                               "than the reference's finer flattening puts them",
-    "stroke_glyph_thin_outline": "15: a 0.75 px hairline glyph, the same axis switches",
-    "stroke_dash_under_transform": "11: dashes under a skew, 2.4 px^2 off the reference",
+    "stroke_cusp_near_and_loop": "35 in one pixel: Skia's own outline bulges up to 0.26 px "
+                                 "beyond its cusp circle at the near-cusp (1.08 px^2 outside "
+                                 "both the SVG definition and that circle, measured at "
+                                 "resScale 1024), which the reference inherits; bezraster "
+                                 "draws the definition and the circle",
 }
 
 
@@ -97,25 +96,14 @@ def test_golden(name):
                     f"see {sheet}", pytrace=False)
 
 
-# Cases where bezraster is further from Skia than Skia is from the truth *because
-# of its coverage model*: the accumulated winding x area per pixel, with the fill
-# rule applied to the sum, is not the area of the filled region when edges cross
-# or coincide inside the pixel. Paths found to overlap (a winding above 1) are cut
-# exactly instead (bezraster/kernels/exact.py), which cleared seven of the eleven
-# cases listed here at first; what is left are paths too big for the exact cut (over
-# 200000 cells, or rows of over 400 pieces) and crossings that never wind a pixel
-# twice. Figures without the model allowance (goldens/README.md):
-# excess max / mean / pixels over the bound. They pass test_golden, which holds those
-# pixels to the ideal accumulator instead; here they are expected to fail, strictly, so
-# that a change of model (or of these scenes) is noticed.
-MODEL_LIMITED = {
-    "many_random_polygon_200_evenodd": "a few rows where crossings never wind a pixel "
-                                       "twice (244 / 7.25 / 1937 px before the exact cut)",
-    "degree_quartic_quintic": "35 / 0.015 / 1 px: a self-crossing of the quintic",
-    "many_random_spline_300_evenodd": "187 / 6.99 / 8696 px: thousands of crossings",
-    "many_random_spline_300_nonzero": "165 / 1.56 / 2304 px: thousands of crossings",
-    "transform_skew_and_mirror": "19 / 0.021 / 2 px: the star's self-crossings",
-}
+# Cases where bezraster would be further from Skia than Skia is from the truth
+# *because of its coverage model* (accumulated winding x area, the fill rule applied
+# to the sum, wrong where edges cross or overlap inside a pixel). There are none:
+# bezraster/kernels/exact.py resolves every such pixel, so every case passes the
+# strict form too. (At a83a74f five did not: many_random_polygon_200_evenodd,
+# degree_quartic_quintic, many_random_spline_300_evenodd / _nonzero and
+# transform_skew_and_mirror, up to 244/255.)
+MODEL_LIMITED: dict = {}
 
 
 @pytest.mark.parametrize("name", _known(CASES, {**MODEL_LIMITED, **STROKE_KNOWN},

@@ -211,6 +211,21 @@ def test_dashes_continue_across_segments_and_close():
     assert_same_region(region(dashed), want, tol=1e-9)
 
 
+@pytest.mark.parametrize("width", [1.0, 4.0])
+def test_a_last_dash_running_into_the_first_keeps_to_its_buffer(width):
+    """A closed contour whose last dash runs on into the first copies the
+    first dash's points: nearly the whole flattened circle once more.  The
+    dash buffer once held only one copy (an out-of-bounds write under JIT,
+    IndexError without it).  Away from the gap the stroke is the undashed one."""
+    circle = br.Path.circle(24, 24, 16)
+    length = 2 * math.pi * 16
+    dashed = br.Canvas(48, 48).stroke(circle, "black", width=width,
+                                      dash=[length - 1.0, 0.5]).to_array()[..., 3]
+    whole = br.Canvas(48, 48).stroke(circle, "black", width=width).to_array()[..., 3]
+    assert dashed.sum() < whole.sum()  # the gap is there
+    assert np.array_equal(dashed[:, :20], whole[:, :20])  # the gap is at the right (x = 40)
+
+
 def test_zero_length_dashes_are_dots():
     seg = line((0.0, 0.0), (100.0, 0.0))
     dots = seg.stroked(4.0, dash=[0, 10], cap="round")
@@ -316,3 +331,13 @@ def test_off_canvas_and_huge_strokes_cost_little():
     canvas.stroke(huge, "black", width=5)
     canvas.stroke(br.Path.circle(32, 32, 1e9), "black", width=10)
     assert time.perf_counter() - t0 < 1.0
+
+
+@pytest.mark.parametrize("cap", ["round", "square"])
+def test_a_dot_inside_another_stroke_unites_with_it(cap):
+    """Every piece of an outline is wound the same way, dots (zero-length
+    subpaths, cusps) included: where one lies inside another subpath's stroke
+    the union is solid, with no hole where windings of opposite sign cancel."""
+    path = br.Path().move_to(5, 10).line_to(35, 10).move_to(20, 10.5).line_to(20, 10.5)
+    alpha = br.Canvas(40, 20).stroke(path, "black", width=6, cap=cap).to_premultiplied()[..., 3]
+    assert (alpha[8:13, 17:24] == 255).all()

@@ -227,20 +227,10 @@ def test_closed_forms_are_what_they_say():
 
 
 #: Cases bezraster is known to miss, tested apart as strict expected failures.
-KNOWN_MISSES = {
-    # A pen wider than the circle's diameter folds the whole inner side over
-    # the centre; the folds' cut leaves two pixels 13% short (max 33/255, mean
-    # 0.98) near a cubic joint. Skia leaves a hole there (max 255).
-    "annulus r6 w28 (a disk)": "inner side folded over the centre: two pixels 13% short",
-}
-
-
-@pytest.mark.parametrize("name", sorted(KNOWN_MISSES))
-@pytest.mark.xfail(strict=True, reason="known miss, see KNOWN_MISSES")
-def test_known_misses_still_miss(truths, name):
-    index = [c.name for c in CASES].index(name)
-    b = error_stats(bezraster_alpha(CASES[index]), truths[index])
-    assert b["mean"] <= TARGET_MEAN and b["max"] <= TARGET_MAX, f"{name}: {b}"
+#: (None now: the pen wider than a circle's diameter, "annulus r6 w28 (a
+#: disk)", missed by 33/255 at a53339c, is exact since the stroker builds its
+#: outline as the sum of its pieces and the raster core resolves overlaps.)
+KNOWN_MISSES: dict = {}
 
 
 def test_strokes_meet_the_fill_targets(truths):

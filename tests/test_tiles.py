@@ -150,18 +150,27 @@ SELF_OVERLAPPING_FILL = {"path": (
 SKEWED_STROKE = dict(STROKES[4], transform=[1, 0.2, 0, 1, 0, 0])
 
 
+@pytest.mark.parametrize("shape,size,tile", [
+    (SELF_CROSSING_STROKE, (200, 150), 32),
+    (SELF_OVERLAPPING_FILL, (40, 30), 16),
+], ids=["self-crossing-stroke", "self-overlapping-fill"])
+def test_overlaps_are_the_same_in_tiles(tmp_path, shape, size, tile):
+    """Once known differences (up to 242 and 22/255): culling off-canvas
+    curves of a self-crossing stroke to chords changed its on-canvas
+    coverage, and the exact overlap cut was made only in rows where the
+    canvas showed a winding above 1.  The stroke is a union of pieces and
+    overlaps are found by crossings now (kernels/stroke.py, exact.py), so
+    neither depends on what lies outside the tile."""
+    doc = {"width": size[0], "height": size[1], "background": "white", "shapes": [shape]}
+    assert np.array_equal(render_tiled(doc, tile, tmp_path), br.render(doc).to_array())
+
+
 @pytest.mark.xfail(strict=True, reason="known difference, see the comment above")
 @pytest.mark.parametrize("shape,size,tile,why", [
-    (SELF_CROSSING_STROKE, (200, 150), 32,
-     "off-canvas curves of a stroke are culled to chords (stroke._user_clip), which "
-     "changes the on-canvas coverage of a closed stroke that crosses itself (up to 242/255)"),
-    (SELF_OVERLAPPING_FILL, (40, 30), 16,
-     "the exact overlap cut is made in the rows where the canvas shows an overlap, so a "
-     "row's pixels depend on what lies in other tiles (up to 22/255)"),
     (SKEWED_STROKE, (200, 150), 32,
      "a pen matrix maps the outline after the tile's translation is folded in: rounding "
      "differs, and pixels exactly half covered flip by 1/255"),
-], ids=["self-crossing-stroke", "self-overlapping-fill", "skewed-stroke"])
+], ids=["skewed-stroke"])
 def test_known_differences_from_the_single_canvas(tmp_path, shape, size, tile, why):
     doc = {"width": size[0], "height": size[1], "background": "white", "shapes": [shape]}
     whole = br.render(doc).to_array()

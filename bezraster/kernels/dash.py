@@ -33,6 +33,7 @@ import math
 import numpy as np
 
 from ._jit import kernel
+from .flatten import polyline_tangent
 
 
 @kernel(inline=True)
@@ -76,6 +77,26 @@ def _emit(out, corner_out, n, x, y, flag):
     return n + 1
 
 
+@kernel(inline=True)
+def _carry(tangent, v, tangent_out, n):
+    """Vertex v's curve tangents (flatten.flatten_path) onto output vertex n - 1."""
+    if tangent.shape[0] > 0:
+        for c in range(4):
+            tangent_out[n - 1, c] = tangent[v, c]
+    return n
+
+
+@kernel(inline=True)
+def _end_tangent(verts, corner, tangent, a, b, closed, i, j, t, tangent_out, n, c):
+    """A dash end made inside the chord i -> j: its tangent estimate
+    (flatten.polyline_tangent) into columns c, c + 1 of output vertex n - 1."""
+    if tangent.shape[0] > 0:
+        tx, ty = polyline_tangent(verts, corner, tangent, a, b, closed, i, j, t)
+        tangent_out[n - 1, c] = tx
+        tangent_out[n - 1, c + 1] = ty
+    return n
+
+
 @kernel
 def _start_state(pattern, phase):
     """(index, remaining length) of the interval the pattern is in at phase."""
@@ -105,8 +126,8 @@ def _skip(pattern, i, left):
 
 
 @kernel
-def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_out, n,
-                  begin, end, k, lengths):
+def _dash_contour(verts, corner, tangent, a, b, is_closed, pattern, phase, out, corner_out,
+                  tangent_out, n, begin, end, k, lengths):
     """Append one contour's dashes; returns (n, k) after them."""
     i, rem = _start_state(pattern, phase)
     on = i % 2 == 0
@@ -115,6 +136,7 @@ def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_ou
     if on:
         begin[k] = n
         n = _emit(out, corner_out, n, verts[a, 0], verts[a, 1], 1)
+        n = _carry(tangent, a, tangent_out, n)
     count = b - a + (1 if is_closed else 0)
     for s in range(1, count):
         j = a + s if a + s < b else a  # the closing segment ends at the start
@@ -128,7 +150,8 @@ def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_ou
             on = i % 2 == 0
             if on:
                 begin[k] = n
-                n = _emit(out, corner_out, n, x1, y1, corner[j])
+                n = _carry(tangent, j, tangent_out,
+                           _emit(out, corner_out, n, x1, y1, corner[j]))
             continue
         seg = _segment_length(verts, lengths, a + s - 1, j)
         pos = 0.0
@@ -138,23 +161,28 @@ def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_ou
             x, y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
             if on:
                 n = _emit(out, corner_out, n, x, y, 0)
+                n = _end_tangent(verts, corner, tangent, a, b, is_closed, a + s - 1, j, t,
+                                 tangent_out, n, 0)
                 end[k] = n
                 k += 1
             else:
                 begin[k] = n
                 n = _emit(out, corner_out, n, x, y, 0)
+                n = _end_tangent(verts, corner, tangent, a, b, is_closed, a + s - 1, j, t,
+                                 tangent_out, n, 2)
             on = not on
             i = (i + 1) % pattern.shape[0]
             rem = pattern[i]
         rem -= seg - pos
         if on:
-            n = _emit(out, corner_out, n, x1, y1, corner[j])
+            n = _carry(tangent, j, tangent_out, _emit(out, corner_out, n, x1, y1, corner[j]))
     if on:
         if is_closed and starts_on and first < k:
             # Continue the last dash into the first: copy the first dash's
             # points (its start is this end) and drop the first dash.
             for v in range(begin[first] + 1, end[first]):
-                n = _emit(out, corner_out, n, out[v, 0], out[v, 1], corner_out[v])
+                n = _carry(tangent_out, v, tangent_out,
+                           _emit(out, corner_out, n, out[v, 0], out[v, 1], corner_out[v]))
             begin[first] = end[first]
         end[k] = n
         k += 1
@@ -162,18 +190,25 @@ def _dash_contour(verts, corner, a, b, is_closed, pattern, phase, out, corner_ou
 
 
 @kernel
-def dash_polylines(verts, starts, corner, closed, pattern, phase, max_dashes, lengths):
+def dash_polylines(verts, starts, corner, tangent, closed, pattern, phase, max_dashes,
+                   lengths):
     """The dashes of flattened contours as open polylines.
 
-    Returns (vertices, corner flags, begin, end): dash i is
-    vertices[begin[i]:end[i]].  ``max_dashes`` bounds the output (see
-    dash_count, which the caller checks first); ``lengths``: culled chords'
-    arc lengths (module notes), or empty.
+    Returns (vertices, corner flags, tangents, begin, end): dash i is
+    vertices[begin[i]:end[i]]; ``tangent`` (flatten.flatten_path's, or
+    (0, 4)) is carried to the vertices kept, and the dash ends made inside a
+    chord get the curve's tangent there, estimated (flatten.polyline_tangent).
+    ``max_dashes`` bounds the output (see dash_count, which the caller
+    checks first); ``lengths``: culled chords' arc lengths (module notes),
+    or empty.
     """
     dashes = int(max_dashes) + 4
-    size = verts.shape[0] + 2 * dashes + 2 * starts.shape[0] + 16
+    # Every vertex is kept at most twice (a closed contour's last dash runs
+    # on into its first, whose points are copied), and every dash adds two.
+    size = 2 * verts.shape[0] + 2 * dashes + 2 * starts.shape[0] + 16
     out = np.empty((size, 2))
     corner_out = np.zeros(size, dtype=np.uint8)
+    tangent_out = np.zeros((size if tangent.shape[0] > 0 else 0, 4))
     begin = np.empty(dashes, dtype=np.int64)
     end = np.empty(dashes, dtype=np.int64)
     n = 0
@@ -183,6 +218,6 @@ def dash_polylines(verts, starts, corner, closed, pattern, phase, max_dashes, le
         b = starts[c + 1]
         if b - a < 2 and not (b - a == 1 and closed[c] != 0):
             continue
-        n, k = _dash_contour(verts, corner, a, b, closed[c] != 0, pattern, phase,
-                             out, corner_out, n, begin, end, k, lengths)
-    return out[:n], corner_out[:n], begin[:k], end[:k]
+        n, k = _dash_contour(verts, corner, tangent, a, b, closed[c] != 0, pattern, phase,
+                             out, corner_out, tangent_out, n, begin, end, k, lengths)
+    return out[:n], corner_out[:n], tangent_out[:n], begin[:k], end[:k]

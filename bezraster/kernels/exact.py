@@ -1,24 +1,64 @@
-"""Exact coverage where parts of a path overlap: cells of the filled region.
+"""Exact coverage where parts of a path overlap, at a cost in proportion to the overlap.
 
-Area accumulation (scan.py) sums each edge's signed area and applies the
-fill rule to the sum, which is the exact coverage only where the winding
-number within a pixel takes one nonzero value.  Where two parts of a path
-overlap inside a pixel (a stroke's subpaths meeting, a retraced segment, a
-loop crossing itself) the areas add instead of uniting.
+Why accumulation is not always exact
+------------------------------------
+Area accumulation (scan.py) gives each pixel the integral of the winding
+number over it and applies the fill rule to that integral.  Inside one
+pixel the winding takes a few integer values; the result is the area of the
+filled region exactly when those values are two consecutive integers
+(0 and 1, 1 and 2, -1 and 0 ...: min(|v|, 1) and the even-odd triangle wave
+both return the filled area then).  It is wrong where a pixel holds, say,
+0, 1 and 2 (two parts of the path overlap), or +1 and -1 (a figure eight's
+lobes meet): the areas add or cancel instead of uniting.
 
-This kernel computes the filled region itself, row by row.  A row's edge
-pieces are cut into sub-strips at every piece end and every crossing of
-two pieces; inside a sub-strip no two pieces cross, so sorted by x they
-split it into trapezoids of constant winding.  Walking them left to right,
-a piece is a boundary of the filled region exactly where the fill rule's
-verdict changes across it, and only those pieces are emitted, as cells of
-unit winding (+1 entering the region, -1 leaving it).  The usual sweep of
-those cells is then the exact area of the region in each pixel.
+Where it can be wrong: the groups
+---------------------------------
+Cut every contour into y-monotone chains (maximal runs of edges all going
+down or all going up; a horizontal edge joins the chain before it).  In one
+pixel row, each chain that reaches the row is one *entry*: its x-range in
+the row (clamped to the canvas as scan.py clips) and its signed height.
+Entries whose pixel columns overlap form a *group* (columns are shared
+transitively).  No piece of any other entry reaches a group's columns, so:
 
-It costs O(k^2) per row of k pieces (the crossing search), so the
-pipelines use it only for paths found to overlap (fill.resolved_spans),
-and a path with a row of more than MAX_ROW_PIECES pieces keeps plain
-accumulation.
+1. just left of a group, the winding is the same at every height of the
+   row: along that vertical line no edge is crossed (chains end inside a
+   row only at a vertex shared with another chain of the same group, or
+   through a horizontal edge, which belongs to its entry's x-range).  It is
+   the accumulated cover there, sum(sign x height) of the entries to the
+   left, an integer;
+2. a group of one chain splits its pixels into two regions whose windings
+   differ by one: accumulation is exact there;
+3. a group of two chains of opposite directions that do not cross in the row
+   gives windings W, W +- 1, W: exact too (the same two values);
+4. so does a group of straight edges through the whole row (rows of a
+   zigzag, of hatching) whose x at the row's top and bottom are both in
+   the same order (no two cross) and whose windings, W plus the running
+   sum of their directions, take only two consecutive values;
+5. anything else (a crossing; two chains in the same direction, nested
+   within a pixel; three or more chains) may not be, and is *resolved*.
+
+A crossing is found by comparing the two chains' x at every vertex of
+either in the row (x1 - x2 takes both signs); coincident or touching chains
+do not count.  Cases 1-4 cost a few comparisons per entry; only resolved
+groups cost more, so the work grows with the path's crossings and
+near-overlaps, not with its size.  The one limit: a group of over
+MAX_GROUP_PIECES pieces in a row (thousands of edges crossing in a few
+pixels) keeps plain accumulation, since its cut would cost their square.
+
+Resolving a group
+-----------------
+The group's pieces (its chains' edges clipped to the row, as scan.py clips
+them) are cut into sub-strips at every piece end and every crossing of two
+pieces.  Inside a sub-strip no two pieces cross, so sorted by x they split
+it into trapezoids of constant winding, starting from W on the left.  A
+piece is a boundary of the filled region where the fill rule's verdict
+changes across it; those parts are emitted as cells of unit weight (+1 into
+the region, -1 out of it), whose accumulation is the exact area of the
+region in each pixel.  The group's own accumulated cells are cancelled by
+the same pieces emitted with the opposite sign, and two shift cells move
+the running value from W to verdict(W) at the group's first column and back
+to the true winding after its last: pixels right of the group see exactly
+what accumulation gave them.
 """
 
 from __future__ import annotations
@@ -30,90 +70,369 @@ import numpy as np
 from ._jit import kernel
 from .scan import _row_piece
 
-#: A path with a row of more pieces than this is accumulated as usual (the
-#: crossing search would cost k^2).
-MAX_ROW_PIECES = 400
+#: Most pieces of one resolved group (module notes): the cut checks every
+#: pair of pieces in a pixel column for a crossing, so a group of k pieces
+#: costs up to k^2 / 2 in time and memory (60,000 segments of a zigzag in a
+#: 32 x 8 canvas made groups of some 20,000: gigabytes).  Bigger groups keep
+#: the accumulated cells.
+MAX_GROUP_PIECES = 2048
+
+# Columns of the chains table.
+_CONTOUR, _LENGTH, _FIRST, _EDGES, _SIGN = 0, 1, 2, 3, 4
+# Columns of the entries table (float64): row, xmin, xmax, signed height,
+# chain, first edge, last edge (chain-local edge numbers).
+_ROW, _XMIN, _XMAX, _HEIGHT, _CHAIN, _E0, _E1 = 0, 1, 2, 3, 4, 5, 6
 
 
 @kernel(inline=True)
-def _add_piece(pieces, rows, n, row, xa, ya, xb, yb, sign):
-    if n < pieces.shape[0]:
-        pieces[n, 0] = xa
-        pieces[n, 1] = ya - row
-        pieces[n, 2] = xb
-        pieces[n, 3] = yb - row
-        pieces[n, 4] = sign
-        rows[n] = row
+def _edge_ends(verts, chains, c, j):
+    """Vertex indices (from, to) of edge j of chain c."""
+    a = chains[c, _CONTOUR]
+    m = chains[c, _LENGTH]
+    e = (chains[c, _FIRST] + j) % m
+    return a + e, a + (e + 1) % m
+
+
+@kernel
+def _direction(dy):
+    return 1 if dy > 0.0 else (-1 if dy < 0.0 else 0)
+
+
+@kernel
+def monotone_chains(verts, starts):
+    """(chains (k, 5) int64: contour start, contour length, first edge, edge
+    count, direction +1 down / -1 up) of closed polylines.
+
+    Each contour is rotated to start where its direction changes, so that no
+    chain wraps around its end; horizontal edges join the chain before them.
+    A contour with no height makes no chain."""
+    total = 0
+    for c in range(starts.shape[0] - 1):
+        total += starts[c + 1] - starts[c]
+    chains = np.empty((total + 1, 5), dtype=np.int64)
+    k = 0
+    for c in range(starts.shape[0] - 1):
+        a = starts[c]
+        m = starts[c + 1] - a
+        if m < 2:
+            continue
+        # The first edge whose direction differs from the last nonzero one
+        # before it (cyclically).
+        last = 0
+        for j in range(m):
+            d = _direction(verts[a + (j + 1) % m, 1] - verts[a + j, 1])
+            if d != 0:
+                last = d
+        if last == 0:
+            continue
+        first = -1
+        prev = last
+        for j in range(m):
+            d = _direction(verts[a + (j + 1) % m, 1] - verts[a + j, 1])
+            if d != 0 and d != prev:
+                first = j
+                break
+            if d != 0:
+                prev = d
+        if first < 0:
+            continue  # cannot happen for a closed contour with height
+        sign = 0
+        count = 0
+        start = first
+        for t in range(m):
+            j = (first + t) % m
+            d = _direction(verts[a + (j + 1) % m, 1] - verts[a + j, 1])
+            if d != 0 and d != sign and count > 0:
+                chains[k, 0], chains[k, 1], chains[k, 2] = a, m, start
+                chains[k, 3], chains[k, 4] = count, sign
+                k += 1
+                start = j
+                count = 0
+            if d != 0:
+                sign = d
+            count += 1
+        chains[k, 0], chains[k, 1], chains[k, 2] = a, m, start
+        chains[k, 3], chains[k, 4] = count, sign
+        k += 1
+    return chains[:k]
+
+
+@kernel(inline=True)
+def _x_at(x0, y0, x1, y1, y):
+    return x0 + (x1 - x0) * ((y - y0) / (y1 - y0))
+
+
+@kernel(inline=True)
+def _put_entry(entries, n, row, xlo, xhi, h, c, j):
+    """Extend entry n - 1 when it is this chain's entry of this row, else start one."""
+    if n > 0 and entries[n - 1, _ROW] == row and entries[n - 1, _CHAIN] == c:
+        entries[n - 1, _XMIN] = min(entries[n - 1, _XMIN], xlo)
+        entries[n - 1, _XMAX] = max(entries[n - 1, _XMAX], xhi)
+        entries[n - 1, _HEIGHT] += h
+        entries[n - 1, _E1] = j
+        return n
+    entries[n, _ROW] = row
+    entries[n, _XMIN] = xlo
+    entries[n, _XMAX] = xhi
+    entries[n, _HEIGHT] = h
+    entries[n, _CHAIN] = c
+    entries[n, _E0] = j
+    entries[n, _E1] = j
     return n + 1
 
 
 @kernel
-def _split_rows(pieces, rows, n, xa, ya, xb, yb, sign, first_row, rows_wanted):
-    """Pieces of a clipped edge (ya < yb), row by row, in the wanted rows."""
-    row = max(math.floor(ya), float(first_row))
-    last = min(math.ceil(yb), float(first_row + rows_wanted.shape[0]))
-    while row < last:
-        y = max(ya, row)
-        y1 = min(row + 1.0, yb)
-        if y1 > y and rows_wanted[int(row) - first_row]:
-            x = xa + (xb - xa) * ((y - ya) / (yb - ya))
-            x1 = xa + (xb - xa) * ((y1 - ya) / (yb - ya))
-            n = _add_piece(pieces, rows, n, row, x, y, x1, y1, sign)
-        row += 1.0
-    return n
+def chain_entries(verts, chains, row_lo, row_hi):
+    """Entries (see the column constants) of every chain in every row of
+    [row_lo, row_hi) it reaches, in chain order.  x is not clamped here."""
+    size = 1
+    for c in range(chains.shape[0]):
+        for j in range(chains[c, _EDGES]):
+            p, q = _edge_ends(verts, chains, c, j)
+            lo = max(min(verts[p, 1], verts[q, 1]), row_lo)
+            hi = min(max(verts[p, 1], verts[q, 1]), row_hi)
+            size += int(max(hi - lo, 0.0)) + 2
+    entries = np.empty((size, 7))
+    n = 0
+    for c in range(chains.shape[0]):
+        sign = float(chains[c, _SIGN])
+        for j in range(chains[c, _EDGES]):
+            p, q = _edge_ends(verts, chains, c, j)
+            x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
+            if y0 == y1:  # horizontal: its row, unless on a row boundary (then in neither)
+                if row_lo <= y0 < row_hi and y0 != math.floor(y0):
+                    n = _put_entry(entries, n, math.floor(y0), min(x0, x1), max(x0, x1), 0.0,
+                                   c, j)
+                continue
+            lo = max(min(y0, y1), row_lo)
+            hi = min(max(y0, y1), row_hi)
+            if hi <= lo:
+                continue
+            r_first = math.floor(lo)
+            r_last = math.ceil(hi) - 1.0
+            rows = int(r_last - r_first) + 1
+            for t in range(rows):  # in the chain's direction, so entries stay in order
+                row = r_first + t if y1 > y0 else r_last - t
+                ya = max(lo, row)
+                yb = min(hi, row + 1.0)
+                xa = _x_at(x0, y0, x1, y1, ya)
+                xb = _x_at(x0, y0, x1, y1, yb)
+                n = _put_entry(entries, n, row, min(xa, xb), max(xa, xb), sign * (yb - ya),
+                               c, j)
+    return entries[:n]
 
 
 @kernel
-def _edge_pieces(x0, y0, x1, y1, width, height, pieces, rows, n, first_row, rows_wanted):
-    """Clip an edge to the canvas rows and columns and add its pieces.
+def _rows_order(entries, width):
+    """Order of the entries that can touch a pixel, by row then by clamped
+    xmin: (order, row_start, first_row)."""
+    n = entries.shape[0]
+    keep = np.empty(n, dtype=np.int64)
+    m = 0
+    r0 = 1 << 62
+    r1 = -1
+    for i in range(n):
+        if min(max(entries[i, _XMIN], 0.0), width) < width:
+            keep[m] = i
+            m += 1
+            r = int(entries[i, _ROW])
+            r0 = min(r0, r)
+            r1 = max(r1, r)
+    if m == 0:
+        return keep[:0], np.zeros(1, dtype=np.int64), 0
+    row_start = np.zeros(r1 - r0 + 2, dtype=np.int64)
+    for t in range(m):
+        row_start[int(entries[keep[t], _ROW]) - r0 + 1] += 1
+    for r in range(r1 - r0 + 1):
+        row_start[r + 1] += row_start[r]
+    fill = row_start[:-1].copy()
+    order = np.empty(m, dtype=np.int64)
+    for t in range(m):
+        r = int(entries[keep[t], _ROW]) - r0
+        order[fill[r]] = keep[t]
+        fill[r] += 1
+    for r in range(r1 - r0 + 1):  # by xmin within the row
+        a, b = row_start[r], row_start[r + 1]
+        ordered = True
+        for i in range(a + 1, b):
+            if entries[order[i], _XMIN] < entries[order[i - 1], _XMIN]:
+                ordered = False
+                break
+        if ordered:  # often, for chains met in x order (hatching, zigzags)
+            continue
+        if b - a > 32:
+            keys = np.empty(b - a)
+            for i in range(a, b):
+                keys[i - a] = entries[order[i], _XMIN]
+            order[a:b] = order[a:b][np.argsort(keys)]
+            continue
+        for i in range(a + 1, b):  # insertion: most rows hold a few entries
+            e = order[i]
+            key = entries[e, _XMIN]
+            k = i - 1
+            while k >= a and entries[order[k], _XMIN] > key:
+                order[k + 1] = order[k]
+                k -= 1
+            order[k + 1] = e
+    return order, row_start, r0
 
-    Parts left of x = 0 move onto it (they still wind every pixel); parts
-    right of the canvas wind no pixel of it and are dropped."""
+
+@kernel
+def _breakpoints(verts, chains, entries, e, row, out):
+    """(y, x) of chain entry e's vertices inside the row and its crossings of
+    the row's top and bottom, in the chain's order; returns the count."""
+    c = int(entries[e, _CHAIN])
+    n = 0
+    for j in range(int(entries[e, _E0]), int(entries[e, _E1]) + 1):
+        p, q = _edge_ends(verts, chains, c, j)
+        x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
+        if y0 == y1:
+            ya, yb = y0, y1
+            xa, xb = x0, x1
+        else:
+            ya = min(max(y0, row), row + 1.0)
+            yb = min(max(y1, row), row + 1.0)
+            xa = _x_at(x0, y0, x1, y1, ya)
+            xb = _x_at(x0, y0, x1, y1, yb)
+        if n == 0 or out[n - 1, 0] != ya or out[n - 1, 1] != xa:
+            out[n, 0] = ya
+            out[n, 1] = xa
+            n += 1
+        out[n, 0] = yb
+        out[n, 1] = xb
+        n += 1
+    return n
+
+
+@kernel(inline=True)
+def _x_of(points, n, y, upward, k):
+    """x of a monotone polyline points[:n] at y (scanning from index k), the
+    last one at y where it runs horizontally; (x, found, k)."""
+    while k + 1 < n:
+        ya, yb = points[k, 0], points[k + 1, 0]
+        inside = ya <= y <= yb if not upward else yb <= y <= ya
+        if inside:
+            if ya == yb:
+                return points[k + 1, 1], True, k
+            return _x_at(points[k, 1], ya, points[k + 1, 1], yb, y), True, k
+        k += 1
+    return 0.0, False, k
+
+
+@kernel
+def _cross(a, na, b, nb):
+    """Whether two y-monotone polylines (y, x) cross: x_a - x_b takes both
+    signs at the vertices of either (touching does not count)."""
+    up_a = a[na - 1, 0] < a[0, 0]
+    up_b = b[nb - 1, 0] < b[0, 0]
+    pos = False
+    neg = False
+    k = 0
+    for i in range(na):
+        x, ok, k = _x_of(b, nb, a[i, 0], up_b, 0)
+        if ok:
+            d = a[i, 1] - x
+            pos = pos or d > 0.0
+            neg = neg or d < 0.0
+    for i in range(nb):
+        x, ok, k = _x_of(a, na, b[i, 0], up_a, 0)
+        if ok:
+            d = x - b[i, 1]
+            pos = pos or d > 0.0
+            neg = neg or d < 0.0
+    return pos and neg
+
+
+@kernel
+def _safe_pair(verts, chains, entries, e, f, row, work_a, work_b):
+    """Case 3 of the module notes: two chains of opposite directions that do
+    not cross in the row."""
+    if chains[int(entries[e, _CHAIN]), _SIGN] == chains[int(entries[f, _CHAIN]), _SIGN]:
+        return False
+    if entries[e, _XMAX] < entries[f, _XMIN] or entries[f, _XMAX] < entries[e, _XMIN]:
+        return True
+    na = _breakpoints(verts, chains, entries, e, row, work_a)
+    nb = _breakpoints(verts, chains, entries, f, row, work_b)
+    return not _cross(work_a, na, work_b, nb)
+
+
+@kernel
+def _safe_strips(verts, chains, entries, order, first, last, row, wind):
+    """Case 4 of the module notes: every entry of the group is one edge
+    through the whole row, their x at the row's top and at its bottom are
+    both in the entries' order (so no two cross), and the windings between
+    them take two consecutive values.  Linear in the group's entries."""
+    top = -math.inf
+    bottom = -math.inf
+    w = wind
+    low = wind
+    high = wind
+    for i in range(first, last):
+        e = order[i]
+        if entries[e, _E0] != entries[e, _E1] or abs(entries[e, _HEIGHT]) != 1.0:
+            return False
+        p, q = _edge_ends(verts, chains, int(entries[e, _CHAIN]), int(entries[e, _E0]))
+        x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
+        xt = _x_at(x0, y0, x1, y1, row)
+        xb = _x_at(x0, y0, x1, y1, row + 1.0)
+        if xt < top or xb < bottom:
+            return False
+        top = xt
+        bottom = xb
+        w += entries[e, _HEIGHT]
+        low = min(low, w)
+        high = max(high, w)
+        if high - low > 1.0:
+            return False
+    return True
+
+
+@kernel
+def _row_pieces(x0, y0, x1, y1, row, width, pieces, n):
+    """The part of an edge in pixel row ``row``, clipped as scan.add_edge clips
+    (cut at x = 0 and x = width; left of 0 moved onto it, right of width
+    dropped), as pieces (xa, ya, xb, yb, sign) with row-local ya < yb."""
     if y0 == y1:
         return n
     sign = 1.0
     if y0 > y1:
         x0, y0, x1, y1 = x1, y1, x0, y0
         sign = -1.0
-    lo = max(0.0, float(first_row))
-    hi = min(height, float(first_row + rows_wanted.shape[0]))
-    if y1 <= lo or y0 >= hi:
+    lo = max(y0, row)
+    hi = min(y1, row + 1.0)
+    if hi <= lo:
         return n
-    if y0 < lo:
-        x0 = x0 + (x1 - x0) * ((lo - y0) / (y1 - y0))
-        y0 = lo
-    if y1 > hi:
-        x1 = x0 + (x1 - x0) * ((hi - y0) / (y1 - y0))
-        y1 = hi
-    if y1 <= y0:
-        return n
-    # Cut where the edge crosses x = 0 and x = width: at most three parts.
-    ca = y1
-    cb = y1
-    if (x0 - 0.0) * (x1 - 0.0) < 0.0:
-        ca = y0 + (y1 - y0) * ((0.0 - x0) / (x1 - x0))
+    ca = hi
+    cb = hi
+    if x0 * x1 < 0.0:
+        ca = min(max(y0 + (y1 - y0) * ((0.0 - x0) / (x1 - x0)), lo), hi)
     if (x0 - width) * (x1 - width) < 0.0:
-        cb = y0 + (y1 - y0) * ((width - x0) / (x1 - x0))
+        cb = min(max(y0 + (y1 - y0) * ((width - x0) / (x1 - x0)), lo), hi)
     if cb < ca:
         ca, cb = cb, ca
-    ya = y0
-    for yb in (ca, cb, y1):
+    ya = lo
+    for yb in (ca, cb, hi):
         if yb <= ya:
             continue
-        xa = x0 + (x1 - x0) * ((ya - y0) / (y1 - y0))
-        xb = x0 + (x1 - x0) * ((yb - y0) / (y1 - y0))
+        xa = _x_at(x0, y0, x1, y1, ya)
+        xb = _x_at(x0, y0, x1, y1, yb)
         xm = 0.5 * (xa + xb)
         if xm < width:
             if xm <= 0.0:
                 xa = xb = 0.0
-            n = _split_rows(pieces, rows, n, min(max(xa, 0.0), width), ya,
-                            min(max(xb, 0.0), width), yb, sign, first_row, rows_wanted)
+            if n < pieces.shape[0]:
+                pieces[n, 0] = min(max(xa, 0.0), width)
+                pieces[n, 1] = ya - row
+                pieces[n, 2] = min(max(xb, 0.0), width)
+                pieces[n, 3] = yb - row
+                pieces[n, 4] = sign
+            n += 1
         ya = yb
     return n
 
 
 @kernel(inline=True)
-def _x_at(pieces, p, y):
+def _piece_x(pieces, p, y):
     """x of piece p at row-local height y."""
     ya, yb = pieces[p, 1], pieces[p, 3]
     if yb <= ya:
@@ -121,16 +440,18 @@ def _x_at(pieces, p, y):
     return pieces[p, 0] + (pieces[p, 2] - pieces[p, 0]) * ((y - ya) / (yb - ya))
 
 
-@kernel
+@kernel(inline=True)
 def _verdict(w, evenodd):
+    """The fill rule on a winding number (a whole number: sums of +-1)."""
     if evenodd:
         return (int(w) & 1) == 1
     return w != 0.0
 
 
 @kernel(inline=True)
-def _insertion_sort(keys, values, m):
-    """Sort keys[:m] ascending, carrying values[:m] (rows here hold few)."""
+def _sort_by(keys, values, m):
+    """Sort keys[:m] ascending, carrying values[:m]; insertion sort, as the
+    orders change little from one sub-strip to the next."""
     for i in range(1, m):
         k = keys[i]
         v = values[i]
@@ -143,137 +464,355 @@ def _insertion_sort(keys, values, m):
         values[j + 1] = v
 
 
+@kernel(inline=True)
+def _put_cut(cut, col, m, xa, ya, xb, yb, sign):
+    if yb > ya:
+        cut[m, 0], cut[m, 1], cut[m, 2], cut[m, 3], cut[m, 4] = xa, ya, xb, yb, sign
+        col[m] = int(math.floor(0.5 * (xa + xb)))
+        m += 1
+    return m
+
+
 @kernel
-def _row_cells(pieces, idx, row, width, evenodd, cells, n, events, xs, ids):
-    """Exact cells of one row from its pieces (module notes), using the
-    work buffers events, xs, ids.  Returns (cells, n): the cell buffer
-    grows when the row needs more room."""
-    k = idx.shape[0]
-    events[0] = 0.0
-    events[1] = 1.0
-    e = 2
-    for a in range(k):
-        pa = idx[a]
-        events[e] = pieces[pa, 1]
-        events[e + 1] = pieces[pa, 3]
+def _by_column(pieces, k, col0, col1, cut, col, out, count):
+    """The pieces cut at every integer x into pieces within one pixel column,
+    into out[:m], column c's being out[count[c - col0]:count[c - col0 + 1]]
+    (a piece's column is that of its middle, as scan._row_piece assigns it);
+    ``cut`` and ``col`` are scratch.  The buffers must hold sum(|dx| + 2)
+    rows and col1 - col0 + 2 columns.  Returns m."""
+    m = 0
+    for p in range(k):
+        xa, ya, xb, yb, sign = pieces[p, 0], pieces[p, 1], pieces[p, 2], pieces[p, 3], pieces[p, 4]
+        x0, y0 = xa, ya
+        if xb > xa:
+            x = math.floor(xa) + 1.0
+            while x < xb:
+                y = min(max(ya + (yb - ya) * ((x - xa) / (xb - xa)), y0), yb)
+                m = _put_cut(cut, col, m, x0, y0, x, y, sign)
+                x0, y0 = x, y
+                x += 1.0
+        elif xb < xa:
+            x = math.ceil(xa) - 1.0
+            while x > xb:
+                y = min(max(ya + (yb - ya) * ((x - xa) / (xb - xa)), y0), yb)
+                m = _put_cut(cut, col, m, x0, y0, x, y, sign)
+                x0, y0 = x, y
+                x -= 1.0
+        m = _put_cut(cut, col, m, x0, y0, xb, yb, sign)
+    columns = col1 - col0 + 1
+    count[:columns + 1] = 0
+    for i in range(m):
+        count[min(max(col[i], col0), col1) - col0 + 1] += 1
+    for c in range(columns):
+        count[c + 1] += count[c]
+    for i in range(m):  # a counting sort by column, using col as the fill pointers
+        col[i] = min(max(col[i], col0), col1) - col0
+    for i in range(m):
+        c = col[i]
+        out[count[c]] = cut[i]
+        count[c] += 1
+    for c in range(columns, 0, -1):  # count[c] now ends column c: shift back to starts
+        count[c] = count[c - 1]
+    count[0] = 0
+    return m
+
+
+@kernel
+def _events(pieces, a, b, profile_y, pb, events):
+    """Sub-strip boundaries of pieces[a:b] in one pixel column: 0, 1, every
+    piece end, every step of the winding entering from the left, and every
+    crossing of two pieces.  Returns (events, count), sorted, grown as needed."""
+    k = b - a
+    need = 2 * k + pb + 2 + k * (k - 1) // 2
+    if need > events.shape[0]:
+        events = np.empty(2 * need)
+    e = 0
+    events[e] = 0.0
+    events[e + 1] = 1.0
+    e += 2
+    for i in range(pb):
+        events[e] = profile_y[i]
+        e += 1
+    for p in range(a, b):
+        events[e] = pieces[p, 1]
+        events[e + 1] = pieces[p, 3]
         e += 2
-        for b in range(a + 1, k):
-            pb = idx[b]
-            lo = max(pieces[pa, 1], pieces[pb, 1])
-            hi = min(pieces[pa, 3], pieces[pb, 3])
+        for q in range(p + 1, b):
+            lo = max(pieces[p, 1], pieces[q, 1])
+            hi = min(pieces[p, 3], pieces[q, 3])
             if hi <= lo:
                 continue
-            da = _x_at(pieces, pa, lo) - _x_at(pieces, pb, lo)
-            db = _x_at(pieces, pa, hi) - _x_at(pieces, pb, hi)
-            if da * db < 0.0 and e < events.shape[0]:  # they swap order: a crossing
+            da = _piece_x(pieces, p, lo) - _piece_x(pieces, q, lo)
+            db = _piece_x(pieces, p, hi) - _piece_x(pieces, q, hi)
+            if da * db < 0.0:  # they swap order: a crossing
                 events[e] = lo + (hi - lo) * (da / (da - db))
                 e += 1
-    _insertion_sort(events, ids, e)  # ids only rides along here
-    # Room: a piece cut into sub-strips makes at most its columns plus one
-    # cell per sub-strip.
-    need = n + 16
-    for a in range(k):
-        need += int(abs(pieces[idx[a], 2] - pieces[idx[a], 0])) + 2 + e
-    if need > cells.shape[0]:
-        grown = np.empty((max(need, 2 * cells.shape[0]), 4))
-        grown[:n] = cells[:n]
-        cells = grown
-    for s in range(e - 1):
-        y0 = events[s]
-        y1 = events[s + 1]
-        if y1 - y0 <= 1e-12:
-            continue
-        ym = 0.5 * (y0 + y1)
-        m = 0
-        for a in range(k):
-            p = idx[a]
-            if pieces[p, 1] <= ym <= pieces[p, 3] and pieces[p, 3] > pieces[p, 1]:
-                xs[m] = _x_at(pieces, p, ym)
-                ids[m] = p
-                m += 1
-        _insertion_sort(xs, ids, m)
-        w = 0.0
-        for t in range(m):
-            p = ids[t]
-            w_new = w + pieces[p, 4]
-            inside = _verdict(w, evenodd)
-            if inside != _verdict(w_new, evenodd):
-                sign = -1.0 if inside else 1.0
-                n = _row_piece(_x_at(pieces, p, y0), y0, _x_at(pieces, p, y1), y1, row, sign,
-                               width, cells, n)
-            w = w_new
-    return cells, n
-
-
-@kernel
-def exact_cells(verts, starts, width, height, evenodd, first_row, rows_wanted):
-    """Cells (col, row, cover, area) of the region closed polylines fill
-    under the rule, exact where pieces overlap (module notes), and True;
-    or no cells and False when a row holds more than MAX_ROW_PIECES pieces
-    (the caller keeps plain accumulation then).  Only the rows r with
-    rows_wanted[r - first_row] are cut; the others are left out."""
-    size = 64
-    lo = float(first_row)
-    hi = float(first_row + rows_wanted.shape[0])
-    for c in range(starts.shape[0] - 1):
-        for i in range(starts[c], starts[c + 1]):
-            j = i + 1 if i + 1 < starts[c + 1] else starts[c]
-            top = max(min(verts[i, 1], verts[j, 1]), lo)
-            bottom = min(max(verts[i, 1], verts[j, 1]), hi)
-            if bottom >= top:
-                size += 3 * (int(bottom - top) + 3)
-    pieces = np.empty((size, 5))
-    rows = np.empty(size, dtype=np.int64)
-    n = 0
-    for c in range(starts.shape[0] - 1):
-        a = starts[c]
-        b = starts[c + 1]
-        if b - a < 2:
-            continue
-        for i in range(a, b):
-            j = i + 1 if i + 1 < b else a
-            n = _edge_pieces(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1], width,
-                             height, pieces, rows, n, first_row, rows_wanted)
-    n = min(n, size)
-    # Pieces by row (a counting sort), then each row on its own.
-    if n == 0:
-        return np.empty((0, 4)), True
-    r0 = rows[:n].min()
-    r1 = rows[:n].max()
-    count = np.zeros(r1 - r0 + 2, dtype=np.int64)
-    for i in range(n):
-        count[rows[i] - r0 + 1] += 1
-    for r in range(r1 - r0 + 1):
-        count[r + 1] += count[r]
-    fill = count[:-1].copy()
-    order = np.empty(n, dtype=np.int64)
-    for i in range(n):
-        r = rows[i] - r0
-        order[fill[r]] = i
-        fill[r] += 1
-    kmax = 0
-    for r in range(r1 - r0 + 1):
-        if not _wanted(r0 + r, first_row, rows_wanted):
-            continue
-        k = count[r + 1] - count[r]
-        if k > MAX_ROW_PIECES:
-            return np.empty((0, 4)), False
-        kmax = max(kmax, k)
-    events = np.empty(2 + 2 * kmax + kmax * (kmax - 1) // 2)
-    xs = np.empty(kmax + 1)
-    ids = np.empty(events.shape[0], dtype=np.int64)
-    cells = np.empty((4 * n + 64, 4))
-    m = 0
-    for r in range(r1 - r0 + 1):
-        idx = order[count[r]:count[r + 1]]
-        if idx.shape[0] == 0 or not _wanted(r0 + r, first_row, rows_wanted):
-            continue
-        cells, m = _row_cells(pieces, idx, float(r0 + r), width, evenodd, cells, m, events,
-                              xs, ids)
-    return cells[:m], True
+    for i in range(1, e):  # insertion sort: columns hold few events, mostly in order
+        v = events[i]
+        j = i - 1
+        while j >= 0 and events[j] > v:
+            events[j + 1] = events[j]
+            j -= 1
+        events[j + 1] = v
+    return events, e
 
 
 @kernel(inline=True)
-def _wanted(row, first_row, rows_wanted):
-    i = row - first_row
-    return 0 <= i < rows_wanted.shape[0] and rows_wanted[i]
+def _put_shift(cells, n, col, row, delta):
+    """A cell that shifts the running value of the row by delta from column col
+    on (a vertical piece on the column's left edge: area = cover)."""
+    cells[n, 0] = col
+    cells[n, 1] = row
+    cells[n, 2] = delta
+    cells[n, 3] = delta
+    return n + 1
+
+
+@kernel
+def _profile_add(fw, pb, pieces, a, b):
+    """The winding steps entering the next column: the current ones (fw[2]
+    the heights, fw[3] the value from each on, 0 before the first) plus the
+    pieces pieces[a:b] (their sign over their height), merged, in place;
+    fw[4] and fw[5] are scratch.  Returns the new count."""
+    ys, dv = fw[4], fw[5]
+    m = 0
+    for p in range(a, b):
+        ys[m], dv[m] = pieces[p, 1], pieces[p, 4]
+        ys[m + 1], dv[m + 1] = pieces[p, 3], -pieces[p, 4]
+        m += 2
+    _sort_by(ys, dv, m)
+    prof_y, prof_v = fw[2], fw[3]
+    # Merge the old steps (deltas from prof_v) and the new ones, from the end
+    # of the buffers (they hold 2 (b - a) + pb more) so nothing is overwritten.
+    total = pb + m
+    i = pb - 1
+    j = m - 1
+    t = total - 1
+    while t >= 0:
+        if j < 0 or (i >= 0 and prof_y[i] >= ys[j]):
+            prof_y[t] = prof_y[i]
+            prof_v[t] = prof_v[i] - (prof_v[i - 1] if i > 0 else 0.0)
+            i -= 1
+        else:
+            prof_y[t] = ys[j]
+            prof_v[t] = dv[j]
+            j -= 1
+        t -= 1
+    # Deltas to values, equal heights merged, steps of no change dropped.
+    out = 0
+    value = 0.0
+    t = 0
+    while t < total:
+        y = prof_y[t]
+        while t < total and prof_y[t] == y:
+            value += prof_v[t]
+            t += 1
+        if value != (prof_v[out - 1] if out > 0 else 0.0):
+            prof_y[out] = y
+            prof_v[out] = value
+            out += 1
+    return out
+
+
+@kernel(inline=True)
+def _profile_at(fw, pb, y):
+    value = 0.0
+    for i in range(pb):
+        if fw[2, i] > y:
+            break
+        value = fw[3, i]
+    return value
+
+
+@kernel
+def _resolve_group(pieces, k, wind, wind_out, row, col0, col1, width, evenodd, cells, n,
+                   events, cut, col, colp, count, fw, iw):
+    """Correction cells for one group (module notes), one pixel column at a
+    time: the winding entering a column from the left is the group's plus
+    the steps the pieces to its left make (a short profile in y), so each
+    column's sub-strips involve only its own pieces.  Emits unit cells of the
+    filled region's boundary, cancels the group's accumulated cells, and
+    shifts from the winding ``wind`` on its left to its verdict and, after
+    col1, from the verdict of ``wind_out`` back to it.  ``events`` to
+    ``iw`` are work buffers, big enough (see _work).  Returns (cells, n,
+    events)."""
+    m = _by_column(pieces, k, col0, col1, cut, col, colp, count)
+    pb = 0
+    xs, starts_y = fw[0], fw[1]
+    ids, by_start = iw[0], iw[1]
+    if n + 4 + 2 * k + 2 * m > cells.shape[0]:
+        grown = np.empty((2 * (n + 4 + 2 * k + 2 * m) + 64, 4))
+        grown[:n] = cells[:n]
+        cells = grown
+    n = _put_shift(cells, n, col0, row, (1.0 if _verdict(wind, evenodd) else 0.0) - wind)
+    for c in range(col1 - col0 + 1):
+        a, b = count[c], count[c + 1]
+        if a == b and pb == 0:
+            continue
+        events, e = _events(colp, a, b, fw[2], pb, events)
+        if n + (b - a) * e + 4 > cells.shape[0]:
+            grown = np.empty((2 * (n + (b - a) * e) + 64, 4))
+            grown[:n] = cells[:n]
+            cells = grown
+        # The column's pieces by start; the active ones kept in x order from
+        # one sub-strip to the next (an order changes only where pieces cross).
+        for p in range(a, b):
+            starts_y[p - a] = colp[p, 1]
+            by_start[p - a] = p
+        _sort_by(starts_y, by_start, b - a)
+        nxt = 0
+        active = 0
+        for s in range(e - 1):
+            y0 = events[s]
+            y1 = events[s + 1]
+            if y1 - y0 <= 1e-12:
+                continue
+            ym = 0.5 * (y0 + y1)
+            kept = 0
+            for t in range(active):
+                if colp[ids[t], 3] >= ym:
+                    ids[kept] = ids[t]
+                    kept += 1
+            active = kept
+            while nxt < b - a and starts_y[nxt] <= ym:
+                p = by_start[nxt]
+                nxt += 1
+                if colp[p, 3] >= ym and colp[p, 3] > colp[p, 1]:
+                    ids[active] = p
+                    active += 1
+            for t in range(active):
+                xs[t] = _piece_x(colp, ids[t], ym)
+            _sort_by(xs, ids, active)
+            w = wind + _profile_at(fw, pb, ym)
+            inside = _verdict(w, evenodd)
+            for t in range(active):
+                p = ids[t]
+                w += colp[p, 4]
+                now = _verdict(w, evenodd)
+                if now != inside:
+                    n = _row_piece(_piece_x(colp, p, y0), y0, _piece_x(colp, p, y1), y1, row,
+                                   1.0 if now else -1.0, width, cells, n)
+                inside = now
+        pb = _profile_add(fw, pb, colp, a, b)
+    for p in range(k):
+        n = _row_piece(pieces[p, 0], pieces[p, 1], pieces[p, 2], pieces[p, 3], row,
+                       -pieces[p, 4], width, cells, n)
+    if col1 + 1.0 < width:
+        out = 1.0 if _verdict(wind_out, evenodd) else 0.0
+        n = _put_shift(cells, n, col1 + 1.0, row, wind_out - out)
+    return cells, n, events
+
+
+@kernel
+def _work(pieces, k, col0, col1, cut, col, colp, count, fw, iw):
+    """The work buffers of _resolve_group, grown to fit this group."""
+    rows = 4
+    for p in range(k):
+        rows += int(abs(pieces[p, 2] - pieces[p, 0])) + 2
+    if rows > cut.shape[0]:
+        size = max(rows, 2 * cut.shape[0])
+        cut = np.empty((size, 5))
+        colp = np.empty((size, 5))
+        col = np.empty(size, dtype=np.int64)
+    if col1 - col0 + 2 > count.shape[0]:
+        count = np.empty(max(col1 - col0 + 2, 2 * count.shape[0]), dtype=np.int64)
+    if 2 * rows + 4 > fw.shape[1]:
+        size = max(2 * rows + 4, 2 * fw.shape[1])
+        fw = np.empty((6, size))
+        iw = np.empty((2, size), dtype=np.int64)
+    return cut, col, colp, count, fw, iw
+
+
+@kernel(inline=True)
+def _column(x, width):
+    return math.floor(min(max(x, 0.0), width))
+
+
+@kernel
+def _group_pieces(verts, chains, entries, order, first, last, row, width, pieces):
+    """The pieces of entries order[first:last] in the row; (pieces, count),
+    the buffer grown when needed."""
+    while True:
+        k = 0
+        for i in range(first, last):
+            e = order[i]
+            c = int(entries[e, _CHAIN])
+            for j in range(int(entries[e, _E0]), int(entries[e, _E1]) + 1):
+                p, q = _edge_ends(verts, chains, c, j)
+                k = _row_pieces(verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1], row,
+                                width, pieces, k)
+        if k <= pieces.shape[0]:
+            return pieces, k
+        pieces = np.empty((2 * k, 5))
+
+
+@kernel
+def resolve_overlaps(verts, starts, cells, width, height, evenodd):
+    """``cells`` (scan.polylines_to_cells of these closed polylines) with the
+    corrections of every group where accumulation may be wrong appended
+    (module notes): their sum is the exact area of the filled region in
+    every pixel.  Returns ``cells`` itself when no group needs it."""
+    fixes = overlap_fixes(verts, starts, width, 0.0, height, evenodd)
+    if fixes.shape[0] == 0:
+        return cells
+    return np.concatenate((cells, fixes))
+
+
+@kernel
+def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
+    """The correction cells of resolve_overlaps in the rows [row_lo, row_hi)
+    only (integers; kernels/bands.py resolves a band at a time)."""
+    chains = monotone_chains(verts, starts)
+    if chains.shape[0] < 2:
+        return np.empty((0, 4))
+    entries = chain_entries(verts, chains, row_lo, row_hi)
+    order, row_start, r0 = _rows_order(entries, width)
+    longest = 1
+    for i in range(entries.shape[0]):
+        longest = max(longest, int(entries[i, _E1] - entries[i, _E0]) + 1)
+    work_a = np.empty((2 * longest + 2, 2))
+    work_b = np.empty((2 * longest + 2, 2))
+    pieces = np.empty((64, 5))
+    events = np.empty(256)
+    cut = np.empty((256, 5))
+    colp = np.empty((256, 5))
+    col = np.empty(256, dtype=np.int64)
+    count = np.empty(64, dtype=np.int64)
+    fw = np.empty((6, 512))
+    iw = np.empty((2, 512), dtype=np.int64)
+    fixes = np.empty((0, 4))
+    n = 0
+    for r in range(row_start.shape[0] - 1):
+        row = float(r0 + r)
+        wind = 0.0
+        i = row_start[r]
+        end = row_start[r + 1]
+        while i < end:
+            first = i
+            col0 = _column(entries[order[i], _XMIN], width)
+            col1 = _column(entries[order[i], _XMAX], width)
+            height_sum = entries[order[i], _HEIGHT]
+            i += 1
+            while i < end and _column(entries[order[i], _XMIN], width) <= col1:
+                col1 = max(col1, _column(entries[order[i], _XMAX], width))
+                height_sum += entries[order[i], _HEIGHT]
+                i += 1
+            count_in = i - first
+            safe = count_in == 1 or (count_in == 2 and _safe_pair(
+                verts, chains, entries, order[first], order[first + 1], row, work_a, work_b))
+            if not safe and count_in > 2:
+                safe = _safe_strips(verts, chains, entries, order, first, i, row, round(wind))
+            k = 0
+            if not safe:
+                pieces, k = _group_pieces(verts, chains, entries, order, first, i, row, width,
+                                          pieces)
+            if not safe and k <= MAX_GROUP_PIECES:
+                c0, c1 = int(col0), int(col1)
+                cut, col, colp, count, fw, iw = _work(pieces, k, c0, c1, cut, col, colp, count,
+                                                      fw, iw)
+                fixes, n, events = _resolve_group(pieces, k, round(wind),
+                                                  round(wind + height_sum), row, c0, c1,
+                                                  width, evenodd, fixes, n, events, cut, col,
+                                                  colp, count, fw, iw)
+            wind += height_sum
+    return fixes[:n]

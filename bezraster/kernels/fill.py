@@ -15,15 +15,14 @@ from ._jit import kernel
 from .bands import BAND_CELLS, banded_spans
 from .composite import composite_spans
 from .dash import dash_count, dash_polylines
-from .exact import exact_cells
-from .flatten import flatten_path_measured, flatten_path_sized
+from .exact import resolve_overlaps
+from .flatten import flatten_path_measured, flatten_path_sized, hairline_axes
 from .outline import (REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_outline,
                       bounded_pen, shed_outside)
 from .scan import cell_bound, cells_of, cells_to_spans
 
-#: Paths with more cells than this keep plain accumulation even where they
-#: overlap: the exact cut costs O(k^2) in the pieces k of a row, and paths
-#: this large are mostly many crossings (one 10000-cubic scribble, say).
+#: Banded paths (kernels/bands.py) keep their cells for the exact overlap
+#: cut while they have made at most this many.
 EXACT_MAX_CELLS = 200_000
 
 #: How far outside the canvas curves are still subdivided finely (pixels).
@@ -60,7 +59,7 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
 def fill_polylines(verbs, points, width, height, tol):
     """The flattened contours of a path to fill (culled to the canvas)."""
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
-    verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip, False)
+    verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip)
     return verts, starts
 
 
@@ -91,28 +90,13 @@ def draw_polygons(verts, starts, width, height, evenodd, antialias, pixels, colo
 
 @kernel
 def resolved_spans(verts, starts, cells, width, height, evenodd, antialias, scratch):
-    """Spans of accumulated cells; in the rows where that finds parts of the
-    path overlapping (a winding above 1) and the rows either side, spans of
-    the exactly cut region instead (kernels/exact.py), for paths of at most
-    EXACT_MAX_CELLS cells."""
-    pos, cov, scratch, hot = cells_to_spans(cells, width, evenodd, scratch)
-    if not antialias or hot.shape[0] == 0 or cells.shape[0] > EXACT_MAX_CELLS:
-        return pos, cov, scratch
-    first = hot.min() - 1
-    wanted = np.zeros(hot.max() + 2 - first, dtype=np.bool_)
-    for h in hot:
-        wanted[h - first - 1] = True
-        wanted[h - first] = True
-        wanted[h - first + 1] = True
-    exact, ok = exact_cells(verts, starts, width, height, evenodd, first, wanted)
-    if not ok:
-        return pos, cov, scratch
-    epos, ecov, scratch, _ = cells_to_spans(exact, width, False, scratch)
-    keep = np.empty(pos.shape[0], dtype=np.bool_)
-    for i in range(pos.shape[0]):
-        r = pos[i, 0] - first
-        keep[i] = not (0 <= r < wanted.shape[0] and wanted[r])
-    return np.concatenate((pos[keep], epos)), np.concatenate((cov[keep], ecov)), scratch
+    """Spans of the accumulated cells, corrected where parts of the path
+    overlap so that every pixel gets the exact area of the filled region
+    (kernels/exact.py)."""
+    if antialias:
+        cells = resolve_overlaps(verts, starts, cells, width, height, evenodd)
+    pos, cov, scratch, _ = cells_to_spans(cells, width, evenodd, scratch)
+    return pos, cov, scratch
 
 
 @kernel
@@ -160,12 +144,15 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
     at least how many).  ``corners``: the canvas's corners in user space,
     to bound pens far wider than it (kernels/outline.py), or none.
     """
-    # Tangent stubs orient caps and joins; a hairline has neither (Skia draws
-    # its segments, chords included, as they come).  Culled pieces keep
-    # their arc lengths for the dashes (kernels/dash.py).
+    # Caps and corner joins are built on the curves' true end tangents (data
+    # beside the points); a hairline has neither (Skia draws its segments,
+    # chords included, as they come), and its curves are cut where the
+    # device-space minor axis switches.  Culled pieces keep their arc
+    # lengths for the dashes (kernels/dash.py).
     dashed = pattern.shape[0] > 0
-    verts, starts, corner, closed, lengths, ok = flatten_path_measured(
-        verbs, points, tol, clip, not hairline, dashed, budget // 2)
+    axes = hairline_axes(matrix) if hairline else np.zeros((0, 2))
+    verts, starts, corner, closed, tangent, lengths, ok = flatten_path_measured(
+        verbs, points, tol, clip, not hairline, axes, dashed, budget // 2)
     if not ok:
         return np.empty((0, 2)), np.zeros(1, dtype=np.int64), REFUSED_CENTRE, budget // 2 + 1.0
     begin = starts[:-1]
@@ -174,8 +161,9 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
         dashes = dash_count(verts, starts, closed, pattern, lengths)
         if dashes > max_dashes:
             return np.empty((0, 2)), np.zeros(1, dtype=np.int64), REFUSED_DASHES, dashes
-        verts, corner, begin, end = dash_polylines(verts, starts, corner, closed, pattern,
-                                                   phase, dashes, lengths)
+        verts, corner, tangent, begin, end = dash_polylines(verts, starts, corner, tangent,
+                                                            closed, pattern, phase, dashes,
+                                                            lengths)
         closed = np.zeros(begin.shape[0], dtype=np.uint8)
         if verts.shape[0] > budget // 2:
             return (np.empty((0, 2)), np.zeros(1, dtype=np.int64), REFUSED_CENTRE,
@@ -185,8 +173,9 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
     else:
         r = bounded_pen(points, corners, verts, corner, begin, end, closed, r, join,
                         miter_limit, tol)
-    outline, ostarts, over = bounded_outline(verts, corner, begin, end, closed, r, join, cap,
-                                             miter_limit, tol, hairline, extend, budget)
+    outline, ostarts, over = bounded_outline(verts, corner, tangent, begin, end, closed, r,
+                                             join, cap, miter_limit, tol, hairline, extend,
+                                             budget)
     if over > 0:
         return outline, ostarts, REFUSED_OUTLINE, float(over)
     if hairline:

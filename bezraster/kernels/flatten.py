@@ -122,6 +122,19 @@ def _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n):
     return n + 1
 
 
+@kernel(inline=True)
+def _de_casteljau(x0, y0, x1, y1, x2, y2, x3, y3, t):
+    """A cubic split at t: the left half's inner controls (ab, p), the point
+    m, and the right half's inner controls (q, cd)."""
+    abx, aby = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+    bcx, bcy = x1 + t * (x2 - x1), y1 + t * (y2 - y1)
+    cdx, cdy = x2 + t * (x3 - x2), y2 + t * (y3 - y2)
+    px, py = abx + t * (bcx - abx), aby + t * (bcy - aby)
+    qx, qy = bcx + t * (cdx - bcx), bcy + t * (cdy - bcy)
+    mx, my = px + t * (qx - px), py + t * (qy - py)
+    return abx, aby, px, py, mx, my, qx, qy, cdx, cdy
+
+
 @kernel
 def _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol):
     """Record the arc length of a culled cubic at its end vertex n."""
@@ -176,12 +189,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
             continue
         # de Casteljau at t = floor(count / 2) / count.
         t = (count // 2) / count
-        abx, aby = ax + t * (bx - ax), ay + t * (by - ay)
-        bcx, bcy = bx + t * (cx - bx), by + t * (cy - by)
-        cdx, cdy = cx + t * (dx - cx), cy + t * (dy - cy)
-        ux, uy = abx + t * (bcx - abx), aby + t * (bcy - aby)
-        vx, vy = bcx + t * (cdx - bcx), bcy + t * (cdy - bcy)
-        mx, my = ux + t * (vx - ux), uy + t * (vy - uy)
+        abx, aby, ux, uy, mx, my, vx, vy, cdx, cdy = _de_casteljau(ax, ay, bx, by, cx, cy, dx,
+                                                                   dy, t)
         # Right piece below the left so that the left comes out first.
         stack[sp, 0], stack[sp, 1] = mx, my
         stack[sp, 2], stack[sp, 3] = vx, vy
@@ -291,7 +300,134 @@ def flatten_bezier(xs, ys, tol, clip, out, n, lengths):
 
 
 @kernel
-def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangents, lengths):
+def _roots_in_unit(c0, c1, c2, cuts, k):
+    """Append the roots in (0, 1) of the quadratic with Bernstein coefficients
+    c0, c1, c2 to cuts[k:]; returns the new count."""
+    a = c0 - 2.0 * c1 + c2
+    b = 2.0 * (c1 - c0)
+    c = c0
+    if a == 0.0:
+        if b != 0.0 and 0.0 < -c / b < 1.0:
+            cuts[k] = -c / b
+            k += 1
+        return k
+    disc = b * b - 4.0 * a * c
+    if disc < 0.0:
+        return k
+    root = math.sqrt(disc)
+    q = -0.5 * (b + (root if b >= 0.0 else -root))  # the stable pair of roots
+    for t in (q / a, c / q if q != 0.0 else -1.0):
+        if 0.0 < t < 1.0:
+            cuts[k] = t
+            k += 1
+    return k
+
+
+@kernel
+def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, cuts,
+                lengths):
+    """flatten_cubic, after cutting the cubic where a . B'(t) = 0 for each row
+    a of ``axes`` (B'(t) is a quadratic: at most two cuts per row)."""
+    k = 0
+    for i in range(axes.shape[0]):
+        ax, ay = axes[i, 0], axes[i, 1]
+        k = _roots_in_unit(ax * (x1 - x0) + ay * (y1 - y0), ax * (x2 - x1) + ay * (y2 - y1),
+                           ax * (x3 - x2) + ay * (y3 - y2), cuts, k)
+    if k == 0:
+        return flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths)
+    cuts[:k].sort()
+    done = 0.0
+    for i in range(k + 1):
+        t = cuts[i] if i < k else 1.0
+        if t - done <= 1e-12:
+            continue
+        # Split off [done, t] of the original: (t - done) / (1 - done) of what is left.
+        u = (t - done) / (1.0 - done) if i < k else 1.0
+        abx, aby, px, py, mx, my, qx, qy, cdx, cdy = _de_casteljau(x0, y0, x1, y1, x2, y2,
+                                                                   x3, y3, u)
+        if i == k:
+            mx, my = x3, y3
+        n = flatten_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, lengths)
+        if n < 0:
+            return n
+        x0, y0, x1, y1, x2, y2 = mx, my, qx, qy, cdx, cdy
+        done = t
+    return n
+
+
+@kernel(inline=True)
+def _same_side(ax, ay, bx, by, px, py, qx, qy):
+    """Whether P and Q lie on the same side of line AB (or on it)."""
+    lx, ly = bx - ax, by - ay
+    return (lx * (py - ay) - ly * (px - ax)) * (lx * (qy - ay) - ly * (qx - ax)) >= 0.0
+
+
+@kernel(inline=True)
+def _speed2(x0, y0, x1, y1, x2, y2, x3, y3, t):
+    """|B'(t) / 3|^2 of a cubic."""
+    u = 1.0 - t
+    dx = u * u * (x1 - x0) + 2.0 * u * t * (x2 - x1) + t * t * (x3 - x2)
+    dy = u * u * (y1 - y0) + 2.0 * u * t * (y2 - y1) + t * t * (y3 - y2)
+    return dx * dx + dy * dy
+
+
+#: Samples of the speed searched for a cusp's minimum (then refined).
+CUSP_SAMPLES = 32
+
+
+@kernel
+def cusp_parameter(x0, y0, x1, y1, x2, y2, x3, y3):
+    """t in (0, 1) where a cubic has a cusp as Skia's stroker finds one
+    (SkFindCubicCusp: its control legs cross and its derivative nearly
+    vanishes, |B'/3|^2 below 1e-8 of the summed squared legs), or -1.
+    Skia draws a circle of the pen's radius there; so does bezraster."""
+    if (x0 == x1 and y0 == y1) or (x2 == x3 and y2 == y3):
+        return -1.0
+    if (_same_side(x2, y2, x3, y3, x0, y0, x1, y1)
+            or _same_side(x0, y0, x1, y1, x2, y2, x3, y3)):
+        return -1.0
+    precision = 1e-8 * ((x1 - x0) ** 2 + (y1 - y0) ** 2 + (x2 - x1) ** 2 + (y2 - y1) ** 2
+                        + (x3 - x2) ** 2 + (y3 - y2) ** 2)
+    prev = _speed2(x0, y0, x1, y1, x2, y2, x3, y3, 0.0)
+    here = _speed2(x0, y0, x1, y1, x2, y2, x3, y3, 1.0 / CUSP_SAMPLES)
+    for i in range(1, CUSP_SAMPLES):
+        nxt = _speed2(x0, y0, x1, y1, x2, y2, x3, y3, (i + 1.0) / CUSP_SAMPLES)
+        if here <= prev and here <= nxt:  # a minimum near t = i / n: golden section
+            lo, hi = (i - 1.0) / CUSP_SAMPLES, (i + 1.0) / CUSP_SAMPLES
+            for _ in range(48):
+                a = lo + 0.381966 * (hi - lo)
+                b = lo + 0.618034 * (hi - lo)
+                if (_speed2(x0, y0, x1, y1, x2, y2, x3, y3, a)
+                        < _speed2(x0, y0, x1, y1, x2, y2, x3, y3, b)):
+                    hi = b
+                else:
+                    lo = a
+            t = 0.5 * (lo + hi)
+            if 0.0 < t < 1.0 and _speed2(x0, y0, x1, y1, x2, y2, x3, y3, t) < precision:
+                return t
+        prev, here = here, nxt
+    return -1.0
+
+
+@kernel
+def _cusp_halves(x0, y0, x1, y1, x2, y2, x3, y3, t, tol, clip, stack, out, n, axes, cuts,
+                 corner, lengths):
+    """A cubic flattened in two halves split at its cusp t, the vertex at the
+    cusp marked 2 in ``corner`` (kernels/stroke.py draws a dot there)."""
+    abx, aby, px, py, mx, my, qx, qy, cdx, cdy = _de_casteljau(x0, y0, x1, y1, x2, y2, x3, y3,
+                                                               t)
+    n = split_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, axes, cuts,
+                    lengths)
+    if n < 0:
+        return n
+    corner[n - 1] = 2
+    return split_cubic(mx, my, qx, qy, cdx, cdy, x3, y3, tol, clip, stack, out, n, axes, cuts,
+                       lengths)
+
+
+@kernel
+def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent, axes,
+                 lengths):
     """Flatten a whole path (verb codes of bezraster.path) into ``out``.
 
     Writes vertices into ``out`` (cap, 2) and contour start rows into
@@ -302,23 +438,33 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangents
     For the stroker: ``corner`` (cap,) uint8, all zero on entry, gets 1 at
     every vertex that ends a path segment (where the user's join applies;
     the other vertices are interior to a flattened curve), and ``closed``
-    (len(verbs) + 1,) gets 1 for each contour that ends with CLOSE.
+    (len(verbs) + 1,) gets 1 for each contour that ends with CLOSE.  With
+    tangents wanted (strokes), a cubic with a cusp (cusp_parameter) is
+    flattened in two halves and the vertex at the cusp gets 2.
 
-    ``tangents`` (strokes): each curve also gets a vertex a hair's breadth
-    along its true tangent after its start and before its end (see
-    _insert_tangent_vertices), so that caps and corner joins are built on
-    the curve's tangents rather than on its first and last chords, which
-    are off by half a chord's turn (0.3 px at the corners of a 12 px pen).
+    ``tangent`` (cap, 4), all zero on entry, or (0, 4) when not wanted: at
+    the vertices where a curve starts or ends, the curve's true unit tangent
+    there (columns 0-1: arriving, 2-3: leaving).  Caps and corner joins are
+    built on these rather than on the first and last chords, which are off
+    by half a chord's turn (0.3 px at the corners of a 12 px pen); zero
+    means "the chord's own direction" (lines, and vertices inside curves).
+
+    ``axes`` (k, 2), usually (0, 2): quadratics and cubics are first cut where
+    a . B'(t) = 0 for a row a (see split_cubic), so that no chord straddles
+    those directions (hairlines: where the device-space tangent is at 45
+    degrees and the minor axis switches).
 
     ``lengths``: the arc lengths of culled pieces (module notes), or empty.
     """
     stack = np.empty((_STACK, 9))
+    cuts = np.empty(2 * axes.shape[0] + 2)
     n_contours = 0
     n = 0
     p = 0
     cx = 0.0
     cy = 0.0
     cap = out.shape[0]
+    want = tangent.shape[0] > 0
     for verb in verbs:
         if verb == 0:  # MOVE
             cx = points[p, 0]
@@ -351,11 +497,19 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangents
             qx, qy = points[p, 0], points[p, 1]
             x, y = points[p + 1, 0], points[p + 1, 1]
             p += 2
-            n = flatten_quad(cx, cy, qx, qy, x, y, tol, clip, stack, out, n, lengths)
+            n = split_cubic(cx, cy, (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0,
+                            (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0, x, y, tol, clip,
+                            stack, out, n, axes, cuts, lengths)
         elif verb == 3:
             x, y = points[p + 2, 0], points[p + 2, 1]
-            n = flatten_cubic(cx, cy, points[p, 0], points[p, 1], points[p + 1, 0],
-                              points[p + 1, 1], x, y, tol, clip, stack, out, n, lengths)
+            x1, y1, x2, y2 = points[p, 0], points[p, 1], points[p + 1, 0], points[p + 1, 1]
+            t = cusp_parameter(cx, cy, x1, y1, x2, y2, x, y) if want else -1.0
+            if t > 0.0:  # flatten the two halves; the cusp's vertex is marked 2
+                n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, clip, stack, out, n,
+                                 axes, cuts, corner, lengths)
+            else:
+                n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, clip, stack, out, n, axes,
+                                cuts, lengths)
             p += 3
         else:  # a Bezier of degree `verb` >= 4
             k = int(verb) + 1
@@ -371,18 +525,28 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangents
             n = flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
         if n < 0:
             return OVERFLOW, 0
-        if tangents and verb >= 2:
-            n_curve = n
-            n = _insert_tangent_vertices(out, n0, n, cx, cy, points, p0, p - p0, tol)
-            if n < 0:
-                return OVERFLOW, 0
-            if n == n_curve + 2 and lengths.shape[0] > 0:
-                _follow_stubs(lengths, n0, n_curve)
+        if want and verb >= 2:
+            _end_tangents(cx, cy, points, p0, p - p0, tangent, n0, n)
         corner[n - 1] = 1
         cx = x
         cy = y
     starts[n_contours] = n
     return n, n_contours
+
+
+@kernel
+def _end_tangents(x0, y0, points, first, count, tangent, n0, n):
+    """Record a curve's unit tangents: leaving its start (out[n0 - 1], the
+    vertex that ends the previous segment) and arriving at its end
+    (out[n - 1]).  A curve whose control points all coincide has none."""
+    t0x, t0y = _end_tangent(x0, y0, points, first, count, False)
+    if t0x == 0.0 and t0y == 0.0:
+        return
+    t1x, t1y = _end_tangent(x0, y0, points, first, count, True)
+    tangent[n0 - 1, 2] = t0x
+    tangent[n0 - 1, 3] = t0y
+    tangent[n - 1, 0] = t1x
+    tangent[n - 1, 1] = t1y
 
 
 @kernel
@@ -406,49 +570,53 @@ def _end_tangent(x0, y0, points, first, count, reverse):
     return 0.0, 0.0
 
 
-#: How far along the tangent the extra stroke vertices sit, in tolerances:
-#: far enough that the stroker does not merge them (it merges within
-#: 1e-3 tol), close enough to be on the curve within far less than tol.
-TANGENT_STEP = 0.05
+@kernel(inline=True)
+def _vertex_tangent(verts, corner, tangent, a, b, closed, v, arriving):
+    """A unit tangent estimate at vertex v of the polyline verts[a:b]: the
+    curve's own (``tangent``) where known, the bisector of the two chords at
+    a vertex inside a flattened curve (within O(turn^2) of the curve's),
+    else the chord on the side asked for (a corner between lines)."""
+    c = 0 if arriving else 2
+    if tangent.shape[0] > 0 and (tangent[v, c] != 0.0 or tangent[v, c + 1] != 0.0):
+        return tangent[v, c], tangent[v, c + 1]
+    prev = v - 1 if v > a else (b - 1 if closed else -1)
+    nxt = v + 1 if v < b - 1 else (a if closed else -1)
+    ix = iy = ox = oy = 0.0
+    if prev >= 0:
+        ix, iy = verts[v, 0] - verts[prev, 0], verts[v, 1] - verts[prev, 1]
+        li = math.sqrt(ix * ix + iy * iy)
+        if li > 0.0:
+            ix, iy = ix / li, iy / li
+    if nxt >= 0:
+        ox, oy = verts[nxt, 0] - verts[v, 0], verts[nxt, 1] - verts[v, 1]
+        lo = math.sqrt(ox * ox + oy * oy)
+        if lo > 0.0:
+            ox, oy = ox / lo, oy / lo
+    if corner[v] == 0 and prev >= 0 and nxt >= 0:
+        ix, iy = ix + ox, iy + oy
+    elif not arriving and nxt >= 0:
+        ix, iy = ox, oy
+    length = math.sqrt(ix * ix + iy * iy)
+    if length == 0.0:
+        return 0.0, 0.0
+    return ix / length, iy / length
 
 
 @kernel
-def _insert_tangent_vertices(out, n0, n, x0, y0, points, first, count, tol):
-    """Put a vertex at start + step * tangent before out[n0:n] (the curve's
-    vertices after its start) and one at end - step * tangent before its
-    last vertex.  Returns the new count, or OVERFLOW."""
-    if n + 2 > out.shape[0]:
-        return OVERFLOW
-    t0x, t0y = _end_tangent(x0, y0, points, first, count, False)
-    t1x, t1y = _end_tangent(x0, y0, points, first, count, True)
-    if t0x == 0.0 and t0y == 0.0:
-        return n  # a point: nothing to orient
-    step = TANGENT_STEP * tol
-    for i in range(n - 1, n0 - 1, -1):
-        out[i + 1, 0] = out[i, 0]
-        out[i + 1, 1] = out[i, 1]
-    out[n0, 0] = x0 + step * t0x
-    out[n0, 1] = y0 + step * t0y
-    n += 1
-    out[n, 0] = out[n - 1, 0]
-    out[n, 1] = out[n - 1, 1]
-    out[n - 1, 0] = out[n, 0] - step * t1x
-    out[n - 1, 1] = out[n, 1] - step * t1y
-    return n + 1
-
-
-@kernel
-def _follow_stubs(lengths, n0, n):
-    """Move culled lengths along with the vertices _insert_tangent_vertices
-    shifted: out[n0:n - 1] moved down one; the last vertex moved two, behind
-    the end stub, and its length goes to the stub, which now ends the chord
-    it stood for."""
-    last = lengths[n - 1]
-    for i in range(n - 2, n0 - 1, -1):
-        lengths[i + 1] = lengths[i]
-    lengths[n0] = 0.0
-    lengths[n] = last
-    lengths[n + 1] = 0.0
+def polyline_tangent(verts, corner, tangent, a, b, closed, i, j, t):
+    """A unit tangent estimate of the curve at the point a fraction t along
+    the chord from vertex i to vertex j of the polyline verts[a:b] (a dash
+    end): the estimates at both vertices (_vertex_tangent) interpolated,
+    which follows the curve's turn along the chord where the chord's own
+    direction is off by up to half of it.  (0, 0) if nothing is known."""
+    ux, uy = _vertex_tangent(verts, corner, tangent, a, b, closed, i, False)
+    wx, wy = _vertex_tangent(verts, corner, tangent, a, b, closed, j, True)
+    x = (1.0 - t) * ux + t * wx
+    y = (1.0 - t) * uy + t * wy
+    length = math.sqrt(x * x + y * y)
+    if length == 0.0:
+        return 0.0, 0.0
+    return x / length, y / length
 
 
 @kernel
@@ -482,40 +650,53 @@ def estimate_vertices(verbs, points, tol):
 
 
 @kernel
-def flatten_path_sized(verbs, points, tol, clip, tangents=False):
-    """flatten_path into a buffer sized by estimate_vertices, grown on demand.
+def flatten_path_measured(verbs, points, tol, clip, want_tangents, axes, measure,
+                          max_vertices):
+    """flatten_path into buffers sized by estimate_vertices, grown on demand,
+    to at most ``max_vertices`` vertices (-1: no limit).
 
     Returns (vertices (n, 2), contour_starts (contours + 1,), corner (n,),
-    closed (contours,)) as flatten_path fills them.
-    """
-    verts, starts, corner, closed, _, _ = flatten_path_measured(verbs, points, tol, clip,
-                                                                tangents, False, -1)
-    return verts, starts, corner, closed
-
-
-@kernel
-def flatten_path_measured(verbs, points, tol, clip, tangents, measure, max_vertices):
-    """flatten_path_sized, and (measure) the arc lengths of culled pieces,
-    and at most ``max_vertices`` vertices (-1: no limit).
-
-    Returns (vertices, contour_starts, corner, closed, lengths, ok): lengths
-    as in flatten_path (empty unless ``measure``); ok is False, and nothing
-    else meaningful, when the polylines would have over max_vertices.
+    closed (contours,), tangent (n, 4) or (0, 4) when not wanted, lengths
+    (n,) or empty unless ``measure``, ok): as flatten_path fills them; ok
+    is False, and nothing else meaningful, when the polylines would have
+    over max_vertices.
     """
     starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
     closed = np.zeros(verbs.shape[0] + 1, dtype=np.uint8)
-    size = estimate_vertices(verbs, points, tol) + (2 * verbs.shape[0] if tangents else 0)
+    size = estimate_vertices(verbs, points, tol) + 4 * axes.shape[0] * verbs.shape[0]
     while True:
         if max_vertices >= 0:
             size = min(size, max_vertices)
         out = np.empty((size, 2))
         corner = np.zeros(size, dtype=np.uint8)
+        tangent = np.zeros((size if want_tangents else 0, 4))
         lengths = np.zeros(size if measure else 0)
         n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
-                                     tangents, lengths)
+                                     tangent, axes, lengths)
         if n != OVERFLOW:
             return (out[:n], starts[:n_contours + 1], corner[:n], closed[:n_contours],
-                    lengths[:n], True)
+                    tangent[:n] if want_tangents else tangent, lengths[:n], True)
         if size == max_vertices:
-            return out[:0], starts[:1], corner[:0], closed[:0], lengths[:0], False
+            return (out[:0], starts[:1], corner[:0], closed[:0], tangent[:0], lengths[:0],
+                    False)
         size *= 4
+
+
+@kernel
+def flatten_path_sized(verbs, points, tol, clip):
+    """flatten_path into buffers of the right size: (vertices, contour_starts,
+    corner, closed) as flatten_path fills them."""
+    verts, starts, corner, closed, _, _, _ = flatten_path_measured(
+        verbs, points, tol, clip, False, np.zeros((0, 2)), False, -1)
+    return verts, starts, corner, closed
+
+
+@kernel
+def hairline_axes(matrix):
+    """The ``axes`` of flatten_path for a hairline drawn through ``matrix``
+    (a, b, c, d, e, f): curves are cut where their device-space tangent
+    (a x' + c y', b x' + d y') is at 45 degrees, X' = +-Y', so that every
+    chord keeps one minor axis, as the curve does between the cuts
+    (kernels/hairline.py)."""
+    a, b, c, d = matrix[0], matrix[1], matrix[2], matrix[3]
+    return np.array([[a - b, c - d], [a + b, c + d]])

@@ -120,8 +120,8 @@ def outline_lower_bound(verts, corner, begin, end, closed, r, join, cap, tol, bu
 
 
 @kernel
-def bounded_outline(verts, corner, begin, end, closed, r, join, cap, limit, tol, hairline,
-                    extend, budget):
+def bounded_outline(verts, corner, tangent, begin, end, closed, r, join, cap, limit, tol,
+                    hairline, extend, budget):
     """The outline polygons (vertices, contour starts) of the polylines, as
     stroke.stroke_polylines (or hairline.hairline_polylines) make them, and
     0; or nothing and the vertex count found to be over ``budget``."""
@@ -141,8 +141,8 @@ def bounded_outline(verts, corner, begin, end, closed, r, join, cap, limit, tol,
         if hairline:
             n, nc = hairline_polylines(verts, begin, end, closed, extend, out, starts)
         else:
-            n, nc = stroke_polylines(verts, corner, begin, end, closed, r, join, cap, limit,
-                                     tol, out, starts)
+            n, nc = stroke_polylines(verts, corner, tangent, begin, end, closed, r, join, cap,
+                                     limit, tol, out, starts)
         if n > budget:
             return np.empty((0, 2)), np.zeros(1, dtype=np.int64), n
         if n <= size and nc + 1 <= contours:

@@ -1,50 +1,76 @@
-"""Stroke kernels: flattened centre lines to closed outline polygons.
+"""Stroke kernels: flattened centre lines to outlines whose nonzero region is the stroke.
 
-The outline of one polyline
----------------------------
-Walk the polyline forward along its left offset (distance r), turn around
-the end with the cap, walk back along the right offset, and cap the start.
-Every offset point is r * perp(d) from its vertex, perp the left normal of
-the direction of *travel*: going back along the right side is travelling
-the reversed segments, whose left normal is the forward right normal.  So
-one join routine serves both sides, always building the join on the left
-of travel, and one cap routine both ends.
+The stroke as a union of pieces
+-------------------------------
+The stroke of a flattened path is the union of these pieces, all convex
+and all wound the same way:
 
-Why filling that polygon with nonzero gives the stroke exactly
---------------------------------------------------------------
-Subtract from the outline, segment by segment, the rectangles R_i (left
-offset forward, across, right offset back, across).  What is left at each
-vertex is either nothing (inner side: the outline goes A -> V -> B through
-the vertex V, as the two rectangles' end edges do) or, on the outer side, a
-closed wedge V -> A -> (arc, miter tip or bevel) -> B -> V.  Each piece has
-the same orientation, so the winding number of every point is the number
-of pieces covering it: nonzero fills exactly their union, which is the
-stroke.  Overlaps (thick strokes on tight curves, 180-degree turns) add
-winding, never holes.
+* per chord, its rectangle (the chord swept by the pen's normal segment of
+  half-width r), clipped where the chord ends a curve by the half-plane
+  behind the curve's true normal there (flatten.py hands the true tangent of
+  each curve end beside the points); a clip is used only while it cuts off
+  at most half the chord (r tan(angle) <= length / 2), else the rectangle is
+  kept whole;
+* at a vertex inside a flattened curve, the circular sector between the two
+  chords' normals on the outer side (the Minkowski sum with the pen: within
+  the flattening tolerance of the curve's stroke); replaced by its miter
+  quadrilateral when the miter overshoots the arc by at most ``tol``;
+* the same sector between a chord and the true tangent at a curve's end;
+* at a vertex between path segments, the user's join on the outer side of
+  the turn between the two true tangents: miter quadrilateral (within the
+  limit), round sector or bevel triangle;
+* at the ends of an open polyline the caps (square: a rectangle, round: a
+  half disk), on the true tangents; a polyline of zero length is a dot;
+* at a vertex inside a curve whose two chords are too short to cover it,
+  the sector the inner half of the normal sweeps there too (the SVG
+  definition's region: a thick pen on a tight turn, a near-cusp);
+* at a cubic's cusp (flatten.cusp_parameter, Skia's test), a disk, which
+  Skia adds there where the SVG definition sweeps nothing;
+* dashes are open polylines of their own.
 
-On the inner side the A -> V -> B detour overlaps the two rectangles near
-the boundary, where signed-area accumulation would count that area twice
-(see scan.py).  Where the two inner offset lines meet within both segments
-(each segment less the cut its other end takes), the outline goes through
-their intersection instead, which is the union's true boundary:
-overlap-free.  Otherwise the detour stays, and the fold it leaves is cut
-out afterwards where the two inner offsets cross (_cut_fold); what still
-overlaps (subpaths, loops, a pen wider than the curve) is resolved by the
-exact cut of kernels/exact.py.
+The outline is the chain sum of the pieces' boundaries
+------------------------------------------------------
+The outline walks each polyline's left side forward and its right side
+backward (a closed polyline: two loops), and at every vertex emits, for each
+turn between consecutive directions (incoming chord, tangents, outgoing
+chord), the part of the pieces' boundaries on that side: on the outer side
+of the turn the wedge's arc, miter tip or bevel; on the inner side the path
+through the vertex, A -> V -> B, where A and B end the two pieces' end
+edges (a clip's corner on the normal line stands for A or B).  Every edge
+of a piece's boundary not emitted is shared with a neighbouring piece and
+traversed by both in opposite directions.  So, as 1-chains, the outline is
+exactly the sum of the pieces' boundaries, and its winding number at any
+point is the number of pieces that cover it (all are wound the same way).
+Nonzero filling therefore fills exactly the union.
 
-Joins inside a flattened curve
-------------------------------
-Vertices inside one flattened curve (``corner`` 0) are not corners of the
-path: the stroke there is the Minkowski sum of the polyline with a disc,
-i.e. a round join, which is within ``tol`` of the true curve's stroke when
-the polyline is within ``tol`` of the curve.  A round join is replaced by
-its miter point when the miter overshoots the arc by at most ``tol``
-(r (1/cos(theta/2) - 1) <= tol, theta the turn): one vertex instead of two
-or more.  So a cusp or a collinear cubic's turn-around gets a round end, as
-Skia's stroker draws them.
+Kites: where pieces overlap at the inner side of a vertex
+----------------------------------------------------------
+The detour A -> V -> B leaves the two chords' pieces overlapping in the
+kite K = (A, V, B, X), X where their offset lines meet.  The outline may
+replace the detour by X, which subtracts the closed chain of K: the winding
+becomes (pieces covering) - (kites covering).  That is still >= 1 exactly on
+the union when every cut kite lies inside both pieces next to its vertex
+(tested: all its corners are in both convex pieces): a point in the kites
+of a set S of vertices is in the pieces on both sides of each, at least
+|S| + 1 of them along a path of pieces; on a closed polyline the count is
+only |S| if every vertex's kite contains the point, so when every vertex of
+a closed polyline is cut and its vertices lie within two kite radii in x
+and in y, the first vertex keeps its detour.  Outside the union no kite
+covers anything, so the winding there stays 0.
 
-Arcs (round joins and caps) are polygons with chords within ``tol`` of the
-circle: a chord of angle phi on radius r deviates r (1 - cos(phi / 2)).
+Where the pen is narrower than the curvature, kites are cut at every inner
+vertex and the outline does not overlap itself; elsewhere (folds of a thick
+pen on a tight curve, 180-degree turns, subpaths and dashes meeting, a path
+crossing itself) it does, and the raster core resolves those pixels exactly
+(kernels/exact.py).
+
+Arcs (round joins and caps) are polygons of chords of angle phi with
+r (1 - cos(phi / 2)) <= tol (arc_steps).  Their interior vertices are not on
+the circle but at R = r sqrt(phi / sin(phi)), where each triangle (V, two
+vertices) has its sector's area: inscribed chords would lose about
+(2/3) tol of area per unit of arc, all on one side, which on a round cap's
+edge pixels averages near 2/255; balanced, the errors cancel along the
+arc, and the polygon stays within about (2/3) tol of the circle.
 """
 
 from __future__ import annotations
@@ -54,7 +80,6 @@ import math
 import numpy as np
 
 from ._jit import kernel
-from .flatten import TANGENT_STEP
 
 JOIN_MITER = 0
 JOIN_ROUND = 1
@@ -62,6 +87,15 @@ JOIN_BEVEL = 2
 CAP_BUTT = 0
 CAP_ROUND = 1
 CAP_SQUARE = 2
+
+# Kinds of turn between consecutive directions at a vertex.
+_INTERIOR = 0   # two chords of one flattened curve: a round wedge
+_CLIP_IN = 1    # a chord, then the true tangent at its curve's end
+_CLIP_OUT = 2   # the true tangent at a curve's start, then its first chord
+_JOIN = 3       # two path segments: the user's join
+
+#: Turns with |cross| and 1 - dot below this are straight on.
+STRAIGHT = 1e-12
 
 
 @kernel(inline=True)
@@ -94,80 +128,20 @@ def arc_steps(angle, r, tol):
 @kernel
 def _arc(out, n, vx, vy, ux, uy, mx, my, angle, r, tol):
     """Interior vertices of the arc of ``angle`` from V + u, turning towards
-    the unit direction m (|u| = r); the end points are the caller's."""
+    the unit direction m (|u| = r); the end points are the caller's.  The
+    vertices are at the radius that gives each chord's triangle the area of
+    its sector (module notes)."""
     k = arc_steps(angle, r, tol)
     step = angle / k
+    grow = math.sqrt(step / math.sin(step)) if 1e-9 < step < math.pi else 1.0
     if ux * my - uy * mx < 0.0:
         step = -step
     c = math.cos(step)
     s = math.sin(step)
     for _ in range(k - 1):
         ux, uy = ux * c - uy * s, ux * s + uy * c
-        n = _put(out, n, vx + ux, vy + uy)
+        n = _put(out, n, vx + grow * ux, vy + grow * uy)
     return n
-
-
-@kernel(inline=True)
-def _inner_join(out, n, vx, vy, nax, nay, nbx, nby, eix, eiy, eox, eoy, len_in, len_out,
-                r, tol, corner):
-    """The inner side of a join: the intersection of the offset lines of the
-    segments ei and eo (the chords either side; at a corner, past the
-    tangent stubs) when both can hold the cut, else through the vertex."""
-    dot = min(1.0, max(-1.0, eix * eox + eiy * eoy))
-    if eix * eoy - eiy * eox >= 0.0 and dot > -1.0 + 1e-9:
-        back = r * math.sqrt((1.0 - dot) / (1.0 + dot))
-        if back <= min(len_in, len_out):
-            k = r / (1.0 + dot)
-            return _put(out, n, vx + (-eiy - eoy) * k, vy + (eix + eox) * k)
-    # A tangent stub (kernels/flatten.py _insert_tangent_vertices) next to a
-    # chord: the boundary runs from the stub's offset point along the
-    # chord's offset line, which it meets within r (1/cos - 1).
-    stub = 1.5 * TANGENT_STEP * tol
-    if not corner and len_in <= stub < len_out:
-        return _put(out, n, vx + r * nax, vy + r * nay)
-    if not corner and len_out <= stub < len_in:
-        return _put(out, n, vx + r * nbx, vy + r * nby)
-    n = _put(out, n, vx + r * nax, vy + r * nay)
-    n = _put(out, n, vx, vy)
-    return _put(out, n, vx + r * nbx, vy + r * nby)
-
-
-@kernel
-def _join(out, n, vx, vy, dix, diy, dox, doy, eix, eiy, eox, eoy, len_in, len_out, r, join,
-          limit, tol, corner, backward):
-    """The outline at vertex V between travel directions di and do (unit),
-    on the left of travel; see the module notes.  ei, eo and the lengths
-    are the segments the inner side is cut from (see _inner_join).
-    ``backward``: this is the return pass; at an exact 180-degree turn (no
-    side is inner) the join is built on the outward pass only, since both
-    passes building it would wind its area twice, which area accumulation
-    cannot clamp at the edge."""
-    nax, nay = -diy, dix
-    nbx, nby = -doy, dox
-    cross = dix * doy - diy * dox
-    dot = min(1.0, max(-1.0, dix * dox + diy * doy))
-    if dot >= 1.0 - 1e-12:  # straight on: both offsets are the same point
-        return _put(out, n, vx + r * nax, vy + r * nay)
-    if cross > 0.0 or (cross == 0.0 and backward):  # turning left: the inner side
-        return _inner_join(out, n, vx, vy, nax, nay, nbx, nby, eix, eiy, eox, eoy,
-                           len_in, len_out, r, tol, corner)
-    cos_half = math.sqrt(0.5 * (1.0 + dot))
-    if corner:
-        round_join = join == JOIN_ROUND
-        miter = join == JOIN_MITER and limit > 1.0 and cos_half * limit >= 1.0
-    else:
-        round_join = True
-        miter = cos_half > 0.0 and r * (1.0 / cos_half - 1.0) <= tol
-    if miter:
-        k = r / (1.0 + dot)
-        return _put(out, n, vx + (nax + nbx) * k, vy + (nay + nby) * k)
-    n = _put(out, n, vx + r * nax, vy + r * nay)
-    if round_join:
-        mx, my = dix - dox, diy - doy
-        m = math.hypot(mx, my)
-        theta = math.atan2(abs(cross), dot)
-        n = _arc(out, n, vx, vy, r * nax, r * nay, mx / m, my / m, theta, r, tol)
-    return _put(out, n, vx + r * nbx, vy + r * nby)
 
 
 @kernel
@@ -185,322 +159,554 @@ def _cap(out, n, ex, ey, dx, dy, r, cap, tol):
 
 @kernel
 def _dot(out, n, starts, nc, x, y, r, cap, tol):
-    """A zero-length stroke: a disc (round cap) or an upright square."""
+    """A zero-length stroke: a disc (round cap) or an upright square, wound
+    as every piece of an outline is (negative shoelace area with y down), so
+    that it unites with the others."""
     if cap == CAP_BUTT:
         return n, nc
     nc = _begin(starts, nc, n)
     if cap == CAP_SQUARE:
         n = _put(out, n, x - r, y - r)
-        n = _put(out, n, x + r, y - r)
+        n = _put(out, n, x - r, y + r)
         n = _put(out, n, x + r, y + r)
-        return _put(out, n, x - r, y + r), nc
+        return _put(out, n, x + r, y - r), nc
     n = _put(out, n, x + r, y)
-    return _arc(out, n, x, y, r, 0.0, 0.0, 1.0, 2.0 * math.pi, r, tol), nc
+    return _arc(out, n, x, y, r, 0.0, 0.0, -1.0, 2.0 * math.pi, r, tol), nc
 
 
-@kernel
-def _segments(px, py, m, closed, sx, sy, sl):
-    """Unit directions and lengths of the m - 1 (closed: m) segments."""
-    count = m if closed else m - 1
-    for k in range(count):
-        j = k + 1 if k + 1 < m else 0
-        dx = px[j] - px[k]
-        dy = py[j] - py[k]
-        length = math.hypot(dx, dy)
-        sx[k] = dx / length
-        sy[k] = dy / length
-        sl[k] = length
-
+# --- one polyline's geometry ---------------------------------------------------------------
 
 @kernel
-def _inner_cuts(sx, sy, m, closed, r, bk):
-    """bk[k]: how far back along both segments the inner offset lines meet
-    at vertex k, r tan(theta / 2) (0 at open ends).  A segment can take the
-    inner intersection at one end only if both ends' cuts fit in it, so the
-    joins are given each segment's length less the cut at its other end."""
-    for k in range(m):
-        if not closed and (k == 0 or k == m - 1):
-            bk[k] = 0.0
-            continue
-        i = k - 1 if k > 0 else m - 1
-        dot = min(1.0, sx[i] * sx[k] + sy[i] * sy[k])
-        bk[k] = r * math.sqrt((1.0 - dot) / (1.0 + dot)) if dot > -1.0 + 1e-9 else math.inf
-
-
-@kernel(inline=True)
-def _before(k, m, closed, sl, pc, stub):
-    """The segment the inner side at vertex k is cut from on the way in:
-    the one ending at k, or at a corner the chord before its tangent stub."""
-    i = k - 1 if k > 0 else m - 1
-    if pc[k] and sl[i] <= stub and (closed or i > 0):
-        i = i - 1 if i > 0 else m - 1
-    return i
-
-
-@kernel(inline=True)
-def _after(k, m, closed, sl, pc, stub):
-    """The segment the inner side at vertex k is cut from on the way out."""
-    last = m - 1 if closed else m - 2
-    i = k
-    if pc[k] and sl[i] <= stub and (closed or i < last):
-        i = i + 1 if i < m - 1 else 0
-    return i
-
-
-@kernel(inline=True)
-def _vertex_join(px, py, pc, sx, sy, sl, bk, m, closed, k, backward, r, join, limit, tol,
-                 out, n):
-    """The join at vertex k, on the outward pass or the return pass."""
-    i = k - 1 if k > 0 else m - 1
-    stub = 1.5 * TANGENT_STEP * tol
-    a = _before(k, m, closed, sl, pc, stub)
-    b = _after(k, m, closed, sl, pc, stub)
-    cut_a = sl[a] - bk[a]
-    cut_b = sl[b] - bk[b + 1 if b + 1 < m else 0]
-    if backward:
-        return _join(out, n, px[k], py[k], -sx[k], -sy[k], -sx[i], -sy[i], -sx[b], -sy[b],
-                     -sx[a], -sy[a], cut_b, cut_a, r, join, limit, tol, pc[k], True)
-    return _join(out, n, px[k], py[k], sx[i], sy[i], sx[k], sy[k], sx[a], sy[a], sx[b], sy[b],
-                 cut_a, cut_b, r, join, limit, tol, pc[k], False)
-
-
-#: How many outline vertices either side of an inner pivot are searched
-#: for the fold's crossing (see _cut_fold).
-FOLD_WINDOW = 96
-
-
-@kernel
-def _crossing(ax, ay, bx, by, cx, cy, dx, dy):
-    """Parameter t on AB where segments AB and CD cross, or -1."""
-    rx, ry = bx - ax, by - ay
-    sx, sy = dx - cx, dy - cy
-    den = rx * sy - ry * sx
-    if den == 0.0:
-        return -1.0
-    qx, qy = cx - ax, cy - ay
-    t = (qx * sy - qy * sx) / den
-    u = (qx * ry - qy * rx) / den
-    if 0.0 < t <= 1.0 and 0.0 <= u < 1.0:
-        return t
-    return -1.0
-
-
-@kernel
-def _loop_area(out, i, j, x, y):
-    """Signed area (shoelace) of the loop X, out[i], ..., out[j], X.  The
-    outline keeps the stroke's body on the right of travel (perp_left is
-    (-dy, dx)), so the body and a fold over it have negative area."""
-    area = 0.0
-    px, py = x, y
-    for v in range(i, j + 1):
-        area += px * out[v, 1] - out[v, 0] * py
-        px, py = out[v, 0], out[v, 1]
-    area += px * y - x * py
-    return 0.5 * area
-
-
-@kernel
-def _cut_fold(out, lo, a, j_from, n):
-    """Remove the fold an inner pivot leaves (see the module notes).
-
-    out[a], out[a + 1], out[a + 2] are the pivot's A, V, B.  The outline
-    before A (edges ending at out[lo + 1 .. a]) and after B (edges from
-    out[j_from ..], j_from >= a + 2) run along the two inner offsets, which
-    cross where the stroke's true inner boundary turns.  At the first
-    crossing, the loop between is cut out and replaced by the crossing
-    point: that loop winds the region the two segments' rectangles share a
-    second time, which nonzero filling does not need and area accumulation
-    would count twice at the boundary.  Returns (n, cut)."""
-    if n > out.shape[0]:
-        return n, False
-    for j in range(j_from, n - 1):
-        cx, cy, dx, dy = out[j, 0], out[j, 1], out[j + 1, 0], out[j + 1, 1]
-        for i in range(a, lo, -1):
-            t = _crossing(out[i - 1, 0], out[i - 1, 1], out[i, 0], out[i, 1], cx, cy, dx, dy)
-            if t < 0.0:
-                continue
-            x = out[i - 1, 0] + t * (out[i, 0] - out[i - 1, 0])
-            y = out[i - 1, 1] + t * (out[i, 1] - out[i - 1, 1])
-            if _loop_area(out, i, j, x, y) >= 0.0:
-                continue  # wound against the body: not a fold, keep it
-            out[i, 0] = x
-            out[i, 1] = y
-            for v in range(j + 1, n):
-                out[i + 1 + v - (j + 1), 0] = out[v, 0]
-                out[i + 1 + v - (j + 1), 1] = out[v, 1]
-            return i + 1 + n - (j + 1), True
-    return n, False
-
-
-@kernel(inline=True)
-def _pass_join(px, py, pc, sx, sy, sl, bk, m, closed, k, backward, r, join, limit, tol,
-               out, n, pass_start, fold):
-    """_vertex_join, then fold removal: ``fold`` holds (A's index, first
-    after-edge not yet searched) of the pending inner pivot, or (-1, 0)."""
-    n0 = n
-    n = _vertex_join(px, py, pc, sx, sy, sl, bk, m, closed, k, backward, r, join, limit,
-                     tol, out, n)
-    n = search_fold(out, n, fold, pass_start)
-    if (n - n0 >= 3 and n <= out.shape[0] and out[n - 2, 0] == px[k]
-            and out[n - 2, 1] == py[k]):  # an inner pivot A, V, B
-        fold[0] = n - 3
-        fold[1] = n - 1
-    return n
-
-
-@kernel(inline=True)
-def search_fold(out, n, fold, lo):
-    """Search the pending fold, ``fold`` = (A's index, first after-edge not
-    yet searched) or (-1, 0) for none, against the edges written since, no
-    further back than ``lo``; a cut, or a fold left too far behind, ends it."""
-    if fold[0] >= 0:
-        a = fold[0]
-        n, cut = _cut_fold(out, max(lo, a - FOLD_WINDOW), a, fold[1], n)
-        if cut or n - a > FOLD_WINDOW:
-            fold[0] = -1
-        else:
-            fold[1] = max(n - 1, a + 2)
-    return n
-
-
-@kernel(inline=True)
-def _end_fold(out, start, n, fold):
-    """Search a pending fold against the edges written since, then close it."""
-    n = search_fold(out, n, fold, start)
-    fold[0] = -1
-    return n
-
-
-@kernel
-def _stroke_open(px, py, pc, m, sx, sy, sl, bk, r, join, cap, limit, tol, out, n, starts, nc):
-    """One polygon: the start cap, the left offset forward, the end cap, the
-    right offset back.  A fold is searched over its own side and the cap
-    before it (a short dash's cap can cut it), never the other side."""
-    nc = _begin(starts, nc, n)
-    fold = np.array([-1, 0])
-    start = n
-    n = _put(out, n, px[0] + r * sy[0], py[0] - r * sx[0])
-    n = _cap(out, n, px[0], py[0], -sx[0], -sy[0], r, cap, tol)
-    n = _put(out, n, px[0] - r * sy[0], py[0] + r * sx[0])
-    for k in range(1, m - 1):
-        n = _pass_join(px, py, pc, sx, sy, sl, bk, m, False, k, False, r, join, limit, tol,
-                       out, n, start, fold)
-    e = m - 1
-    end_cap = n
-    n = _put(out, n, px[e] - r * sy[e - 1], py[e] + r * sx[e - 1])
-    n = _cap(out, n, px[e], py[e], sx[e - 1], sy[e - 1], r, cap, tol)
-    n = _put(out, n, px[e] + r * sy[e - 1], py[e] - r * sx[e - 1])
-    n = _end_fold(out, start, n, fold)
-    for k in range(m - 2, 0, -1):
-        n = _pass_join(px, py, pc, sx, sy, sl, bk, m, False, k, True, r, join, limit, tol,
-                       out, n, end_cap, fold)
-    if n < out.shape[0]:  # the closing edge, present while the last fold is searched
-        n = _put(out, n, out[start, 0], out[start, 1])
-        n = _end_fold(out, end_cap, n, fold) - 1
-    return n, nc
-
-
-@kernel
-def _stroke_closed(px, py, pc, m, sx, sy, sl, bk, r, join, limit, tol, out, n, starts, nc):
-    """Two loops: the left offset forward and the right offset backward.
-
-    Each loop starts at a vertex inside a flattened curve where it can
-    (a join there is one point), so that the corner where the contour
-    closes has edges on both sides for its fold to be cut against."""
-    pc[0] = 1  # where the contour closes is always a corner
-    first = 0
-    for k in range(m):
-        if not pc[k]:
-            first = k
-            break
-    fold = np.array([-1, 0])
-    nc = _begin(starts, nc, n)
-    start = n
-    for t in range(m):
-        k = (first + t) % m
-        n = _pass_join(px, py, pc, sx, sy, sl, bk, m, True, k, False, r, join, limit, tol,
-                       out, n, start, fold)
-    nc = _begin(starts, nc, n)
-    fold[0] = -1
-    start = n
-    for t in range(m):
-        k = (first - t) % m
-        n = _pass_join(px, py, pc, sx, sy, sl, bk, m, True, k, True, r, join, limit, tol,
-                       out, n, start, fold)
-    return n, nc
-
-
-@kernel
-def _distinct(verts, corner, a, b, closed, eps, px, py, pc):
-    """Copy verts[a:b] without repeated points (within eps) into px, py, pc;
-    a repeated point keeps the corner flag of either copy.  Returns the count."""
+def _distinct(verts, corner, tangent, a, b, closed, eps, px, py, pc, tg):
+    """Copy verts[a:b] without repeated points (within eps) into px, py, pc, tg;
+    a repeated point is a corner if either copy is, arrives as the first copy
+    and leaves as the last.  Returns the count."""
     m = 0
     for i in range(a, b):
         x = verts[i, 0]
         y = verts[i, 1]
         if m > 0 and abs(x - px[m - 1]) <= eps and abs(y - py[m - 1]) <= eps:
             pc[m - 1] = max(pc[m - 1], corner[i])
+            if tangent.shape[0] > 0 and (tangent[i, 2] != 0.0 or tangent[i, 3] != 0.0):
+                tg[m - 1, 2] = tangent[i, 2]
+                tg[m - 1, 3] = tangent[i, 3]
             continue
         px[m] = x
         py[m] = y
         pc[m] = corner[i]
+        for c in range(4):
+            tg[m, c] = tangent[i, c] if tangent.shape[0] > 0 else 0.0
         m += 1
     if closed and m > 1 and abs(px[m - 1] - px[0]) <= eps and abs(py[m - 1] - py[0]) <= eps:
-        m -= 1
+        m -= 1  # the closing point is the first one: it arrives as the last copy did
+        pc[0] = max(pc[0], pc[m])
+        if tg[m, 0] != 0.0 or tg[m, 1] != 0.0:
+            tg[0, 0] = tg[m, 0]
+            tg[0, 1] = tg[m, 1]
     return m
 
 
 @kernel
-def stroke_polylines(verts, corner, begin, end, closed, r, join, cap, limit, tol, out, starts):
+def _segments(px, py, m, closed, seg):
+    """seg[k] = (unit direction x, y, length) of the m - 1 (closed: m) chords."""
+    count = m if closed else m - 1
+    for k in range(count):
+        j = k + 1 if k + 1 < m else 0
+        dx = px[j] - px[k]
+        dy = py[j] - py[k]
+        length = math.hypot(dx, dy)
+        seg[k, 0] = dx / length
+        seg[k, 1] = dy / length
+        seg[k, 2] = length
+
+
+@kernel(inline=True)
+def _clip_ok(cx, cy, tx, ty, length, r, share):
+    """Whether the clip of a chord (unit c) by the normal of tangent t cuts
+    off at most ``share`` of the chord: r tan(angle) <= share x length (a
+    half when the chord's other end may be clipped too, so that the two
+    cuts cannot meet inside it; all of it when that end is inside a curve)."""
+    cos = cx * tx + cy * ty
+    if cos <= 1e-9:
+        return False
+    return r * abs(cx * ty - cy * tx) <= share * length * cos
+
+
+@kernel(inline=True)
+def _clip_share(pc, v, m, closed):
+    """How much of a chord a clip at one end may cut (_clip_ok), v being the
+    chord's other end: all of it unless v can be clipped (a corner, or an
+    open polyline's end)."""
+    if pc[v] == 1 or (not closed and (v == 0 or v == m - 1)):
+        return 0.5
+    return 1.0
+
+
+@kernel(inline=True)
+def _tangent(tg, k, c, seg, i):
+    """Vertex k's true tangent in columns c, c + 1, or chord i's direction."""
+    tx, ty = tg[k, c], tg[k, c + 1]
+    if tx == 0.0 and ty == 0.0:
+        return seg[i, 0], seg[i, 1]
+    return tx, ty
+
+
+#: A join whose two tangents differ by less than this (radians, as |sin|)
+#: is a smooth joint (splines, arcs, circles): its vertex is stroked as one
+#: inside a curve, since the join it would get spans r x this at most.
+SMOOTH_JOIN = 1e-6
+
+
+@kernel(inline=True)
+def _directions(k, m, closed, pc, tg, seg, r, dirs, kinds):
+    """The directions at vertex k in travel order (incoming chord, true
+    tangents at a corner or an end, outgoing chord) into dirs[k], the kind of
+    each turn between them into kinds[k]; returns how many directions.  A
+    clip that would cut off more than half its chord becomes an interior
+    turn, and so does a smooth joint (SMOOTH_JOIN).  A vertex inside a curve
+    (two chords, one round turn) returns 0 and is left to _interior_side."""
+    has_in = closed or k > 0
+    has_out = closed or k < m - 1
+    i = k - 1 if k > 0 else m - 1
+    corner = pc[k] == 1 or not has_in or not has_out
+    if corner and has_in and has_out:
+        ax, ay = _tangent(tg, k, 0, seg, i)
+        bx, by = _tangent(tg, k, 2, seg, k)
+        corner = not (abs(ax * by - ay * bx) <= SMOOTH_JOIN and ax * bx + ay * by > 0.0)
+    q = 0
+    if has_in:
+        dirs[k, q, 0], dirs[k, q, 1] = seg[i, 0], seg[i, 1]
+        q += 1
+    if corner:
+        if has_in:
+            tx, ty = _tangent(tg, k, 0, seg, i)
+            dirs[k, q, 0], dirs[k, q, 1] = tx, ty
+            share = _clip_share(pc, i, m, closed)
+            ok = _clip_ok(seg[i, 0], seg[i, 1], tx, ty, seg[i, 2], r, share)
+            kinds[k, q - 1] = _CLIP_IN if ok else _INTERIOR
+            q += 1
+        if has_out:
+            tx, ty = _tangent(tg, k, 2, seg, k)
+            if has_in:
+                kinds[k, q - 1] = _JOIN
+            dirs[k, q, 0], dirs[k, q, 1] = tx, ty
+            q += 1
+            dirs[k, q, 0], dirs[k, q, 1] = seg[k, 0], seg[k, 1]
+            j = k + 1 if k + 1 < m else 0
+            share = _clip_share(pc, j, m, closed)
+            ok = _clip_ok(seg[k, 0], seg[k, 1], tx, ty, seg[k, 2], r, share)
+            kinds[k, q - 1] = _CLIP_OUT if ok else _INTERIOR
+            q += 1
+    else:
+        q = 0  # inside a curve: the fast path (_interior_side), no directions stored
+    return q
+
+
+@kernel(inline=True)
+def _reverse(dirs, kinds, k, q, back_dirs, back_kinds):
+    """The directions and turns of vertex k travelled backward, into
+    back_dirs[0] and back_kinds[0]."""
+    for i in range(q):
+        back_dirs[0, i, 0] = -dirs[k, q - 1 - i, 0]
+        back_dirs[0, i, 1] = -dirs[k, q - 1 - i, 1]
+    for i in range(q - 1):
+        kind = kinds[k, q - 2 - i]
+        if kind == _CLIP_IN:
+            kind = _CLIP_OUT
+        elif kind == _CLIP_OUT:
+            kind = _CLIP_IN
+        back_kinds[0, i] = kind
+
+
+# --- what one side of a vertex emits ---------------------------------------------------------
+
+@kernel(inline=True)
+def _straight(ax, ay, bx, by):
+    return abs(ax * by - ay * bx) <= STRAIGHT and ax * bx + ay * by > 0.0
+
+
+@kernel(inline=True)
+def _wedge(out, n, vx, vy, ax, ay, bx, by, kind, first, last, r, join, limit, tol):
+    """The outer side of a turn from a to b at V: a miter tip (replacing A
+    when the turn is the vertex's first, and standing for B when its last,
+    as the tip is on the offset lines), an arc, or a bevel; then B."""
+    nax, nay = -ay, ax
+    nbx, nby = -by, bx
+    cross = ax * by - ay * bx
+    dot = min(1.0, max(-1.0, ax * bx + ay * by))
+    cos_half = math.sqrt(0.5 * (1.0 + dot))
+    if kind == _JOIN:
+        round_join = join == JOIN_ROUND
+        miter = join == JOIN_MITER and limit > 1.0 and cos_half * limit >= 1.0
+    else:
+        round_join = True
+        miter = cos_half > 0.0 and r * (1.0 / cos_half - 1.0) <= tol
+    if miter:
+        k = r / (1.0 + dot)
+        if first:
+            n -= 1
+        n = _put(out, n, vx + (nax + nbx) * k, vy + (nay + nby) * k)
+        if last:
+            return n
+    elif round_join:
+        mx, my = ax - bx, ay - by
+        mm = math.hypot(mx, my)
+        theta = math.atan2(abs(cross), dot)
+        n = _arc(out, n, vx, vy, r * nax, r * nay, mx / mm, my / mm, theta, r, tol)
+    return _put(out, n, vx + r * nbx, vy + r * nby)
+
+
+@kernel(inline=True)
+def _side(out, n, vx, vy, dirs, kinds, k, q, backward, r, join, limit, tol):
+    """The outline on the left of travel at vertex V (module notes), for the
+    directions dirs[k, :q] and turns kinds[k]: from the incoming chord's
+    offset line to the outgoing one's."""
+    first = -1
+    last = -1
+    for i in range(q - 1):
+        if not _straight(dirs[k, i, 0], dirs[k, i, 1], dirs[k, i + 1, 0], dirs[k, i + 1, 1]):
+            if first < 0:
+                first = i
+            last = i
+    n = _put(out, n, vx - r * dirs[k, 0, 1], vy + r * dirs[k, 0, 0])
+    junction = False  # the last point is the junction a clip into a tangent left
+    for i in range(max(first, 0), last + 1):
+        ax, ay = dirs[k, i, 0], dirs[k, i, 1]
+        bx, by = dirs[k, i + 1, 0], dirs[k, i + 1, 1]
+        if _straight(ax, ay, bx, by):
+            continue
+        cross = ax * by - ay * bx
+        kind = kinds[k, i]
+        if cross < 0.0 or (cross == 0.0 and not backward):  # the outer side: a wedge
+            n = _wedge(out, n, vx, vy, ax, ay, bx, by, kind, i == first, i == last, r, join,
+                       limit, tol)
+            junction = False
+        elif kind == _CLIP_IN:  # the chord's offset line meets the tangent's normal, then B
+            s = r / (ax * bx + ay * by)
+            if 0 < n <= out.shape[0]:
+                out[n - 1, 0] = vx - s * by
+                out[n - 1, 1] = vy + s * bx
+            n = _put(out, n, vx - r * by, vy + r * bx)
+            junction = True
+        elif kind == _CLIP_OUT:  # the tangent's normal meets the chord's offset line
+            s = r / (ax * bx + ay * by)
+            if junction:  # straight on from a clip in: B was only a junction
+                n -= 1
+            n = _put(out, n, vx - s * ay, vy + s * ax)
+            junction = False
+        else:  # the inner side of an interior turn or a join: through the vertex
+            n = _put(out, n, vx, vy)
+            n = _put(out, n, vx - r * by, vy + r * bx)
+            junction = False
+    return n
+
+
+@kernel(inline=True)
+def _interior_side(out, n, vx, vy, ax, ay, bx, by, backward, r, tol):
+    """_side for a vertex inside a curve, travelling from chord a to chord b:
+    the round wedge (its miter tip when within tol) or the path through V."""
+    cross = ax * by - ay * bx
+    if _straight(ax, ay, bx, by):
+        return _put(out, n, vx - r * ay, vy + r * ax)
+    if cross < 0.0 or (cross == 0.0 and not backward):
+        n = _put(out, n, vx - r * ay, vy + r * ax)
+        return _wedge(out, n, vx, vy, ax, ay, bx, by, _INTERIOR, True, True, r, 0, 1.0, tol)
+    n = _put(out, n, vx - r * ay, vy + r * ax)
+    n = _put(out, n, vx, vy)
+    return _put(out, n, vx - r * by, vy + r * bx)
+
+
+# --- kites -------------------------------------------------------------------------------------
+
+@kernel(inline=True)
+def _in_piece(x, y, j, m, px, py, seg, clips, r):
+    """Whether (x, y) is in chord j's piece: its rectangle, less the clips at
+    its ends (clips[j] = start tangent or 0, then end tangent or 0)."""
+    k = j + 1 if j + 1 < m else 0
+    dx = x - px[j]
+    dy = y - py[j]
+    eps = 1e-9 * (r + seg[j, 2])
+    s = dx * seg[j, 0] + dy * seg[j, 1]
+    t = dy * seg[j, 0] - dx * seg[j, 1]
+    if s < -eps or s > seg[j, 2] + eps or abs(t) > r + eps:
+        return False
+    if dx * clips[j, 0] + dy * clips[j, 1] < -eps:
+        return False
+    return (x - px[k]) * clips[j, 2] + (y - py[k]) * clips[j, 3] <= eps
+
+
+@kernel(inline=True)
+def _piece_clips(k, q, dirs, kinds, m, clips):
+    """Record vertex k's clips in the pieces of the chords either side."""
+    if q >= 2 and kinds[k, 0] == _CLIP_IN:
+        i = k - 1 if k > 0 else m - 1
+        clips[i, 2] = dirs[k, 1, 0]
+        clips[i, 3] = dirs[k, 1, 1]
+    if q >= 2 and kinds[k, q - 2] == _CLIP_OUT:
+        clips[k, 0] = dirs[k, q - 2, 0]
+        clips[k, 1] = dirs[k, q - 2, 1]
+
+
+@kernel(inline=True)
+def _in_both(x, y, a, k, m, px, py, seg, clips, r):
+    return (_in_piece(x, y, a, m, px, py, seg, clips, r)
+            and _in_piece(x, y, k, m, px, py, seg, clips, r))
+
+
+@kernel(inline=True)
+def _kite(k, m, px, py, seg, clips, dirs, kinds, j, q, backward, r, join, limit, tol, work):
+    """The kite cut at vertex k on the left of travel for the directions
+    dirs[j, :q], or (False, 0, 0): only where every turn on that side is
+    inner, the two chords' offset lines meet, and the kite's corners lie in
+    both chords' pieces."""
+    for i in range(q - 1):
+        ax, ay = dirs[j, i, 0], dirs[j, i, 1]
+        bx, by = dirs[j, i + 1, 0], dirs[j, i + 1, 1]
+        if not _straight(ax, ay, bx, by) and ax * by - ay * bx <= 0.0:
+            return False, 0.0, 0.0
+    ux, uy = dirs[j, 0, 0], dirs[j, 0, 1]
+    wx, wy = dirs[j, q - 1, 0], dirs[j, q - 1, 1]
+    dot = ux * wx + uy * wy
+    if dot <= -1.0 + 1e-9 or ux * wy - uy * wx <= 0.0:
+        return False, 0.0, 0.0
+    f = r / (1.0 + dot)
+    xx = px[k] + (-uy - wy) * f
+    xy = py[k] + (ux + wx) * f
+    a = k - 1 if k > 0 else m - 1
+    if not _in_both(xx, xy, a, k, m, px, py, seg, clips, r):
+        return False, 0.0, 0.0
+    if q == 2:  # inside a curve: A and B, the inner offset corners
+        if not (_in_both(px[k] - r * uy, py[k] + r * ux, a, k, m, px, py, seg, clips, r)
+                and _in_both(px[k] - r * wy, py[k] + r * wx, a, k, m, px, py, seg, clips, r)):
+            return False, 0.0, 0.0
+        return True, xx, xy
+    count = _side(work, 0, px[k], py[k], dirs, kinds, j, q, backward, r, join, limit, tol)
+    if count > work.shape[0]:
+        return False, 0.0, 0.0
+    for i in range(count):
+        if not _in_both(work[i, 0], work[i, 1], a, k, m, px, py, seg, clips, r):
+            return False, 0.0, 0.0
+    return True, xx, xy
+
+
+@kernel(inline=True)
+def _unclipped(clips, j):
+    return clips[j, 0] == 0.0 and clips[j, 1] == 0.0 and clips[j, 2] == 0.0 and clips[j, 3] == 0.0
+
+
+@kernel(inline=True)
+def _interior_kite(k, m, px, py, seg, clips, r):
+    """The kite cut at vertex k inside a curve: (side 1 left, -1 right or 0
+    for none, x, y).  A and B (the inner offset corners) are corners of their
+    own chords' pieces, so X in both pieces, A in the next and B in the
+    previous decide it."""
+    a = k - 1 if k > 0 else m - 1
+    ux, uy = seg[a, 0], seg[a, 1]
+    wx, wy = seg[k, 0], seg[k, 1]
+    cross = ux * wy - uy * wx
+    dot = ux * wx + uy * wy
+    if cross == 0.0 or dot <= -1.0 + 1e-9 or _straight(ux, uy, wx, wy):
+        return 0.0, 0.0, 0.0
+    side = 1.0 if cross > 0.0 else -1.0
+    f = side * r / (1.0 + dot)
+    xx = px[k] + (-uy - wy) * f
+    xy = py[k] + (ux + wx) * f
+    if (dot > 0.0 and r * abs(cross) <= min(seg[a, 2], seg[k, 2])
+            and _unclipped(clips, a) and _unclipped(clips, k)):
+        # In closed form, for unclipped chords turning by phi < 90 degrees:
+        # A is r sin(phi) along chord k's piece and r cos(phi) from its
+        # line (B likewise in chord a's), and X is r tan(phi / 2) <=
+        # r sin(phi) back along both; so all three are in the pieces.
+        return side, xx, xy
+    if not (_in_both(xx, xy, a, k, m, px, py, seg, clips, r)
+            and _in_piece(px[k] - side * r * uy, py[k] + side * r * ux, k, m, px, py, seg,
+                          clips, r)
+            and _in_piece(px[k] - side * r * wy, py[k] + side * r * wx, a, m, px, py, seg,
+                          clips, r)):
+        return 0.0, 0.0, 0.0
+    return side, xx, xy
+
+
+@kernel
+def _inner_sector(out, n, starts, nc, vx, vy, ux, uy, lu, wx, wy, lw, r, tol):
+    """The sector the inner half of the pen's normal sweeps at a vertex inside
+    a curve, turning from chord u (length lu) to chord w (length lw), as a
+    contour of its own when the two chords' rectangles do not cover it
+    (chords shorter than r sin(turn / 2): a thick pen on a tight turn or a
+    near-cusp).  An arc point at angle a from u's normal is in u's rectangle
+    when r sin(a) <= lu and in w's when r sin(turn - a) <= lw."""
+    cross = ux * wy - uy * wx
+    if cross == 0.0:
+        # Straight back: no side is inner (the outward pass drew the half
+        # disk beyond V, as Skia strokes a curve through its turning point).
+        return n, nc
+    dot = ux * wx + uy * wy
+    theta = math.atan2(abs(cross), dot)
+    covered = True
+    for i in range(9):
+        a = theta * i / 8.0
+        if r * math.sin(a) > lu and r * math.sin(theta - a) > lw:
+            covered = False
+    if covered:
+        return n, nc
+    side = 1.0 if cross > 0.0 else -1.0
+    ax, ay = -side * r * uy, side * r * ux  # A - V and B - V: the inner offset corners
+    bx, by = -side * r * wy, side * r * wx
+    nc = _begin(starts, nc, n)
+    n = _put(out, n, vx, vy)
+    if ax * by - ay * bx > 0.0:  # wound as the pieces are: V, B, arc back to A
+        n = _put(out, n, vx + bx, vy + by)
+        n = _arc(out, n, vx, vy, bx, by, ax / r, ay / r, theta, r, tol)
+        return _put(out, n, vx + ax, vy + ay), nc
+    n = _put(out, n, vx + ax, vy + ay)
+    n = _arc(out, n, vx, vy, ax, ay, bx / r, by / r, theta, r, tol)
+    return _put(out, n, vx + bx, vy + by), nc
+
+
+# --- whole polylines -----------------------------------------------------------------------
+
+@kernel
+def _plan(px, py, pc, tg, m, closed, seg, r, join, limit, tol, q, dirs, kinds, clips, kite,
+          back_dirs, back_kinds, work):
+    """Directions and turns of every vertex, the pieces' clips, and the kite
+    cuts (kite[k] = (side: 1 left, -1 right, 0 none, x, y))."""
+    clips[:m] = 0.0
+    for k in range(m):
+        q[k] = _directions(k, m, closed, pc, tg, seg, r, dirs, kinds)
+        _piece_clips(k, q[k], dirs, kinds, m, clips)
+    all_cut = closed
+    reach = 0.0
+    for k in range(m):
+        kite[k, 0] = 0.0
+        if not closed and (k == 0 or k == m - 1):
+            continue
+        if q[k] == 0:
+            side, x, y = _interior_kite(k, m, px, py, seg, clips, r)
+            if side != 0.0:
+                kite[k, 0], kite[k, 1], kite[k, 2] = side, x, y
+                reach = max(reach, math.hypot(x - px[k], y - py[k]) + r)
+            else:
+                all_cut = False
+            continue
+        ok, x, y = _kite(k, m, px, py, seg, clips, dirs, kinds, k, q[k], False, r, join,
+                         limit, tol, work)
+        side = 1.0
+        if not ok:
+            _reverse(dirs, kinds, k, q[k], back_dirs, back_kinds)
+            ok, x, y = _kite(k, m, px, py, seg, clips, back_dirs, back_kinds, 0, q[k], True, r,
+                             join, limit, tol, work)
+            side = -1.0
+        if ok:
+            kite[k, 0], kite[k, 1], kite[k, 2] = side, x, y
+            reach = max(reach, math.hypot(x - px[k], y - py[k]) + r)
+        else:
+            all_cut = False
+    if all_cut and m > 0:
+        # The cycle exception of the module notes: keep one detour unless two
+        # kites are too far apart to share a point.
+        if (px[:m].max() - px[:m].min() <= 2.0 * reach
+                and py[:m].max() - py[:m].min() <= 2.0 * reach):
+            kite[0, 0] = 0.0
+
+
+@kernel(inline=True)
+def _emit(out, n, k, m, px, py, seg, q, dirs, kinds, kite, backward, r, join, limit, tol,
+          back_dirs, back_kinds):
+    """One side of vertex k: the kite's point, or the pieces' boundary."""
+    if kite[k, 0] == (-1.0 if backward else 1.0):
+        return _put(out, n, kite[k, 1], kite[k, 2])
+    if q[k] == 0:
+        a = k - 1 if k > 0 else m - 1
+        if backward:
+            return _interior_side(out, n, px[k], py[k], -seg[k, 0], -seg[k, 1], -seg[a, 0],
+                                  -seg[a, 1], True, r, tol)
+        return _interior_side(out, n, px[k], py[k], seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1],
+                              False, r, tol)
+    if not backward:
+        return _side(out, n, px[k], py[k], dirs, kinds, k, q[k], False, r, join, limit, tol)
+    _reverse(dirs, kinds, k, q[k], back_dirs, back_kinds)
+    return _side(out, n, px[k], py[k], back_dirs, back_kinds, 0, q[k], True, r, join, limit,
+                 tol)
+
+
+@kernel
+def _outline(px, py, seg, m, closed, q, dirs, kinds, kite, r, join, cap, limit, tol, out, n,
+             starts, nc, back_dirs, back_kinds):
+    """The outline of one polyline: open, one polygon (start cap, left side
+    forward, end cap, right side back); closed, the two sides as loops."""
+    nc = _begin(starts, nc, n)
+    start = n
+    if not closed:
+        tx, ty = dirs[0, 0, 0], dirs[0, 0, 1]
+        n = _put(out, n, px[0] + r * ty, py[0] - r * tx)
+        n = _cap(out, n, px[0], py[0], -tx, -ty, r, cap, tol)
+    for k in range(m):
+        n = _emit(out, n, k, m, px, py, seg, q, dirs, kinds, kite, False, r, join, limit, tol,
+                  back_dirs, back_kinds)
+    if closed:
+        nc = _begin(starts, nc, n)
+    else:
+        e = m - 1
+        tx, ty = dirs[e, q[e] - 1, 0], dirs[e, q[e] - 1, 1]
+        n = _cap(out, n, px[e], py[e], tx, ty, r, cap, tol)
+    for t in range(m):
+        n = _emit(out, n, m - 1 - t, m, px, py, seg, q, dirs, kinds, kite, True, r, join, limit,
+                  tol, back_dirs, back_kinds)
+    if not closed and n <= out.shape[0] and n - start > 1:
+        if out[n - 1, 0] == out[start, 0] and out[n - 1, 1] == out[start, 1]:
+            n -= 1  # back at the first point
+    return n, nc
+
+
+@kernel
+def stroke_polylines(verts, corner, tangent, begin, end, closed, r, join, cap, limit, tol,
+                     out, starts):
     """Outline polygons of polylines verts[begin[i]:end[i]] (``closed`` per
-    polyline).  Writes as much as fits into ``out`` and ``starts`` and
-    returns (vertex count, contour count); when either is larger than its
-    buffer, call again with buffers of that size."""
+    polyline; ``tangent`` as flatten.flatten_path gives it, or (0, 4)).
+    Writes as much as fits into ``out`` and ``starts`` and returns (vertex
+    count, contour count); when either is larger than its buffer, call again
+    with buffers of that size."""
     longest = 1
     for i in range(begin.shape[0]):
         longest = max(longest, end[i] - begin[i])
-    work = np.empty((6, longest))  # one allocation: thousands of tiny strokes
-    px, py, sx, sy, sl, bk = work[0], work[1], work[2], work[3], work[4], work[5]
+    px = np.empty(longest)
+    py = np.empty(longest)
     pc = np.empty(longest, dtype=np.uint8)
+    tg = np.empty((longest, 4))
+    seg = np.empty((longest, 3))
+    q = np.empty(longest, dtype=np.int64)
+    dirs = np.empty((longest, 4, 2))
+    kinds = np.empty((longest, 3), dtype=np.int64)
+    clips = np.empty((longest, 4))
+    kite = np.empty((longest, 3))
+    back_dirs = np.empty((1, 4, 2))
+    back_kinds = np.empty((1, 3), dtype=np.int64)
+    work = np.empty((64, 2))
     eps = tol * 1e-3
     n = 0
     nc = 0
     for i in range(begin.shape[0]):
         is_closed = closed[i] != 0
-        m = _distinct(verts, corner, begin[i], end[i], is_closed, eps, px, py, pc)
+        m = _distinct(verts, corner, tangent, begin[i], end[i], is_closed, eps, px, py, pc, tg)
         if m == 0:
             continue
         if m == 1:
             if is_closed or end[i] - begin[i] > 1:  # a zero-length stroke
                 n, nc = _dot(out, n, starts, nc, px[0], py[0], r, cap, tol)
             continue
-        _segments(px, py, m, is_closed, sx, sy, sl)
-        _inner_cuts(sx, sy, m, is_closed, r, bk)
-        if is_closed:
-            n, nc = _stroke_closed(px, py, pc, m, sx, sy, sl, bk, r, join, limit, tol,
-                                   out, n, starts, nc)
-        else:
-            n, nc = _stroke_open(px, py, pc, m, sx, sy, sl, bk, r, join, cap, limit, tol,
-                                 out, n, starts, nc)
+        _segments(px, py, m, is_closed, seg)
+        _plan(px, py, pc, tg, m, is_closed, seg, r, join, limit, tol, q, dirs, kinds, clips,
+              kite, back_dirs, back_kinds, work)
+        n, nc = _outline(px, py, seg, m, is_closed, q, dirs, kinds, kite, r, join, cap, limit,
+                         tol, out, n, starts, nc, back_dirs, back_kinds)
+        for k in range(m):
+            if pc[k] == 2:  # a cubic's cusp (flatten.cusp_parameter): a dot, as Skia draws
+                n, nc = _dot(out, n, starts, nc, px[k], py[k], r, CAP_ROUND, tol)
+            if q[k] == 0 and kite[k, 0] == 0.0:
+                a = k - 1 if k > 0 else m - 1
+                if not _straight(seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1]):
+                    n, nc = _inner_sector(out, n, starts, nc, px[k], py[k], seg[a, 0],
+                                          seg[a, 1], seg[a, 2], seg[k, 0], seg[k, 1],
+                                          seg[k, 2], r, tol)
     _begin(starts, nc, n)
     return n, nc
-
-
-@kernel
-def stroke_polylines_sized(verts, corner, begin, end, closed, r, join, cap, limit, tol):
-    """stroke_polylines into buffers of the right size.
-
-    Returns (vertices (n, 2), contour_starts (contours + 1,)).
-    """
-    size = 4 * verts.shape[0] + 64
-    contours = 2 * begin.shape[0] + 2
-    while True:
-        out = np.empty((size, 2))
-        starts = np.empty(contours, dtype=np.int64)
-        n, nc = stroke_polylines(verts, corner, begin, end, closed, r, join, cap, limit,
-                                 tol, out, starts)
-        if n <= size and nc + 1 <= contours:
-            return out[:n], starts[:nc + 1]
-        size = max(size, n)
-        contours = max(contours, nc + 1)
-
