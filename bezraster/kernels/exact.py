@@ -34,14 +34,23 @@ transitively).  No piece of any other entry reaches a group's columns, so:
    zigzag, of hatching) whose x at the row's top and bottom are both in
    the same order (no two cross) and whose windings, W plus the running
    sum of their directions, take only two consecutive values;
-5. anything else (a crossing; two chains in the same direction, nested
-   within a pixel; three or more chains) may not be, and is *resolved*.
+5. more generally, a group of at most ORDERED_MAX_CHAINS chains no two of
+   which cross, whose windings all lie where the fill rule is linear in
+   the winding (two consecutive values, or for nonzero all >= 1 or all
+   <= -1): between the heights where chains start or end, the chains
+   present keep one order from left to right (none cross), so the windings
+   along one horizontal line at each such height are all the group has;
+   this clears the strokes of small text (a glyph's stems, serifs and arch
+   tops meeting within a pixel) and nested same-direction contours;
+6. anything else (a crossing; three or more windings; a bigger group) may
+   not be, and is *resolved*.
 
 A crossing is found by comparing the two chains' x at every vertex of
 either in the row (x1 - x2 takes both signs); coincident or touching chains
 do not count.  Cases 1-4 cost a few comparisons per entry; only resolved
 groups cost more, so the work grows with the path's crossings and
-near-overlaps, not with its size.  The one limit: a group of over
+near-overlaps, not with its size (case 5 costs the square of its chains,
+which are few).  The one limit: a group of over
 MAX_GROUP_PIECES pieces in a row (thousands of edges crossing in a few
 pixels) keeps plain accumulation, since its cut would cost their square.
 
@@ -76,6 +85,10 @@ from .scan import _row_piece
 #: 32 x 8 canvas made groups of some 20,000: gigabytes).  Bigger groups keep
 #: the accumulated cells.
 MAX_GROUP_PIECES = 2048
+
+#: Most chains of a group that case 5 of the module notes may clear: it
+#: checks every pair for a crossing.
+ORDERED_MAX_CHAINS = 8
 
 # Columns of the chains table.
 _CONTOUR, _LENGTH, _FIRST, _EDGES, _SIGN = 0, 1, 2, 3, 4
@@ -182,17 +195,25 @@ def _put_entry(entries, n, row, xlo, xhi, h, c, j):
 
 
 @kernel
+def _entries_bound(verts, chains, row_lo, row_hi):
+    """At most how many entries chain_entries makes: a chain is monotone in
+    y, so it meets at most the rows its two ends span, plus one entry for a
+    horizontal run on a row boundary's far side."""
+    size = 1
+    for c in range(chains.shape[0]):
+        p, _ = _edge_ends(verts, chains, c, 0)
+        _, q = _edge_ends(verts, chains, c, chains[c, _EDGES] - 1)
+        lo = max(min(verts[p, 1], verts[q, 1]), row_lo)
+        hi = min(max(verts[p, 1], verts[q, 1]), row_hi)
+        size += int(max(hi - lo, 0.0)) + 3
+    return size
+
+
+@kernel
 def chain_entries(verts, chains, row_lo, row_hi):
     """Entries (see the column constants) of every chain in every row of
     [row_lo, row_hi) it reaches, in chain order.  x is not clamped here."""
-    size = 1
-    for c in range(chains.shape[0]):
-        for j in range(chains[c, _EDGES]):
-            p, q = _edge_ends(verts, chains, c, j)
-            lo = max(min(verts[p, 1], verts[q, 1]), row_lo)
-            hi = min(max(verts[p, 1], verts[q, 1]), row_hi)
-            size += int(max(hi - lo, 0.0)) + 2
-    entries = np.empty((size, 7))
+    entries = np.empty((_entries_bound(verts, chains, row_lo, row_hi), 7))
     n = 0
     for c in range(chains.shape[0]):
         sign = float(chains[c, _SIGN])
@@ -210,6 +231,12 @@ def chain_entries(verts, chains, row_lo, row_hi):
                 continue
             r_first = math.floor(lo)
             r_last = math.ceil(hi) - 1.0
+            if r_first == r_last and lo == min(y0, y1) and hi == max(y0, y1):
+                # Wholly inside one row (most edges of a finely flattened
+                # curve): its ends are its extent there.
+                n = _put_entry(entries, n, r_first, min(x0, x1), max(x0, x1), sign * (hi - lo),
+                               c, j)
+                continue
             rows = int(r_last - r_first) + 1
             for t in range(rows):  # in the chain's direction, so entries stay in order
                 row = r_first + t if y1 > y0 else r_last - t
@@ -225,55 +252,71 @@ def chain_entries(verts, chains, row_lo, row_hi):
 @kernel
 def _rows_order(entries, width):
     """Order of the entries that can touch a pixel, by row then by clamped
-    xmin: (order, row_start, first_row)."""
+    xmin: (order, row_start, first_row).
+
+    Two stable counting sorts of compact keys, by pixel column and then by
+    row, and an insertion pass for entries that share a column: linear in
+    the entries plus the rows and columns spanned (np.argsort per row cost
+    more than making the entries, on a page of text)."""
     n = entries.shape[0]
     keep = np.empty(n, dtype=np.int64)
+    ck = np.empty(n, dtype=np.int64)
+    rk = np.empty(n, dtype=np.int64)
     m = 0
     r0 = 1 << 62
     r1 = -1
+    c0 = 1 << 62
+    c1 = -1
     for i in range(n):
-        if min(max(entries[i, _XMIN], 0.0), width) < width:
+        x = min(max(entries[i, _XMIN], 0.0), width)
+        if x < width:
             keep[m] = i
-            m += 1
             r = int(entries[i, _ROW])
+            c = int(x)
+            ck[m] = c
+            rk[m] = r
+            m += 1
             r0 = min(r0, r)
             r1 = max(r1, r)
+            c0 = min(c0, c)
+            c1 = max(c1, c)
     if m == 0:
         return keep[:0], np.zeros(1, dtype=np.int64), 0
+    col_start = np.zeros(c1 - c0 + 2, dtype=np.int64)
+    for t in range(m):
+        col_start[ck[t] - c0 + 1] += 1
+    for c in range(c1 - c0 + 1):
+        col_start[c + 1] += col_start[c]
+    by_col = np.empty(m, dtype=np.int64)  # positions in keep
+    for t in range(m):
+        c = ck[t] - c0
+        by_col[col_start[c]] = t
+        col_start[c] += 1
     row_start = np.zeros(r1 - r0 + 2, dtype=np.int64)
     for t in range(m):
-        row_start[int(entries[keep[t], _ROW]) - r0 + 1] += 1
+        row_start[rk[t] - r0 + 1] += 1
     for r in range(r1 - r0 + 1):
         row_start[r + 1] += row_start[r]
     fill = row_start[:-1].copy()
     order = np.empty(m, dtype=np.int64)
     for t in range(m):
-        r = int(entries[keep[t], _ROW]) - r0
-        order[fill[r]] = keep[t]
+        u = by_col[t]
+        r = rk[u] - r0
+        order[fill[r]] = u
         fill[r] += 1
-    for r in range(r1 - r0 + 1):  # by xmin within the row
-        a, b = row_start[r], row_start[r + 1]
-        ordered = True
-        for i in range(a + 1, b):
-            if entries[order[i], _XMIN] < entries[order[i - 1], _XMIN]:
-                ordered = False
-                break
-        if ordered:  # often, for chains met in x order (hatching, zigzags)
-            continue
-        if b - a > 32:
-            keys = np.empty(b - a)
-            for i in range(a, b):
-                keys[i - a] = entries[order[i], _XMIN]
-            order[a:b] = order[a:b][np.argsort(keys)]
-            continue
-        for i in range(a + 1, b):  # insertion: most rows hold a few entries
-            e = order[i]
+    for i in range(m):  # positions in keep -> entries; by xmin within a column
+        u = order[i]
+        e = keep[u]
+        k = i - 1
+        if k >= 0 and ck[order[k]] == ck[u] and rk[order[k]] == rk[u]:
             key = entries[e, _XMIN]
-            k = i - 1
-            while k >= a and entries[order[k], _XMIN] > key:
+            while (k >= 0 and ck[order[k]] == ck[u] and rk[order[k]] == rk[u]
+                   and entries[keep[order[k]], _XMIN] > key):
                 order[k + 1] = order[k]
                 k -= 1
-            order[k + 1] = e
+        order[k + 1] = u
+    for i in range(m):
+        order[i] = keep[order[i]]
     return order, row_start, r0
 
 
@@ -286,8 +329,8 @@ def _breakpoints(verts, chains, entries, e, row, out):
     for j in range(int(entries[e, _E0]), int(entries[e, _E1]) + 1):
         p, q = _edge_ends(verts, chains, c, j)
         x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
-        if y0 == y1:
-            ya, yb = y0, y1
+        if y0 == y1 or (row <= min(y0, y1) and max(y0, y1) <= row + 1.0):
+            ya, yb = y0, y1  # wholly in the row: no clamping
             xa, xb = x0, x1
         else:
             ya = min(max(y0, row), row + 1.0)
@@ -322,21 +365,30 @@ def _x_of(points, n, y, upward, k):
 @kernel
 def _cross(a, na, b, nb):
     """Whether two y-monotone polylines (y, x) cross: x_a - x_b takes both
-    signs at the vertices of either (touching does not count)."""
+    signs at the vertices of either (touching does not count).
+
+    Each side's vertices are visited in the other's direction of travel, so
+    the search for the other's x resumes where it stopped: linear in
+    na + nb (a search that does not find y leaves the place unchanged)."""
     up_a = a[na - 1, 0] < a[0, 0]
     up_b = b[nb - 1, 0] < b[0, 0]
     pos = False
     neg = False
     k = 0
-    for i in range(na):
-        x, ok, k = _x_of(b, nb, a[i, 0], up_b, 0)
+    for t in range(na):
+        i = t if up_a == up_b else na - 1 - t
+        x, ok, found = _x_of(b, nb, a[i, 0], up_b, k)
         if ok:
+            k = found
             d = a[i, 1] - x
             pos = pos or d > 0.0
             neg = neg or d < 0.0
-    for i in range(nb):
-        x, ok, k = _x_of(a, na, b[i, 0], up_a, 0)
+    k = 0
+    for t in range(nb):
+        i = t if up_a == up_b else nb - 1 - t
+        x, ok, found = _x_of(a, na, b[i, 0], up_a, k)
         if ok:
+            k = found
             d = x - b[i, 1]
             pos = pos or d > 0.0
             neg = neg or d < 0.0
@@ -349,8 +401,8 @@ def _safe_pair(verts, chains, entries, e, f, row, work_a, work_b):
     not cross in the row."""
     if chains[int(entries[e, _CHAIN]), _SIGN] == chains[int(entries[f, _CHAIN]), _SIGN]:
         return False
-    if entries[e, _XMAX] < entries[f, _XMIN] or entries[f, _XMAX] < entries[e, _XMIN]:
-        return True
+    if entries[e, _XMAX] <= entries[f, _XMIN] or entries[f, _XMAX] <= entries[e, _XMIN]:
+        return True  # x ranges meet at most in a point (a y-extremum's two sides)
     na = _breakpoints(verts, chains, entries, e, row, work_a)
     nb = _breakpoints(verts, chains, entries, f, row, work_b)
     return not _cross(work_a, na, work_b, nb)
@@ -758,30 +810,106 @@ def resolve_overlaps(verts, starts, cells, width, height, evenodd):
     return np.concatenate((cells, fixes))
 
 
+@kernel(inline=True)
+def _linear_between(lo, hi, evenodd):
+    """Whether the fill rule is linear in the winding over [lo, hi], so that
+    accumulating the winding's integral gives the filled area exactly."""
+    if hi - lo <= 1.0:
+        return True
+    return not evenodd and (lo >= 1.0 or hi <= -1.0)
+
+
 @kernel
-def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
-    """The correction cells of resolve_overlaps in the rows [row_lo, row_hi)
-    only (integers; kernels/bands.py resolves a band at a time)."""
-    chains = monotone_chains(verts, starts)
-    if chains.shape[0] < 2:
-        return np.empty((0, 4))
-    entries = chain_entries(verts, chains, row_lo, row_hi)
-    order, row_start, r0 = _rows_order(entries, width)
+def _safe_ordered(verts, chains, entries, order, first, last, row, wind, evenodd, bp, nb, ws):
+    """Case 5 of the module notes.  ``bp`` (ORDERED_MAX_CHAINS, m, 2), ``nb``
+    and ``ws`` (5, 2 ORDERED_MAX_CHAINS + 2) are work buffers, m as for
+    _breakpoints.
+
+    When the entries' x ranges, in order, meet at most in points, no two
+    cross and their order is the same at every height: only their ends in
+    y are needed (from their first and last edges), not their vertices."""
+    k = last - first
+    if k > ORDERED_MAX_CHAINS:
+        return False
+    ys, xs, steps, y_lo, y_hi = ws[0, :2 * k + 2], ws[1], ws[2], ws[3], ws[4]
+    apart = True
+    for a in range(k - 1):
+        apart = apart and entries[order[first + a], _XMAX] <= entries[order[first + a + 1], _XMIN]
+    for a in range(k):
+        e = order[first + a]
+        if apart:
+            c = int(entries[e, _CHAIN])
+            p, _ = _edge_ends(verts, chains, c, int(entries[e, _E0]))
+            _, q = _edge_ends(verts, chains, c, int(entries[e, _E1]))
+            ya = min(max(verts[p, 1], row), row + 1.0)
+            yb = min(max(verts[q, 1], row), row + 1.0)
+        else:
+            nb[a] = _breakpoints(verts, chains, entries, e, row, bp[a])
+            ya = bp[a, 0, 0]
+            yb = bp[a, nb[a] - 1, 0]
+        y_lo[a] = min(ya, yb)
+        y_hi[a] = max(ya, yb)
+    if not apart:
+        for a in range(k):
+            for b in range(a + 1, k):
+                if _cross(bp[a], nb[a], bp[b], nb[b]):
+                    return False
+    # Heights where the set of chains present changes, the row's ends included.
+    ys[0] = row
+    ys[1] = row + 1.0
+    for a in range(k):
+        ys[2 + 2 * a] = y_lo[a]
+        ys[3 + 2 * a] = y_hi[a]
+    ys.sort()
+    lo = wind
+    hi = wind
+    for s in range(2 * k + 1):
+        if ys[s + 1] - ys[s] <= 1e-12:
+            continue
+        y = 0.5 * (ys[s] + ys[s + 1])
+        m = 0
+        for a in range(k):
+            if y_lo[a] < y < y_hi[a]:
+                if apart:
+                    xs[m] = a
+                else:
+                    e = order[first + a]
+                    xs[m], _, _ = _x_of(bp[a], nb[a], y, bp[a, nb[a] - 1, 0] < bp[a, 0, 0], 0)
+                steps[m] = chains[int(entries[order[first + a], _CHAIN]), _SIGN]
+                m += 1
+        _sort_by(xs, steps, m)
+        w = wind
+        for t in range(m):
+            w += steps[t]
+            lo = min(lo, w)
+            hi = max(hi, w)
+        if not _linear_between(lo, hi, evenodd):
+            return False
+    return True
+
+
+@kernel
+def _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd):
+    """The groups of every row that cases 1-4 of the module notes do not
+    clear, as rows (row, first, last, winding on the left, winding on the
+    right) of positions in ``order``; a group of two chains is tried by
+    case 3 before case 5 (cheaper), any other by case 4 first.
+
+    This is the loop over every entry of the path, so it holds no array that
+    it reassigns: numba counts references of such loop-carried arrays at
+    every iteration, which cost more than the loop's own work (measured: a
+    200-vertex blob's pass took 60 us with the resolution inside the loop,
+    never run, against 23 us without it)."""
     longest = 1
     for i in range(entries.shape[0]):
         longest = max(longest, int(entries[i, _E1] - entries[i, _E0]) + 1)
     work_a = np.empty((2 * longest + 2, 2))
     work_b = np.empty((2 * longest + 2, 2))
-    pieces = np.empty((64, 5))
-    events = np.empty(256)
-    cut = np.empty((256, 5))
-    colp = np.empty((256, 5))
-    col = np.empty(256, dtype=np.int64)
-    count = np.empty(64, dtype=np.int64)
-    fw = np.empty((6, 512))
-    iw = np.empty((2, 512), dtype=np.int64)
-    fixes = np.empty((0, 4))
-    n = 0
+    bp = np.empty((ORDERED_MAX_CHAINS, 2 * longest + 2, 2))
+    nb = np.empty(ORDERED_MAX_CHAINS, dtype=np.int64)
+    ws = np.empty((5, 2 * ORDERED_MAX_CHAINS + 2))
+    groups = np.empty((order.shape[0], 5))
+    g = 0
     for r in range(row_start.shape[0] - 1):
         row = float(r0 + r)
         wind = 0.0
@@ -789,7 +917,6 @@ def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
         end = row_start[r + 1]
         while i < end:
             first = i
-            col0 = _column(entries[order[i], _XMIN], width)
             col1 = _column(entries[order[i], _XMAX], width)
             height_sum = entries[order[i], _HEIGHT]
             i += 1
@@ -802,17 +929,57 @@ def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
                 verts, chains, entries, order[first], order[first + 1], row, work_a, work_b))
             if not safe and count_in > 2:
                 safe = _safe_strips(verts, chains, entries, order, first, i, row, round(wind))
-            k = 0
             if not safe:
-                pieces, k = _group_pieces(verts, chains, entries, order, first, i, row, width,
-                                          pieces)
-            if not safe and k <= MAX_GROUP_PIECES:
-                c0, c1 = int(col0), int(col1)
-                cut, col, colp, count, fw, iw = _work(pieces, k, c0, c1, cut, col, colp, count,
-                                                      fw, iw)
-                fixes, n, events = _resolve_group(pieces, k, round(wind),
-                                                  round(wind + height_sum), row, c0, c1,
-                                                  width, evenodd, fixes, n, events, cut, col,
-                                                  colp, count, fw, iw)
+                safe = _safe_ordered(verts, chains, entries, order, first, i, row,
+                                     float(round(wind)), evenodd, bp, nb, ws)
+            if not safe:
+                groups[g, 0] = row
+                groups[g, 1] = first
+                groups[g, 2] = i
+                groups[g, 3] = round(wind)
+                groups[g, 4] = round(wind + height_sum)
+                g += 1
             wind += height_sum
+    return groups[:g]
+
+
+@kernel
+def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
+    """The correction cells of resolve_overlaps in the rows [row_lo, row_hi)
+    only (integers; kernels/bands.py resolves a band at a time)."""
+    chains = monotone_chains(verts, starts)
+    if chains.shape[0] < 2:
+        return np.empty((0, 4))
+    entries = chain_entries(verts, chains, row_lo, row_hi)
+    order, row_start, r0 = _rows_order(entries, width)
+    groups = _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd)
+    fixes = np.empty((0, 4))
+    if groups.shape[0] == 0:
+        return fixes
+    pieces = np.empty((64, 5))
+    events = np.empty(256)
+    cut = np.empty((256, 5))
+    colp = np.empty((256, 5))
+    col = np.empty(256, dtype=np.int64)
+    count = np.empty(64, dtype=np.int64)
+    fw = np.empty((6, 512))
+    iw = np.empty((2, 512), dtype=np.int64)
+    n = 0
+    for t in range(groups.shape[0]):
+        row = groups[t, 0]
+        first = int(groups[t, 1])
+        last = int(groups[t, 2])
+        col0 = int(_column(entries[order[first], _XMIN], width))
+        col1 = int(_column(entries[order[first], _XMAX], width))
+        for i in range(first + 1, last):
+            col1 = max(col1, int(_column(entries[order[i], _XMAX], width)))
+        pieces, k = _group_pieces(verts, chains, entries, order, first, last, row, width,
+                                  pieces)
+        if k > MAX_GROUP_PIECES:
+            continue
+        cut, col, colp, count, fw, iw = _work(pieces, k, col0, col1, cut, col, colp, count,
+                                              fw, iw)
+        fixes, n, events = _resolve_group(pieces, k, int(groups[t, 3]), int(groups[t, 4]), row, col0,
+                                          col1, width, evenodd, fixes, n, events, cut, col,
+                                          colp, count, fw, iw)
     return fixes[:n]
