@@ -260,8 +260,8 @@ def _rows_order(entries, width):
     more than making the entries, on a page of text)."""
     n = entries.shape[0]
     keep = np.empty(n, dtype=np.int64)
-    ck = np.empty(n, dtype=np.int64)
-    rk = np.empty(n, dtype=np.int64)
+    ck = np.empty(n, dtype=np.int32)
+    rk = np.empty(n, dtype=np.int32)
     m = 0
     r0 = 1 << 62
     r1 = -1
@@ -831,7 +831,6 @@ def _safe_ordered(verts, chains, entries, order, first, last, row, wind, evenodd
     k = last - first
     if k > ORDERED_MAX_CHAINS:
         return False
-    ys, xs, steps, y_lo, y_hi = ws[0, :2 * k + 2], ws[1], ws[2], ws[3], ws[4]
     apart = True
     for a in range(k - 1):
         apart = apart and entries[order[first + a], _XMAX] <= entries[order[first + a + 1], _XMIN]
@@ -847,40 +846,55 @@ def _safe_ordered(verts, chains, entries, order, first, last, row, wind, evenodd
             nb[a] = _breakpoints(verts, chains, entries, e, row, bp[a])
             ya = bp[a, 0, 0]
             yb = bp[a, nb[a] - 1, 0]
-        y_lo[a] = min(ya, yb)
-        y_hi[a] = max(ya, yb)
+        ws[3, a] = min(ya, yb)
+        ws[4, a] = max(ya, yb)
     if not apart:
         for a in range(k):
             for b in range(a + 1, k):
                 if _cross(bp[a], nb[a], bp[b], nb[b]):
                     return False
     # Heights where the set of chains present changes, the row's ends included.
-    ys[0] = row
-    ys[1] = row + 1.0
+    ws[0, 0] = row
+    ws[0, 1] = row + 1.0
     for a in range(k):
-        ys[2 + 2 * a] = y_lo[a]
-        ys[3 + 2 * a] = y_hi[a]
-    ys.sort()
+        ws[0, 2 + 2 * a] = ws[3, a]
+        ws[0, 3 + 2 * a] = ws[4, a]
+    for i in range(1, 2 * k + 2):  # insertion sort: a few values
+        v = ws[0, i]
+        j = i - 1
+        while j >= 0 and ws[0, j] > v:
+            ws[0, j + 1] = ws[0, j]
+            j -= 1
+        ws[0, j + 1] = v
     lo = wind
     hi = wind
     for s in range(2 * k + 1):
-        if ys[s + 1] - ys[s] <= 1e-12:
+        if ws[0, s + 1] - ws[0, s] <= 1e-12:
             continue
-        y = 0.5 * (ys[s] + ys[s + 1])
+        y = 0.5 * (ws[0, s] + ws[0, s + 1])
         m = 0
         for a in range(k):
-            if y_lo[a] < y < y_hi[a]:
+            if ws[3, a] < y < ws[4, a]:
                 if apart:
-                    xs[m] = a
+                    ws[1, m] = a
                 else:
                     e = order[first + a]
-                    xs[m], _, _ = _x_of(bp[a], nb[a], y, bp[a, nb[a] - 1, 0] < bp[a, 0, 0], 0)
-                steps[m] = chains[int(entries[order[first + a], _CHAIN]), _SIGN]
+                    ws[1, m], _, _ = _x_of(bp[a], nb[a], y, bp[a, nb[a] - 1, 0] < bp[a, 0, 0], 0)
+                ws[2, m] = chains[int(entries[order[first + a], _CHAIN]), _SIGN]
                 m += 1
-        _sort_by(xs, steps, m)
+        for i in range(1, m):  # by x, carrying the steps
+            v = ws[1, i]
+            d = ws[2, i]
+            j = i - 1
+            while j >= 0 and ws[1, j] > v:
+                ws[1, j + 1] = ws[1, j]
+                ws[2, j + 1] = ws[2, j]
+                j -= 1
+            ws[1, j + 1] = v
+            ws[2, j + 1] = d
         w = wind
         for t in range(m):
-            w += steps[t]
+            w += ws[2, t]
             lo = min(lo, w)
             hi = max(hi, w)
         if not _linear_between(lo, hi, evenodd):
@@ -908,7 +922,7 @@ def _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd)
     bp = np.empty((ORDERED_MAX_CHAINS, 2 * longest + 2, 2))
     nb = np.empty(ORDERED_MAX_CHAINS, dtype=np.int64)
     ws = np.empty((5, 2 * ORDERED_MAX_CHAINS + 2))
-    groups = np.empty((order.shape[0], 5))
+    groups = np.empty((order.shape[0], 5))  # only the rows written are touched
     g = 0
     for r in range(row_start.shape[0] - 1):
         row = float(r0 + r)
