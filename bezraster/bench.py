@@ -23,14 +23,14 @@ both renderers' objects up front and returns a ``DrawOp``) and decorate it
 with ``@scene("e")``.
 
 Entry points: ``run_bench(scenes=None, repeats=7, out=sys.stdout)``,
-``run_cold(repeats=3, out=sys.stdout, compile_repeats=1)``, ``main(argv)``
-for ``python -m bezraster.bench [--repeats N] [--scenes a,b] [--no-cold | --cold]
-[--cold-repeats N] [--compile-repeats N] [--json]``.
+``run_cold(repeats=3, out=sys.stdout, compile_repeats=1)``, and ``run(...)``,
+both with their report, which the command ``bezraster bench [--repeats N]
+[--scenes a,b] [--no-cold | --cold] [--cold-repeats N] [--compile-repeats N]
+[--json]`` calls.
 """
 
 from __future__ import annotations
 
-import argparse
 import gc
 import json
 import os
@@ -632,45 +632,30 @@ def run_cold(repeats: int = 3, out=sys.stdout, compile_repeats: int = 1) -> list
     return rows
 
 
-# -------------------------------------------------------------------- CLI
+# ----------------------------------------------------------------- report
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m bezraster.bench",
-                                     description="bezraster against skia-python, warm and cold")
-    parser.add_argument("--repeats", type=int, default=7, help="timed runs per scene (median)")
-    parser.add_argument("--scenes", default=None,
-                        help=f"comma-separated scene names (default all: {','.join(sorted(SCENES))})")
-    parser.add_argument("--no-cold", action="store_true", help="skip the cold-start processes")
-    parser.add_argument("--cold", action="store_true",
-                        help="only the cold-start processes (empty and warm kernel cache)")
-    parser.add_argument("--cold-repeats", type=int, default=3,
-                        help="runs of the warm-cache and skia cold-start cases")
-    parser.add_argument("--compile-repeats", type=int, default=1,
-                        help="runs of the empty-cache (compiling) cold-start case")
-    parser.add_argument("--json", action="store_true", help="print JSON instead of tables")
-    args = parser.parse_args(argv)
-    try:
-        names = select_scenes(args.scenes)
-        if min(args.repeats, args.cold_repeats, args.compile_repeats) < 1:
-            raise ValueError("--repeats, --cold-repeats and --compile-repeats must be >= 1")
-    except ValueError as exc:
-        parser.error(str(exc))  # exit status 2
-    if args.cold and args.no_cold:
-        parser.error("--cold and --no-cold exclude each other")
-    out = None if args.json else sys.stdout
-    scenes = None if args.cold else run_bench(names, args.repeats, out)
-    cold = None if args.no_cold else run_cold(args.cold_repeats, out, args.compile_repeats)
-    if args.json:
-        json.dump({"machine": machine_info(), "repeats": args.repeats, "scenes": scenes,
-                   "cold": cold}, sys.stdout, indent=2)
-        print()
-    return 0
+def run(scenes=None, repeats: int = 7, warm: bool = True, cold: bool = True,
+        cold_repeats: int = 3, compile_repeats: int = 1, as_json: bool = False,
+        out=sys.stdout) -> dict:
+    """What ``bezraster bench`` prints: the warm table (``warm``), then the
+    cold start (``cold``), as tables on ``out``, or as one JSON document
+    (machine, repeats, scenes, cold; a part not run is null).  Returns the
+    document.  Arguments are checked before anything runs (ValueError)."""
+    names = select_scenes(scenes)
+    if min(repeats, cold_repeats, compile_repeats) < 1:
+        raise ValueError("repeats, cold_repeats and compile_repeats must be >= 1")
+    tables = None if as_json else out
+    scenes = run_bench(names, repeats, tables) if warm else None
+    cold = run_cold(cold_repeats, tables, compile_repeats) if cold else None
+    doc = {"machine": machine_info(),  # after the runs: the load average they ran under
+           "repeats": repeats, "scenes": scenes, "cold": cold}
+    if as_json:
+        json.dump(doc, out, indent=2)
+        print(file=out)
+    return doc
 
 
 # The paint scenes: p1, p2, p3 (a gradient, a clip, a layer).
 from .bench_paint import register as _register_paint_scenes  # noqa: E402
 
 _register_paint_scenes(SCENES)
-
-if __name__ == "__main__":
-    sys.exit(main())

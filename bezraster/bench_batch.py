@@ -22,7 +22,6 @@ the per-task overhead, and a big scene as tiles in bounded memory.
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import json
 import os
@@ -228,24 +227,15 @@ def _child(code: str, *args: str) -> dict:
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="bezraster bench --batch", description=__doc__.split(
-        "\n\n")[0])
-    parser.add_argument("--count", type=int, default=240, help="scenes in the batch")
-    parser.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")
-    parser.add_argument("--repeats", type=int, default=3, help="interleaved rounds (medians)")
-    parser.add_argument("--tile-side", type=int, default=20000, help="the tiled scene's side")
-    parser.add_argument("--no-tiles", action="store_true", help="skip the tiled scene")
-    parser.add_argument("--json", action="store_true", help="print JSON instead of text")
-    args = parser.parse_args(argv)
-    out = None if args.json else sys.stdout
-    result = {"batch": run_batch(args.count, args.workers, args.repeats, out)}
-    if not args.no_tiles:
-        result["tiles"] = run_tiles(args.tile_side, out=out)
-    if args.json:
-        print(json.dumps(result, indent=2))
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+def run(count: int = 240, workers: int = 2, repeats: int = 3, tile_side: int = 20000,
+        tiles: bool = True, as_json: bool = False, out=sys.stdout) -> dict:
+    """What ``bezraster bench --batch`` prints: the batch (run_batch), then the
+    tiled scene (run_tiles, when ``tiles``), as text on ``out`` or as one JSON
+    document.  Returns the document."""
+    text = None if as_json else out
+    result = {"batch": run_batch(count, workers, repeats, text)}
+    if tiles:
+        result["tiles"] = run_tiles(tile_side, out=text)
+    if as_json:
+        print(json.dumps(result, indent=2), file=out)
+    return result

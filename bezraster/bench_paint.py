@@ -7,8 +7,7 @@ both sides (Skia: a gradient shader, ``clipPath`` with anti-aliasing,
 ``saveLayer`` with the group's alpha).
 
 bench.py calls ``register(SCENES)`` when it loads; the builders import
-bench's helpers when they run (bench imports this module, and under
-``python -m bezraster.bench`` it runs as __main__).
+bench's helpers when they run (bench imports this module).
 """
 
 from __future__ import annotations

@@ -163,37 +163,58 @@ def warm_up(profile) -> None:
 
 
 @main.command()
-@click.option("--repeats", type=int, default=7, show_default=True, help="Timed runs per scene.")
+@click.option("--repeats", type=click.IntRange(min=1), default=None,
+              help="Timed runs per scene, median (default 7); with --batch, rounds (default 3).")
 @click.option("--scenes", default=None, help="Comma-separated scene names (default: all).")
 @click.option("--no-cold", is_flag=True, help="Skip the cold-start processes.")
 @click.option("--cold", is_flag=True,
               help="Only the cold-start processes: start-up time and memory with the kernel "
                    "cache empty and warm.")
+@click.option("--cold-repeats", type=click.IntRange(min=1), default=3, show_default=True,
+              help="Runs of the warm-cache and skia cold-start cases.")
+@click.option("--compile-repeats", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Runs of the empty-cache (compiling) cold-start case.")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of tables.")
 @click.option("--batch", is_flag=True,
               help="Instead: 240 scenes on a 2-worker LocalCluster against --jobs 1, per-task "
                    "costs, and a 20000 px scene as tiles (bezraster.bench_batch).")
-def bench(repeats, scenes, no_cold, cold, as_json, batch) -> None:
+@click.option("--count", type=click.IntRange(min=1), default=None,
+              help="--batch: scenes in the batch (default 240).")
+@click.option("--workers", type=click.IntRange(min=1), default=None,
+              help="--batch: LocalCluster worker processes (default 2).")
+@click.option("--tile-side", type=click.IntRange(min=1), default=None,
+              help="--batch: the tiled scene's side in pixels (default 20000).")
+@click.option("--no-tiles", is_flag=True, help="--batch: skip the tiled scene.")
+@click.pass_context
+def bench(ctx, repeats, scenes, no_cold, cold, cold_repeats, compile_repeats, as_json, batch,
+          count, workers, tile_side, no_tiles) -> None:
     """Time bezraster against skia-python on standard scenes."""
+    given = {p.name for p in ctx.command.params
+             if ctx.get_parameter_source(p.name) is not click.core.ParameterSource.DEFAULT}
+    other = given & ({"count", "workers", "tile_side", "no_tiles"} if not batch else
+                     {"scenes", "no_cold", "cold", "cold_repeats", "compile_repeats"})
+    if other:
+        names = " ".join(sorted("--" + name.replace("_", "-") for name in other))
+        raise click.UsageError(f"{names}: not with --batch" if batch else
+                               f"{names}: only with --batch")
     if batch:
         if importlib.util.find_spec("distributed") is None:
             raise BadInput("bench --batch needs dask.distributed: pip install 'bezraster[dask]'")
-        from .bench_batch import main as batch_main
-        sys.exit(batch_main(["--repeats", str(min(repeats, 3))] + (["--json"] if as_json else [])))
+        from .bench_batch import run as run_batch
+        run_batch(count or 240, workers or 2, repeats or 3, tile_side or 20000,
+                  tiles=not no_tiles, as_json=as_json, out=sys.stdout)
+        return
+    if cold and no_cold:
+        raise click.UsageError("--cold and --no-cold exclude each other")
     try:
         import skia  # noqa: F401
     except ImportError:
         if not cold:  # the cold start needs skia only for its reference row
             raise BadInput("bench needs skia-python: pip install 'bezraster[test]'") from None
-    from .bench import main as bench_main
-    argv = ["--repeats", str(repeats)]
-    if scenes:
-        argv += ["--scenes", scenes]
-    if no_cold:
-        argv.append("--no-cold")
-    if cold:
-        argv.append("--cold")
-    if as_json:
-        argv.append("--json")
-    sys.exit(bench_main(argv))
-
+    from .bench import run as run_bench, select_scenes
+    try:
+        select_scenes(scenes)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc), param_hint="--scenes") from None
+    run_bench(scenes, repeats or 7, warm=not cold, cold=not no_cold, cold_repeats=cold_repeats,
+              compile_repeats=compile_repeats, as_json=as_json, out=sys.stdout)

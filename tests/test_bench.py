@@ -7,9 +7,11 @@ import json
 
 import numpy as np
 import pytest
+from click.testing import CliRunner
 
 import bezraster as br
 from bezraster import bench
+from bezraster.cli import main
 
 skia = pytest.importorskip("skia")
 
@@ -71,16 +73,51 @@ def test_unknown_scenes_are_refused(tiny_scenes):
         bench.run_bench("tiny,nope", repeats=1, out=None)
     with pytest.raises(ValueError, match="repeats"):
         bench.run_bench("tiny", repeats=0, out=None)
-    with pytest.raises(SystemExit) as exc:
-        bench.main(["--scenes", "nope", "--no-cold"])
-    assert exc.value.code == 2
+    result = CliRunner().invoke(main, ["bench", "--scenes", "nope", "--no-cold"])
+    assert result.exit_code == 2 and "unknown bench scene 'nope'" in result.output
 
 
-def test_main_json(tiny_scenes, capsys):
-    assert bench.main(["--scenes", "tiny", "--repeats", "1", "--no-cold", "--json"]) == 0
-    doc = json.loads(capsys.readouterr().out)
+def test_the_command_prints_json(tiny_scenes):
+    result = CliRunner().invoke(main, ["bench", "--scenes", "tiny", "--repeats", "1",
+                                       "--no-cold", "--json"])
+    assert result.exit_code == 0, result.output
+    doc = json.loads(result.output)
     assert doc["scenes"][0]["scene"] == "tiny" and doc["cold"] is None
-    assert doc["machine"]["cpus"] >= 1
+    assert doc["repeats"] == 1 and doc["machine"]["cpus"] >= 1
+
+
+def test_the_command_prints_the_table(tiny_scenes):
+    result = CliRunner().invoke(main, ["bench", "--scenes", "tiny,tiny-eo", "--repeats", "1",
+                                       "--no-cold"])
+    assert result.exit_code == 0, result.output
+    lines = result.output.splitlines()
+    assert lines[0].startswith("bezraster bench: median of 1 warm runs")
+    assert [line.split()[0] for line in lines[-2:]] == ["tiny", "tiny-eo"]
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--count", "3"], "--count: only with --batch"),
+    (["--no-tiles", "--workers", "1"], "--no-tiles --workers: only with --batch"),
+    (["--batch", "--cold"], "--cold: not with --batch"),
+    (["--repeats", "0"], "0 is not in the range"),
+    (["--cold-repeats", "0", "--cold"], "0 is not in the range"),
+])
+def test_the_command_refuses_options_that_do_not_go_together(argv, message):
+    result = CliRunner().invoke(main, ["bench", *argv])
+    assert result.exit_code == 2 and message in result.output, result.output
+
+
+def test_the_batch_options_reach_the_batch(monkeypatch):
+    pytest.importorskip("distributed")
+    from bezraster import bench_batch
+    calls = []
+    monkeypatch.setattr(bench_batch, "run", lambda *a, **k: calls.append((a, k)))
+    assert CliRunner().invoke(main, ["bench", "--batch"]).exit_code == 0
+    assert CliRunner().invoke(main, ["bench", "--batch", "--count", "4", "--workers", "1",
+                                     "--repeats", "2", "--tile-side", "900", "--no-tiles",
+                                     "--json"]).exit_code == 0
+    assert [(a, k["tiles"], k["as_json"]) for a, k in calls] == [
+        ((240, 2, 3, 20000), True, False), ((4, 1, 2, 900), False, True)]
 
 
 def test_standard_scenes_are_as_described():

@@ -17,9 +17,11 @@ import textwrap
 
 import numba.core.config
 import pytest
+from click.testing import CliRunner
 
 import bezraster as br
 from bezraster import bench
+from bezraster.cli import main
 from bezraster.kernels import _jit
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -262,9 +264,8 @@ def test_run_cold_compiles_in_fresh_caches_then_reuses_one(monkeypatch):
 
 
 def test_cold_and_no_cold_exclude_each_other():
-    with pytest.raises(SystemExit) as exc:
-        bench.main(["--cold", "--no-cold"])
-    assert exc.value.code == 2
+    result = CliRunner().invoke(main, ["bench", "--cold", "--no-cold"])
+    assert result.exit_code == 2 and "exclude each other" in result.output
 
 
 @pytest.mark.slow
