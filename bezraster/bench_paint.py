@@ -6,8 +6,7 @@ bench.py builds its scenes: every object made beforehand, the same work on
 both sides (Skia: a gradient shader, ``clipPath`` with anti-aliasing,
 ``saveLayer`` with the group's alpha).
 
-bench.py calls ``register(SCENES)`` when it loads; the builders import
-bench's helpers when they run (bench imports this module).
+``SCENES`` names them; bench.py runs them beside bench_scenes.SCENES.
 """
 
 from __future__ import annotations
@@ -16,19 +15,16 @@ import math
 
 import numpy as np
 
+from .bench_scenes import WHITE, BenchScene, DrawOp, _skia, random_blobs
+from .interop.skia import skia_path
 from .paint import LinearGradient
 from .path import Path
 
 _STOPS = [(0.0, "#1f77b4"), (0.3, "#ff7f0ec0"), (0.7, "#2ca02c"), (1.0, "#d62728")]
 
 
-def register(scenes: dict) -> None:
-    scenes.update({"p1": scene_gradient_fill, "p2": scene_clipped_fill, "p3": scene_layered_group})
-
-
 def scene_gradient_fill():
     """One 1024 x 1024 rectangle painted with a 4-stop reflected linear gradient."""
-    from .bench import WHITE, BenchScene, DrawOp, _skia, skia_path
     rect = Path.rect(0, 0, 1024, 1024)
     gradient = LinearGradient((100, 50), (700, 500), _STOPS, spread="reflect")
 
@@ -63,14 +59,12 @@ def _star(cx: float, cy: float, r_out: float, r_in: float, n: int) -> Path:
 
 
 def _group_op(ops: list, draw_bezraster, draw_skia):
-    from .bench import DrawOp
     return DrawOp(draw_bezraster, draw_skia, sum(op.segments for op in ops))
 
 
 def scene_clipped_fill():
     """The splines of (a) drawn through an anti-aliased star-shaped clip."""
-    from .bench import WHITE, BenchScene, _random_blobs, _skia, skia_path
-    ops = _random_blobs("nonzero")
+    ops = random_blobs("nonzero")
     clip = _star(512, 512, 500, 230, 7)
 
     def draw_bezraster(canvas):
@@ -97,8 +91,7 @@ def scene_clipped_fill():
 
 def scene_layered_group():
     """The splines of (a) in one group composited at opacity 0.5."""
-    from .bench import WHITE, BenchScene, _random_blobs, _skia
-    ops = _random_blobs("nonzero")
+    ops = random_blobs("nonzero")
 
     def draw_bezraster(canvas):
         with canvas.layer(opacity=0.5):
@@ -119,3 +112,7 @@ def scene_layered_group():
 
     return BenchScene("p3", "the splines of (a) as one group at opacity 0.5 (an isolated layer)",
                       1024, 1024, WHITE, [_group_op(ops, draw_bezraster, draw_skia)])
+
+
+#: name -> builder (bench.SCENES holds these beside bench_scenes.SCENES).
+SCENES = {"p1": scene_gradient_fill, "p2": scene_clipped_fill, "p3": scene_layered_group}

@@ -25,7 +25,7 @@ Every operation carries ``where``, the place of its source (a scene's
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import InitVar, dataclass, field
 
 from . import stroke_defaults as pen
 
@@ -47,8 +47,9 @@ class StrokeStyle:
     miter_limit: float = pen.MITER_LIMIT
     dash: tuple[float, ...] | None = pen.DASH
     dash_offset: float = pen.DASH_OFFSET
+    where: InitVar[str] = "StrokeStyle"  # who made it, for the messages (not a field)
 
-    def __post_init__(self):
+    def __post_init__(self, where):
         dash = None if self.dash is None or len(self.dash) == 0 else tuple(self.dash)
         object.__setattr__(self, "dash", dash)
         fields = (self.width, self.join, self.cap, self.miter_limit, dash, self.dash_offset)
@@ -56,7 +57,7 @@ class StrokeStyle:
             return  # known good, and importing display.py loads no kernels
         from .stroke import stroke_style  # the stroker's checks (imports the kernels)
         stroke_style(self.width, self.join, self.cap, self.miter_limit, dash, self.dash_offset,
-                     where="StrokeStyle")
+                     where=where)
 
     def keywords(self) -> dict:
         """The keyword arguments of Canvas.stroke for this pen."""

@@ -432,25 +432,12 @@ class Path:
         Arguments as Canvas.stroke; ``tolerance`` is in this path's units.
         Width 0 (a hairline) has no area: the outline is empty.
         """
-        from .flatten import check_tolerance
-        from .stroke import outline_arrays, stroke_style
+        from .display import StrokeStyle
+        from .stroke import outline  # the stroker loads the kernels: only when asked
         check_numbers("Path.stroked", width=width, miter_limit=miter_limit, dash=dash,
                       dash_offset=dash_offset)
-        style = stroke_style(width, join, cap, miter_limit, dash, dash_offset, "Path.stroked")
-        tol = check_tolerance(tolerance)
-        if style.width == 0.0 or self.verbs.size == 0:
-            return Path()
-        try:
-            verts, starts = outline_arrays(self.verbs, self.points, style, tol, dash)
-        except ValueError as exc:
-            raise ValueError(f"Path.stroked: {exc}") from None
-        verbs = []
-        for a, b in zip(starts[:-1].tolist(), starts[1:].tolist()):
-            if b - a >= 2:
-                verbs += [MOVE] + [LINE] * (b - a - 1) + [CLOSE]
-        keep = np.concatenate([np.arange(a, b) for a, b in zip(starts[:-1], starts[1:])
-                               if b - a >= 2] or [np.zeros(0, dtype=np.int64)])
-        return Path._from_trusted_arrays(np.array(verbs, dtype=np.uint8), verts[keep])
+        style = StrokeStyle(width, join, cap, miter_limit, dash, dash_offset, where="Path.stroked")
+        return Path._from_trusted_arrays(*outline(self, style, tolerance, "Path.stroked"))
 
     def transformed(self, matrix) -> "Path":
         """The path mapped by the affine matrix (a, b, c, d, e, f), SVG order:

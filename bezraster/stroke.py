@@ -29,9 +29,12 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .flatten import check_tolerance
 from .kernels import outline as _outline
 from .kernels import stroke as _k
 from .kernels.hairline import HAIRLINE_CAP_EXTENSION
+from .transforms import check_matrix
+from .verbs import CLOSE, LINE, MOVE
 
 JOINS = {"miter": _k.JOIN_MITER, "round": _k.JOIN_ROUND, "bevel": _k.JOIN_BEVEL}
 CAPS = {"butt": _k.CAP_BUTT, "round": _k.CAP_ROUND, "square": _k.CAP_SQUARE}
@@ -245,6 +248,34 @@ def outline_arrays(verbs: np.ndarray, points: np.ndarray, style: StrokeStyle,
     return verts, starts
 
 
+def outline(path, style, tolerance: float | None = None,
+            where: str = "stroke.outline") -> tuple[np.ndarray, np.ndarray]:
+    """The outline of ``path``'s stroke with the pen ``style`` (a
+    display.StrokeStyle), as path arrays (verbs, points): closed polygons to
+    fill with the nonzero rule (they may overlap; see kernels/stroke.py).
+    ``path``: anything with ``verbs`` and ``points`` arrays (a Path);
+    ``tolerance`` is in its units.  Width 0 (a hairline) has no area: no
+    polygons.  Path.stroked is this, as a Path.
+
+    The arrays, not a Path, so that the stroker stays below path.py in the
+    import graph (as svgpath does: path.py wraps what they return)."""
+    checked = stroke_style(style.width, style.join, style.cap, style.miter_limit, style.dash,
+                           style.dash_offset, where)
+    tol = check_tolerance(tolerance)
+    if checked.width == 0.0 or path.verbs.size == 0:
+        return np.zeros(0, dtype=np.uint8), np.zeros((0, 2))
+    try:
+        verts, starts = outline_arrays(path.verbs, path.points, checked, tol, style.dash)
+    except ValueError as exc:
+        raise ValueError(f"{where}: {exc}") from None
+    spans = [(a, b) for a, b in zip(starts[:-1].tolist(), starts[1:].tolist()) if b - a >= 2]
+    verbs = []
+    for a, b in spans:  # a contour of one vertex has no area
+        verbs += [MOVE] + [LINE] * (b - a - 1) + [CLOSE]
+    keep = np.concatenate([np.arange(a, b) for a, b in spans] or [np.zeros(0, dtype=np.int64)])
+    return np.array(verbs, dtype=np.uint8), verts[keep]
+
+
 def _hashable(value):
     return tuple(value) if isinstance(value, list) else value
 
@@ -258,8 +289,6 @@ def _prepare_cached(width, join, cap, miter_limit, dash, dash_offset, tolerance,
 
 def _prepare(width, join, cap, miter_limit, dash, dash_offset, tolerance, transform,
              canvas_width, canvas_height, antialias):
-    from .flatten import check_tolerance
-    from .path import check_matrix
     style = _check_style(width, join, cap, miter_limit, dash, dash_offset, "Canvas.stroke")
     tol = check_tolerance(tolerance)
     matrix = None if transform is None else check_matrix("Canvas.stroke: transform", transform)

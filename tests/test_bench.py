@@ -11,21 +11,22 @@ from click.testing import CliRunner
 
 import bezraster as br
 from bezraster import bench
+from bezraster import bench_scenes as scenes
 from bezraster.cli import main
 
 skia = pytest.importorskip("skia")
 
 
-def _tiny(fill_rule: str = "nonzero") -> bench.BenchScene:
+def _tiny(fill_rule: str = "nonzero") -> scenes.BenchScene:
     """A 64 x 48 scene: a curved pentagram (its middle winds twice, so the fill
     rules differ there) and a few glyphs."""
     angles = np.arange(5) * 4 * np.pi / 5
     knots = np.column_stack([32 + 22 * np.cos(angles), 24 + 22 * np.sin(angles)])
-    verbs, points = bench.text_page_arrays(glyphs=6, size=12, width=64, margin=2)
-    return bench.BenchScene("tiny", "tiny test scene", 64, 48, bench.WHITE,
-                            [bench.fill_op(*bench.closed_spline(knots), (0.2, 0.3, 0.9, 0.6),
+    verbs, points = scenes.text_page_arrays(glyphs=6, size=12, width=64, margin=2)
+    return scenes.BenchScene("tiny", "tiny test scene", 64, 48, scenes.WHITE,
+                            [scenes.fill_op(*scenes.closed_spline(knots), (0.2, 0.3, 0.9, 0.6),
                                            fill_rule),
-                             bench.fill_op(verbs, points, (0.0, 0.0, 0.0, 1.0))])
+                             scenes.fill_op(verbs, points, (0.0, 0.0, 0.0, 1.0))])
 
 
 @pytest.fixture
@@ -125,10 +126,10 @@ def test_standard_scenes_are_as_described():
     a, c = bench.SCENES["a"](), bench.SCENES["c"]()
     assert len(a.ops) == 200 and a.segments == 200 * 8 and (a.width, a.height) == (1024, 1024)
     assert len(c.ops) == 1 and c.segments == 10000
-    verbs, points = bench.text_page_arrays()
+    verbs, points = scenes.text_page_arrays()
     assert len(bench.SCENES["b"]().ops) == 1
     assert points.min() >= 0 and points.max() <= 1024
-    text = bench.text_page_text()
+    text = scenes.text_page_text()
     assert sum(not ch.isspace() for ch in text) == 2000
     lines = text.split("\n")
     assert len(lines) > 10 and all(br.text_width(line, 14) <= 1024 - 64 for line in lines)

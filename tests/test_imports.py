@@ -5,8 +5,8 @@ The graph is read from the source (ast), not from a run: every ``import`` and
 ``try`` blocks included, ``if TYPE_CHECKING:`` blocks left out) and, for the
 second check, inside functions too.  A cycle held apart by a function-level
 import still ties two modules together: a reader cannot understand either
-alone, so those are refused as well, except for the few listed in
-DEFERRED_CYCLES (each says why it is still there).
+alone, so those are refused as well.  Function-level imports remain only to
+defer a cost (the kernels, numba, dask), never to break a cycle.
 """
 
 from __future__ import annotations
@@ -20,17 +20,6 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "bezraster"
-
-#: Cycles that only function-level imports close, still waiting for their fix.
-#: The test fails when one of them is gone, so that the list only shrinks.
-DEFERRED_CYCLES = {
-    # Path.stroked imports stroke; stroke.prepare_stroke imports check_matrix
-    # from path (it lives in transforms.py now): the stroker's rework changes it.
-    frozenset({"bezraster.path", "bezraster.stroke"}),
-    # The two benchmark modules share their runner both ways.
-    frozenset({"bezraster.bench", "bezraster.bench_paint"}),
-}
-
 
 def module_files() -> dict[str, Path]:
     out = {}
@@ -143,12 +132,9 @@ def test_module_level_imports_form_a_dag():
     assert not found, f"import cycles at module level: {[sorted(c) for c in found]}"
 
 
-def test_function_level_imports_close_no_new_cycle():
-    found = set(cycles(import_graph(deep=True)))
-    new = found - DEFERRED_CYCLES
-    assert not new, f"import cycles through function-level imports: {[sorted(c) for c in new]}"
-    gone = DEFERRED_CYCLES - found
-    assert not gone, f"fixed: remove from DEFERRED_CYCLES: {[sorted(c) for c in gone]}"
+def test_function_level_imports_close_no_cycle():
+    found = cycles(import_graph(deep=True))
+    assert not found, f"import cycles through function-level imports: {[sorted(c) for c in found]}"
 
 
 IMPORT_EACH = textwrap.dedent("""

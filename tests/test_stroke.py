@@ -316,3 +316,24 @@ def test_off_canvas_and_huge_strokes_cost_little():
     canvas.stroke(huge, "black", width=5)
     canvas.stroke(br.Path.circle(32, 32, 1e9), "black", width=10)
     assert time.perf_counter() - t0 < 1.0
+
+
+def test_the_free_outline_is_path_stroked():
+    """stroke.outline(path, style) takes a display.StrokeStyle and returns the
+    arrays Path.stroked wraps; both name their caller in a refusal."""
+    from bezraster.display import StrokeStyle
+    from bezraster.stroke import outline
+    path = br.Path.circle(20, 20, 10).move_to(0, 0).line_to(30, 5)
+    style = StrokeStyle(3, join="round", cap="square", dash=[4, 2, 1])
+    verbs, points = outline(path, style, tolerance=0.05)
+    stroked = path.stroked(3, join="round", cap="square", dash=[4, 2, 1], tolerance=0.05)
+    assert verbs.dtype == np.uint8 and len(verbs) > 10
+    assert np.array_equal(verbs, stroked.verbs) and np.array_equal(points, stroked.points)
+    assert outline(path, StrokeStyle(0))[0].size == 0  # a hairline has no area
+    with pytest.raises(ValueError, match="^Path.stroked: join"):
+        path.stroked(2, join="mitre")
+    with pytest.raises(ValueError, match="^StrokeStyle: join"):
+        StrokeStyle(2, join="mitre")
+    far = br.Path().move_to(10, 10).cubic_to(1e12, 0, 0, 1e12, 50, 50)
+    with pytest.raises(ValueError, match="^stroke.outline: the stroke's"):
+        outline(far, StrokeStyle(1))

@@ -98,7 +98,7 @@ def bezraster_alpha(case: StrokeCase) -> np.ndarray:
 def skia_alpha(case: StrokeCase) -> np.ndarray:
     import skia
 
-    from bezraster.bench import skia_path
+    from bezraster.interop.skia import skia_path
     joins = {"miter": skia.Paint.kMiter_Join, "round": skia.Paint.kRound_Join,
              "bevel": skia.Paint.kBevel_Join}
     caps = {"butt": skia.Paint.kButt_Cap, "round": skia.Paint.kRound_Cap,
