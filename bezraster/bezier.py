@@ -100,7 +100,7 @@ def _de_casteljau(ctrl: np.ndarray, ts: np.ndarray) -> np.ndarray:
 # in [0, 1] is harmless (it is a point of the curve), a missed root is not,
 # so the root finders below err on the side of including.
 
-def _quadratic_roots(a: float, b: float, c: float) -> list[float]:
+def quadratic_roots(a: float, b: float, c: float) -> list[float]:
     """Real roots of a t^2 + b t + c, stable also when a is tiny or zero.
 
     The textbook (-b +- sqrt(disc)) / 2a cancels catastrophically for one
@@ -133,7 +133,7 @@ def _roots_in_unit_interval(power: np.ndarray) -> list[float]:
     if len(trimmed) == 2:
         roots = [-trimmed[0] / trimmed[1]]
     elif len(trimmed) == 3:
-        roots = _quadratic_roots(trimmed[2], trimmed[1], trimmed[0])
+        roots = quadratic_roots(trimmed[2], trimmed[1], trimmed[0])
     elif len(trimmed) > 3:
         # Companion-matrix eigenvalues, nearly real ones too, each kept both
         # as found and after Newton polishing on the full polynomial (Newton

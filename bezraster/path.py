@@ -33,6 +33,7 @@ import numpy as np
 from . import stroke_defaults as pen
 from . import svgpath
 from .checks import check_length, check_numbers, number, number_array
+from .contours import Contours
 from .transforms import check_matrix  # noqa: F401  (re-exported: bezraster.path.check_matrix)
 from .verbs import CLOSE, CUBIC, LINE, MAX_DEGREE, MOVE, QUAD, points_per_verb  # noqa: F401
 
@@ -68,20 +69,18 @@ class Contour(NamedTuple):
     closed: bool
 
 
-class Path:
+class Path(Contours):
     """A sequence of contours made of lines and Bezier curves of any degree."""
 
-    __slots__ = ("_verbs", "_coords", "_verb_array", "_point_array",
-                 "_start", "_current", "_needs_move")
+    __slots__ = ("_verb_array", "_point_array")
 
     def __init__(self) -> None:
-        self._verbs: list[int] = []
-        self._coords: list[float] = []  # flat x0, y0, x1, y1, ...
+        super().__init__()  # the verb and coordinate lists, and the contour state
         self._verb_array: np.ndarray | None = None
         self._point_array: np.ndarray | None = None
-        self._start: tuple[float, float] | None = None    # current contour's MOVE point
-        self._current: tuple[float, float] | None = None  # current point (None: no contour)
-        self._needs_move = False  # True after close(): next drawing verb re-emits MOVE
+
+    def _changed(self) -> None:
+        self._verb_array = self._point_array = None
 
     # ----------------------------------------------------------------- arrays
     @property
@@ -166,30 +165,9 @@ class Path:
         self._current = self._start if self._needs_move else (c[-2], c[-1])
 
     # ---------------------------------------------------------------- builder
-    def _append(self, verb: int, coords: Sequence[float]) -> None:
-        """Append one verb and its flat coordinates (trusted, already floats)."""
-        if self._needs_move:
-            self._verbs.append(MOVE)
-            self._coords.extend(self._start)
-            self._needs_move = False
-        self._verbs.append(verb)
-        self._coords.extend(coords)
-        self._current = (coords[-2], coords[-1])
-        self._verb_array = self._point_array = None
-
     def _require_current(self, where: str) -> None:
         if self._current is None:
             raise ValueError(f"{where}: no current point: call move_to first")
-
-    def _move(self, x: float, y: float) -> None:
-        if self._verbs and self._verbs[-1] == MOVE:  # collapse an empty contour
-            self._coords[-2:] = (x, y)
-        else:
-            self._verbs.append(MOVE)
-            self._coords.extend((x, y))
-        self._start = self._current = (x, y)
-        self._needs_move = False
-        self._verb_array = self._point_array = None
 
     def move_to(self, x: float, y: float) -> "Path":
         """Start a new contour at (x, y)."""
@@ -248,11 +226,7 @@ class Path:
         error like drawing without a current point.
         """
         self._require_current("Path.close")
-        if self._verbs[-1] != CLOSE:
-            self._verbs.append(CLOSE)
-            self._verb_array = None
-        self._current = self._start
-        self._needs_move = True
+        self._close()
         return self
 
     def extend(self, other: "Path") -> "Path":
@@ -269,7 +243,7 @@ class Path:
         self._coords.extend(coords)
         self._start, self._current = other._start, other._current
         self._needs_move = other._needs_move
-        self._verb_array = self._point_array = None
+        self._changed()
         return self
 
     add_path = extend  # Skia's name for the same operation

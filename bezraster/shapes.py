@@ -69,7 +69,7 @@ import math
 
 import numpy as np
 
-from .bezier import _as_control_points
+from .bezier import _as_control_points, quadratic_roots
 
 __all__ = ["inflections", "self_intersection", "cusp", "classify_cubic", "SHAPES"]
 
@@ -119,25 +119,19 @@ def _shape_numbers(q: np.ndarray):
     return _cross(a, b), _cross(a, c), _cross(b, c), (a, b, c)
 
 
-def _quadratic_roots(qa: float, qb: float, qc: float) -> list[float]:
-    """Distinct real roots of qa x^2 + qb x + qc, without cancellation.
+def _sign_changes(qa: float, qb: float, qc: float) -> list[float]:
+    """Where qa x^2 + qb x + qc changes sign, ascending: its distinct real
+    roots, without cancellation (bezier.quadratic_roots).
 
     A double root (zero discriminant) is not returned: there the polynomial
     does not change sign.  A vanishing leading coefficient leaves the linear
-    root qc / q.
+    root.
     """
-    disc = qb * qb - 4.0 * qa * qc
-    if disc <= 0.0:
+    if qb * qb - 4.0 * qa * qc <= 0.0:
         if qa == 0.0 and qb != 0.0:  # disc = qb^2 > 0 unless qb == 0; defensive
             return [-qc / qb]
         return []
-    q = -0.5 * (qb + math.copysign(math.sqrt(disc), qb))
-    roots = []
-    if qa != 0.0:
-        roots.append(q / qa)
-    if q != 0.0:
-        roots.append(qc / q)
-    return sorted(roots)
+    return sorted(quadratic_roots(qa, qb, qc))
 
 
 def inflections(points) -> list[float]:
@@ -148,7 +142,7 @@ def inflections(points) -> list[float]:
     """
     q = _normalised(_cubic_points(points, "inflections"))
     A, B, C, _ = _shape_numbers(q)
-    roots = _quadratic_roots(3.0 * A, 3.0 * B, C)
+    roots = _sign_changes(3.0 * A, 3.0 * B, C)
     return [t for t in roots if _END_EPS < t < 1.0 - _END_EPS]
 
 

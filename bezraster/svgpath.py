@@ -33,6 +33,7 @@ import re
 
 import numpy as np
 
+from .contours import Contours
 from .verbs import CLOSE, CUBIC, LINE, MOVE, QUAD
 
 _WSP = " \t\r\n\f"
@@ -60,6 +61,9 @@ def _tokens(d: str):
 # Number of arguments per command, and for arcs which arguments are flags.
 _ARITY = {"M": 2, "L": 2, "H": 1, "V": 1, "C": 6, "S": 4, "Q": 4, "T": 2, "A": 7, "Z": 0}
 _ARC_FLAGS = (3, 4)
+#: The curve commands, each with the commands after which S or T reflects the
+#: previous control point (after any other, the current point is the control).
+_FAMILY = {"C": ("C", "S"), "S": ("C", "S"), "Q": ("Q", "T"), "T": ("Q", "T")}
 
 
 class SVGPathError(ValueError):
@@ -108,44 +112,19 @@ def parse_svg_data(d: str, strict: bool = True,
     return out.verbs, out.coords
 
 
-class _Builder:
-    """Verbs and flat coordinates, with the contour rules of ``Path``'s builder:
-    a MOVE right after a MOVE replaces it, and a drawing verb after a CLOSE
-    re-emits the contour's MOVE first."""
+class _Builder(Contours):
+    """Verbs and flat coordinates, with the contour rules of ``Path``'s builder
+    (bezraster/contours.py), without a Path."""
 
-    __slots__ = ("verbs", "coords", "start", "current", "needs_move")
+    __slots__ = ()
 
-    def __init__(self):
-        self.verbs: list[int] = []
-        self.coords: list[float] = []
-        self.start = self.current = None
-        self.needs_move = False
+    @property
+    def verbs(self) -> list[int]:
+        return self._verbs
 
-    def move(self, x: float, y: float) -> None:
-        if self.verbs and self.verbs[-1] == MOVE:  # collapse an empty contour
-            self.coords[-2:] = (x, y)
-        else:
-            self.verbs.append(MOVE)
-            self.coords.extend((x, y))
-        self.start = self.current = (x, y)
-        self.needs_move = False
-
-    def append(self, verb: int, coords) -> None:
-        if self.needs_move:
-            self.verbs.append(MOVE)
-            self.coords.extend(self.start)
-            self.needs_move = False
-        self.verbs.append(verb)
-        self.coords.extend(coords)
-        self.current = (coords[-2], coords[-1])
-
-    def close(self) -> None:
-        if self.current is None:
-            return
-        if self.verbs[-1] != CLOSE:
-            self.verbs.append(CLOSE)
-        self.current = self.start
-        self.needs_move = True
+    @property
+    def coords(self) -> list[float]:
+        return self._coords
 
 
 def _unpack_arc_flags(toks: list[str]) -> list[str] | None:
@@ -249,29 +228,24 @@ def _parse_fast(d: str, ends: list | None = None) -> tuple[list[int], list[float
                     y = v[k] + oy
                 verbs.append(LINE)
                 coords += (x, y)
-            elif up == "C" or up == "S":
-                if up == "C":
-                    x1, y1 = v[k] + ox, v[k + 1] + oy
+            elif up != "A":  # C S Q T
+                if up == "C" or up == "Q":
+                    px, py = v[k] + ox, v[k + 1] + oy
                     k += 2
-                elif last == "C" or last == "S":
-                    x1, y1 = 2 * x - cx, 2 * y - cy
+                elif last in _FAMILY[up]:  # S, T: reflect the previous control point
+                    px, py = 2 * x - cx, 2 * y - cy
                 else:
-                    x1, y1 = x, y
-                cx, cy = v[k] + ox, v[k + 1] + oy
-                x, y = v[k + 2] + ox, v[k + 3] + oy
-                verbs.append(CUBIC)
-                coords += (x1, y1, cx, cy, x, y)
-            elif up == "Q" or up == "T":
-                if up == "Q":
+                    px, py = x, y
+                if up == "C" or up == "S":  # a cubic's second control point
                     cx, cy = v[k] + ox, v[k + 1] + oy
-                    k += 2
-                elif last == "Q" or last == "T":
-                    cx, cy = 2 * x - cx, 2 * y - cy
+                    x, y = v[k + 2] + ox, v[k + 3] + oy
+                    verbs.append(CUBIC)
+                    coords += (px, py, cx, cy, x, y)
                 else:
-                    cx, cy = x, y
-                x, y = v[k] + ox, v[k + 1] + oy
-                verbs.append(QUAD)
-                coords += (cx, cy, x, y)
+                    cx, cy = px, py
+                    x, y = v[k] + ox, v[k + 1] + oy
+                    verbs.append(QUAD)
+                    coords += (px, py, x, y)
             else:  # A
                 x2, y2 = v[k + 5] + ox, v[k + 6] + oy
                 if not all(math.isfinite(t) for t in v[k:k + 3]):
@@ -380,7 +354,7 @@ class _Parser:
             first = False
 
     def close(self) -> None:
-        self.path.close()
+        self.path._close()
         self.x, self.y = self.sx, self.sy
         self.last = "Z"
         if self.ends is not None:
@@ -407,14 +381,14 @@ class _Parser:
             if upper == "C":
                 c1 = (a[0] + ox, a[1] + oy)
             else:  # reflect the previous cubic's second control point
-                c1 = (2 * x - ctrl[0], 2 * y - ctrl[1]) if self.last in ("C", "S") else (x, y)
+                c1 = (2 * x - ctrl[0], 2 * y - ctrl[1]) if self.last in _FAMILY["S"] else (x, y)
             ctrl = (a[-4] + ox, a[-3] + oy)
             segs = [(CUBIC, c1 + ctrl + end)]
         elif upper in "QT":
             if upper == "Q":
                 ctrl = (a[0] + ox, a[1] + oy)
             else:  # reflect the previous quadratic's control point
-                ctrl = (2 * x - ctrl[0], 2 * y - ctrl[1]) if self.last in ("Q", "T") else (x, y)
+                ctrl = (2 * x - ctrl[0], 2 * y - ctrl[1]) if self.last in _FAMILY["T"] else (x, y)
             segs = [(QUAD, ctrl + end)]
         else:  # A
             segs = [(LINE if len(c) == 2 else CUBIC, c) for c in
@@ -425,10 +399,10 @@ class _Parser:
                 not all(math.isfinite(v) for _, c in segs for v in c):
             raise self.error("coordinates overflow to infinity", self.group)
         if upper == "M":
-            self.path.move(*end)
+            self.path._move(*end)
             self.sx, self.sy = end
         for verb, c in segs:
-            self.path.append(verb, c)
+            self.path._append(verb, c)
         self.x, self.y = end
         self.cx, self.cy = ctrl
         self.last = upper

@@ -392,7 +392,7 @@ def test_fast_and_token_parsers_agree(d):
     # The token parser's builder state is what the Path rebuilds from the arrays.
     builder = svgpath._Builder()
     svgpath._Parser(d, builder).run()
-    assert fast._current == builder.current and fast._needs_move == builder.needs_move
+    assert fast._current == builder._current and fast._needs_move == builder._needs_move
 
 
 @settings(deadline=None, max_examples=300)

@@ -35,7 +35,7 @@ from ..path import CIRCLE_K
 from . import style
 from .draw import Drawing, View, block_extent, cap_height, check_canvas, snap
 from .layout import Layout, align_for
-from .legend import draw_legend, legend_extent
+from .legend import draw_legend, headed_panel, legend_extent
 
 #: The error is drawn this many times larger on the arc.
 MAGNIFY = 250.0
@@ -98,11 +98,8 @@ def _arc(view: View, radius: float, n: int = 181) -> np.ndarray:
 
 def _quarter_panel(d: Drawing, box, k: float, err: RadialError) -> None:
     x0, y0, x1, y1 = box
-    d.rect(x0, y0, x1, y1, fill=style.PANEL, edge=style.PANEL_EDGE, width=style.HAIR)
-    d.text("A quarter circle as one cubic", x0 + 14, y0 + 14 + cap_height(style.LABEL),
-           style.LABEL, style.INK)
-    d.text(f"k = 4(\u221a2 \u2212 1)/3 \u2248 {k:.7f}", x0 + 14,
-           y0 + 36 + cap_height(style.SMALL), style.SMALL, style.MUTED)
+    headed_panel(d, box, "A quarter circle as one cubic",
+                 f"k = 4(\u221a2 \u2212 1)/3 \u2248 {k:.7f}")
     view = View((0, 0, 1.1, 1.1), (x0 + 30, y0 + 62, x1 - 40, y1 - 40), pad=6)
     lay = Layout((x0 + 4, y0 + 56, x1 - 4, y1 - 4))
     curve = quarter(k)
@@ -150,11 +147,7 @@ def _quarter_panel(d: Drawing, box, k: float, err: RadialError) -> None:
 def _error_panel(d: Drawing, box, k: float, err: RadialError) -> None:
     """The radial error (percent of the radius) against the angle."""
     x0, y0, x1, y1 = box
-    d.rect(x0, y0, x1, y1, fill=style.PANEL, edge=style.PANEL_EDGE, width=style.HAIR)
-    d.text("Radial error along the arc", x0 + 14, y0 + 14 + cap_height(style.LABEL),
-           style.LABEL, style.INK)
-    d.text("|B(t)| \u2212 1, in % of the radius", x0 + 14, y0 + 36 + cap_height(style.SMALL),
-           style.SMALL, style.MUTED)
+    headed_panel(d, box, "Radial error along the arc", "|B(t)| \u2212 1, in % of the radius")
     px0, py0, px1, py1 = (snap(v) for v in (x0 + 62, y0 + 80, x1 - 18, y1 - 52))
     top = math.ceil(err.max_error * 100 / 0.01 + 0.3) * 0.01  # axis top, percent
     d.rect(px0, py0, px1, py1, fill="white", edge=style.PANEL_EDGE, width=style.HAIR)
@@ -203,11 +196,7 @@ def _error_panel(d: Drawing, box, k: float, err: RadialError) -> None:
 def _full_panel(d: Drawing, box, k: float) -> None:
     """The full circle: four cubics, their joins and control points."""
     x0, y0, x1, y1 = box
-    d.rect(x0, y0, x1, y1, fill=style.PANEL, edge=style.PANEL_EDGE, width=style.HAIR)
-    d.text("The full circle: four cubics", x0 + 14, y0 + 14 + cap_height(style.LABEL),
-           style.LABEL, style.INK)
-    d.text("4 end points, 8 control points", x0 + 14, y0 + 36 + cap_height(style.SMALL),
-           style.SMALL, style.MUTED)
+    headed_panel(d, box, "The full circle: four cubics", "4 end points, 8 control points")
     view = View((-1.0, -1.0, 1.0, 1.0), (x0 + 16, y0 + 62, x1 - 16, y1 - 16), pad=14)
     base = quarter(k).control_points
     quarters = []

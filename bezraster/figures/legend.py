@@ -73,6 +73,15 @@ def draw_legend(d: Drawing, items: Sequence[tuple[str, str]], x: float, y: float
         d.text(text, x + SWATCH_W + 10, cy + cap_height(size) / 2, size, style.INK)
 
 
+def headed_panel(d: Drawing, box, title: str, note: str, color=style.INK) -> None:
+    """A light panel headed by a title (in ``color``) and a muted note under it,
+    as the circle, motion and shape figures draw theirs."""
+    x0, y0, x1, y1 = box
+    d.rect(x0, y0, x1, y1, fill=style.PANEL, edge=style.PANEL_EDGE, width=style.HAIR)
+    d.text(title, x0 + 14, y0 + 14 + cap_height(style.LABEL), style.LABEL, color)
+    d.text(note, x0 + 14, y0 + 36 + cap_height(style.SMALL), style.SMALL, style.MUTED)
+
+
 def panel(d: Drawing, box, title: str | None = None) -> float:
     """A light panel with an optional title; returns the y where content starts."""
     x0, y0, x1, y1 = box

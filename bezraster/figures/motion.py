@@ -22,6 +22,7 @@ from ..bezier import Bezier
 from ..color import parse_color
 from . import style
 from .draw import Drawing, View, cap_height, check_canvas
+from .legend import headed_panel
 
 #: An arch with a long first handle and a short last one: the speed drops
 #: about threefold from the start to the end.
@@ -82,11 +83,7 @@ class _Scene:
     def draw_base(self, d: Drawing, title: str, notes) -> None:
         d.text(title, style.MARGIN, style.MARGIN + cap_height(style.TITLE), style.TITLE, style.INK)
         for i, (x0, y0, x1, y1) in enumerate(self.panels):
-            d.rect(x0, y0, x1, y1, fill=style.PANEL, edge=style.PANEL_EDGE, width=style.HAIR)
-            d.text(PANEL_TITLES[i], x0 + 14, y0 + 14 + cap_height(style.LABEL), style.LABEL,
-                   COLORS[i])
-            d.text(notes[i], x0 + 14, y0 + 36 + cap_height(style.SMALL), style.SMALL,
-                   style.MUTED)
+            headed_panel(d, (x0, y0, x1, y1), PANEL_TITLES[i], notes[i], COLORS[i])
             d.curve(self.curve_pts[i], style.FAINT, style.MEDIUM + 1.0)
 
     def chart(self, d: Drawing, i: int, steps: np.ndarray, shown: int, scale_max: float) -> None:

@@ -15,7 +15,7 @@ from ..bezier import Bezier
 from ..shapes import classify_cubic, cusp, inflections, self_intersection
 from . import style
 from .draw import Drawing, View, cap_height, check_canvas, number
-from .legend import legend_row
+from .legend import headed_panel, legend_row
 
 #: One cubic of each kind, in the order of the grid (user coordinates, y up).
 DEFAULT_CURVES = (
@@ -66,11 +66,8 @@ def _check(curves, columns) -> list[np.ndarray]:
 
 def _panel(d: Drawing, ctrl: np.ndarray, box) -> None:
     x0, y0, x1, y1 = box
-    d.rect(x0, y0, x1, y1, fill=style.PANEL, edge=style.PANEL_EDGE, width=style.HAIR)
     kind, why = describe(ctrl)
-    d.text(TITLES.get(kind, kind), x0 + 14, y0 + 14 + cap_height(style.LABEL), style.LABEL,
-           style.INK)
-    d.text(why, x0 + 14, y0 + 36 + cap_height(style.SMALL), style.SMALL, style.MUTED)
+    headed_panel(d, box, TITLES.get(kind, kind), why)
     plot = (x0 + 10, y0 + 58, x1 - 10, y1 - 10)
     curve = Bezier(ctrl)
     box_ = curve.bounds()
