@@ -1,7 +1,7 @@
 """Build hook: a wheel carries its compiled kernels.
 
 ``pip install .`` builds a wheel first.  This hook then compiles the numba
-kernels into it (``bezraster/kernels/_prebuilt``, by ``bezraster.warmup``:
+kernels into it (``bezraster/kernels/_prebuilt``, by ``bezraster.tools.warmup``:
 about a minute of CPU, where an install is expected to take a while), so
 that the first render after installing loads them instead of compiling.
 At run time kernels/_jit.py starts an empty kernel cache from them; numba
@@ -34,7 +34,7 @@ class BuildPyWithKernels(build_py):
         path = os.pathsep.join(filter(None, (lib, os.environ.get("PYTHONPATH"))))
         env.update(PYTHONPATH=path, NUMBA_CACHE_DIR=prebuilt, PYTHONDONTWRITEBYTECODE="1")
         try:
-            done = subprocess.run([sys.executable, "-c", "import bezraster.warmup as w; w.warm_up()"],
+            done = subprocess.run([sys.executable, "-c", "import bezraster.tools.warmup as w; w.warm_up()"],
                                   env=env, timeout=3600).returncode == 0
         except (OSError, subprocess.SubprocessError):
             done = False

@@ -35,7 +35,7 @@ _EXPORTS = {
     # Paint beyond flat colour.
     "BLEND_MODES": "paint", "LinearGradient": "paint", "RadialGradient": "paint",
     # Many inputs, on this machine or a Dask cluster (dask is imported only then).
-    "render_many": "many",
+    "render_many": "tools.many",
     # Explanatory figures (br.figures.anatomy(...), ...).
     "figures": "figures",
 }
@@ -70,7 +70,7 @@ if TYPE_CHECKING:  # what static checkers and IDEs see; nothing is imported at r
     from .canvas import Canvas
     from .color import parse_color
     from .flatten import DEFAULT_TOLERANCE
-    from .many import render_many
+    from .tools.many import render_many
     from .paint import BLEND_MODES, LinearGradient, RadialGradient
     from .path import Path
     from .pen import PathPen

@@ -96,7 +96,7 @@ def plan(scene, scale: float | None = None, background=None, *,
     """Load, validate and build a scene; SceneError lists every problem.
 
     ``canvas_limits=False`` skips the Canvas size limits, for a scene that
-    is drawn in tiles (bezraster.tiles), each its own Canvas.
+    is drawn in tiles (bezraster.tools.tiles), each its own Canvas.
     """
     extra_scale = _check_scale(scale)
     override = None if background is None else _override_background(background)

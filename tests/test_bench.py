@@ -1,4 +1,4 @@
-"""Smoke tests of bezraster.bench on tiny scenes (no timing figures asserted)."""
+"""Smoke tests of bezraster.tools.bench on tiny scenes (no timing figures asserted)."""
 
 from __future__ import annotations
 
@@ -10,9 +10,9 @@ import pytest
 from click.testing import CliRunner
 
 import bezraster as br
-from bezraster import bench
-from bezraster import bench_scenes as scenes
-from bezraster.cli import main
+from bezraster.tools import bench
+from bezraster.tools import bench_scenes as scenes
+from bezraster.tools.cli import main
 
 skia = pytest.importorskip("skia")
 
@@ -110,7 +110,7 @@ def test_the_command_refuses_options_that_do_not_go_together(argv, message):
 
 def test_the_batch_options_reach_the_batch(monkeypatch):
     pytest.importorskip("distributed")
-    from bezraster import bench_batch
+    from bezraster.tools import bench_batch
     calls = []
     monkeypatch.setattr(bench_batch, "run", lambda *a, **k: calls.append((a, k)))
     assert CliRunner().invoke(main, ["bench", "--batch"]).exit_code == 0

@@ -8,7 +8,7 @@ import numpy as np
 from click.testing import CliRunner
 from PIL import Image
 
-from bezraster.cli import main
+from bezraster.tools.cli import main
 
 
 def test_render_example_writes_a_png(tmp_path):

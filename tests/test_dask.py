@@ -22,8 +22,8 @@ distributed = pytest.importorskip("distributed")
 psutil = pytest.importorskip("psutil")
 
 import bezraster as br  # noqa: E402
-from bezraster import batch  # noqa: E402
-from bezraster.cli import main  # noqa: E402
+from bezraster.tools import batch  # noqa: E402
+from bezraster.tools.cli import main  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -265,7 +265,7 @@ def test_dask_is_imported_only_when_asked_for(tmp_path):
 
 
 def test_sweep_removes_only_this_runs_temporaries(tmp_path):
-    from bezraster import storage
+    from bezraster.tools import storage
     mine, theirs = storage.new_run_id(), storage.new_run_id()
     for name in (f".bezraster-abc.{mine}.part", f".bezraster-def.{theirs}.part", "a.png"):
         (tmp_path / name).write_bytes(b"x")
@@ -275,7 +275,7 @@ def test_sweep_removes_only_this_runs_temporaries(tmp_path):
 
 
 def test_bench_batch_reports_its_figures(client):
-    from bezraster import bench_batch
+    from bezraster.tools import bench_batch
     out = io.StringIO()
     row = bench_batch.run_batch(count=4, workers=2, repeats=1, out=out, client=client)
     assert row["scenes"] == 4 and row["jobs1_s"] > 0 and row["dask_s"] > 0
@@ -302,7 +302,7 @@ class _PoisonPlugin(distributed.WorkerPlugin):
     poison.json kills the worker process (as a crash in native code would)."""
 
     def setup(self, worker):
-        from bezraster import batch
+        from bezraster.tools import batch
         original = batch.render_and_store
         if getattr(original, "poisoned", False):
             return
@@ -319,7 +319,7 @@ def test_a_job_that_kills_every_worker_fails_alone_not_its_batch(tmp_path):
     """Jobs go several to a task; a task that keeps killing its workers is run
     again a job a task, so only the killing job fails (as with --jobs)."""
     import cloudpickle
-    from bezraster import dask_backend
+    from bezraster.tools import dask_backend
     cloudpickle.register_pickle_by_value(sys.modules[__name__])
     names = {f"s{i:02}.json": scene(i) for i in range(11)} | {"poison.json": scene(11)}
     src = write_scenes(tmp_path / "in", names)
@@ -342,7 +342,7 @@ def test_a_job_that_kills_every_worker_fails_alone_not_its_batch(tmp_path):
 
 
 def test_small_scenes_go_several_to_a_task():
-    from bezraster import dask_backend
+    from bezraster.tools import dask_backend
     assert dask_backend.batch_size(240, 2) == 16
     assert dask_backend.batch_size(40, 2) == 5
     assert dask_backend.batch_size(3, 2) == 1

@@ -20,8 +20,8 @@ import pytest
 from click.testing import CliRunner
 
 import bezraster as br
-from bezraster import bench
-from bezraster.cli import main
+from bezraster.tools import bench
+from bezraster.tools.cli import main
 from bezraster.kernels import _jit
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -30,7 +30,7 @@ needs_jit = pytest.mark.skipif(not JIT, reason="nothing compiles under NUMBA_DIS
 
 #: Modules a plain ``import bezraster`` must not load (numba alone is ~0.3 s).
 HEAVY = ("numba", "bezraster.canvas", "bezraster.kernels", "bezraster.figures",
-         "bezraster.svg", "bezraster.scene", "bezraster.compare", "bezraster.bench",
+         "bezraster.svg", "bezraster.scene", "bezraster.compare", "bezraster.tools.bench",
          "jsonschema", "PIL", "fontTools", "skia")
 
 
@@ -59,7 +59,7 @@ def test_import_loads_nothing_heavy():
 def test_cli_help_and_schema_load_nothing_heavy():
     code = """
         import sys
-        from bezraster.cli import main
+        from bezraster.tools.cli import main
         for argv in (["--help"], ["schema"]):
             try:
                 main(argv, prog_name="bezraster")
@@ -70,7 +70,7 @@ def test_cli_help_and_schema_load_nothing_heavy():
 
 
 def test_cli_lists_the_lazy_commands_with_their_help():
-    out = _python("from bezraster.cli import main; main(['--help'], prog_name='bezraster')",
+    out = _python("from bezraster.tools.cli import main; main(['--help'], prog_name='bezraster')",
                   check=False).stdout
     for name, words in (("figure", "explanatory figure"), ("compare", "with bezraster"),
                         ("warm-up", "Compile the numba kernels"), ("render", "Render JSON")):
@@ -81,7 +81,7 @@ def test_cli_lists_the_lazy_commands_with_their_help():
 def test_figure_command_still_runs(tmp_path):
     from click.testing import CliRunner
 
-    from bezraster.cli import main
+    from bezraster.tools.cli import main
     target = tmp_path / "circle.png"
     result = CliRunner().invoke(main, ["figure", "circle", "-o", str(target)])
     assert result.exit_code == 0, result.output
@@ -235,7 +235,7 @@ def test_warm_up_compiles_what_the_api_uses():
     assert [ln.split("]")[0].strip() for ln in lines[1:-1]] == ["[1/3", "[2/3", "[3/3"]
     assert lines[-1].startswith("bezraster warm-up: done in ")
     assert _jit.NOTICE not in warm.stderr  # it says what it does itself
-    again = _python("from bezraster.warmup import warm_up; "
+    again = _python("from bezraster.tools.warmup import warm_up; "
                     "assert all(s.compiled == 0 for s in warm_up(None))")
     assert again.stderr == ""
     after = _python(AFTER_WARM_UP)
@@ -328,7 +328,7 @@ def _build_modules() -> set[str]:
 
 @needs_jit
 def test_the_build_time_warm_up_needs_only_the_build_requirements():
-    """setup.py runs bezraster.warmup in pip's build environment, which has
+    """setup.py runs bezraster.tools.warmup in pip's build environment, which has
     only pyproject's build requirements; a module it imports from elsewhere
     made the build hook fail silently (tinycss2, once: the wheel carried no
     kernels and the first render compiled for 37 s)."""
@@ -345,7 +345,7 @@ def test_the_build_time_warm_up_needs_only_the_build_requirements():
                     return None
                 raise ImportError(f"{{name}} is not a build requirement")
         sys.meta_path.insert(0, Refuse())
-        import bezraster.warmup as w
+        import bezraster.tools.warmup as w
         w.warm_up(out=None)
         print("ok")
     """).stdout

@@ -167,9 +167,20 @@ def test_every_module_imports_alone():
     assert result.returncode == 0, result.stdout + result.stderr
 
 
-TOOLS = ("bezraster.figures", "bezraster.cli", "bezraster.compare", "bezraster.bench",
-         "bezraster.batch", "bezraster.many", "bezraster.example", "bezraster.svg",
+TOOLS = ("bezraster.tools", "bezraster.figures", "bezraster.compare", "bezraster.svg",
          "bezraster.scene", "bezraster.testing")
+
+
+def test_nothing_outside_the_tools_imports_them():
+    """bezraster/tools/ (the command line, batches, bench) sits on top: no module
+    of the pipeline, nor compare/ or figures/, imports from it, even inside a
+    function (``python -m bezraster``, the __main__ module, is its entry)."""
+    graph = import_graph(deep=True)
+    found = {m: sorted(d for d in deps if d.startswith("bezraster.tools"))
+             for m, deps in graph.items()
+             if not m.startswith("bezraster.tools") and m != "bezraster.__main__"}
+    assert graph["bezraster.__main__"] == {"bezraster.tools.cli"}
+    assert not {m: d for m, d in found.items() if d}
 
 
 @pytest.mark.parametrize("module", ["bezraster", "bezraster.canvas", "bezraster.path"])

@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import bezraster as br
-from bezraster.cli import main
+from bezraster.tools.cli import main
 from bezraster.color import parse_color
 
 # ------------------------------------------------------------------ colours
@@ -190,7 +190,7 @@ def test_strings_and_bools_are_not_numbers_anywhere(case):
 
 
 def test_the_batch_options_follow_the_same_policy(tmp_path):
-    from bezraster import batch
+    from bezraster.tools import batch
     src = tmp_path / "s.json"
     src.write_text(json.dumps(SCENE))
     job = batch.Job(str(src), "scene", str(tmp_path / "s.png"))

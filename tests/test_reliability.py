@@ -18,7 +18,7 @@ import threading
 import pytest
 
 import bezraster as br
-from bezraster import batch
+from bezraster.tools import batch
 from bezraster.atomic import write_atomically
 
 PAYLOAD = b"\x89PNG not really, but bytes"
@@ -193,7 +193,7 @@ def test_every_writer_goes_through_links_and_keeps_modes(tmp_path, writer):
 
 def test_render_through_a_link_and_into_a_fifo_nobody_reads(tmp_path):
     from click.testing import CliRunner
-    from bezraster.cli import main
+    from bezraster.tools.cli import main
     src = tmp_path / "a.json"
     src.write_text('{"width": 8, "height": 8, "shapes": []}')
     (tmp_path / "real.png").write_bytes(b"old")
@@ -337,7 +337,7 @@ def test_after_a_worker_dies_the_rest_of_the_batch_still_runs_in_parallel(tmp_pa
     """Each job notes the pid that rendered it; the jobs after the one that
     kills its worker must not all land in one process."""
     from click.testing import CliRunner
-    from bezraster.cli import main
+    from bezraster.tools.cli import main
     folder, pids = tmp_path / "scenes", tmp_path / "pids"
     folder.mkdir()
     pids.mkdir()

@@ -15,8 +15,8 @@ import pytest
 from click.testing import CliRunner
 from PIL import Image
 
-from bezraster import batch
-from bezraster.cli import main
+from bezraster.tools import batch
+from bezraster.tools.cli import main
 
 REPO = Path(__file__).resolve().parents[1]
 CASES = REPO / "goldens" / "cases"

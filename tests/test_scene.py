@@ -451,7 +451,7 @@ def test_a_huge_scene_file_is_refused_from_its_size_without_reading_it(tmp_path)
     import tracemalloc
     from click.testing import CliRunner
     from bezraster.checks import MAX_INPUT_BYTES
-    from bezraster.cli import main
+    from bezraster.tools.cli import main
     huge = tmp_path / "huge.json"
     with open(huge, "wb") as fh:
         fh.write(b'{"width": 8, "height": 8, "shapes": [')

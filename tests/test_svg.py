@@ -142,7 +142,7 @@ def test_an_invalid_transform_is_ignored_and_reported_naming_the_element(tmp_pat
     Once a unit the reader did not know here raised a TypeError; then the
     whole document was refused; a browser draws the rect untransformed."""
     from click.testing import CliRunner
-    from bezraster.cli import main
+    from bezraster.tools.cli import main
     doc = svg('<rect id="q" width="4" height="4" transform="translate(2furlong)"/>')
     with pytest.warns(UnsupportedSVGWarning, match=r"invalid transform on <rect id='q'>"):
         a = render_svg(doc).to_array()

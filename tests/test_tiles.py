@@ -1,4 +1,4 @@
-"""Big canvases as tiles (bezraster.tiles, render --tile): tiles put together
+"""Big canvases as tiles (bezraster.tools.tiles, render --tile): tiles put together
 are the single-canvas render, calls are culled by their boxes (and the boxes
 hold everything a call draws), canvases beyond the Canvas limit, the index,
 bad input."""
@@ -18,8 +18,8 @@ from hypothesis import strategies as st
 from PIL import Image
 
 import bezraster as br
-from bezraster import tiles
-from bezraster.cli import main
+from bezraster.tools import tiles
+from bezraster.tools.cli import main
 from bezraster.display import play
 from bezraster.scene import plan
 

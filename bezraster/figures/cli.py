@@ -1,6 +1,6 @@
 """``bezraster figure NAME -o FILE [options]``: the figures from the shell.
 
-``figure`` is a click command; bezraster/cli.py registers it as a
+``figure`` is a click command; bezraster/tools/cli.py registers it as a
 subcommand.  Every option is checked, and the figure drawn, before any file
 is written; a refused option exits with status 2 and a message naming it,
 and leaves no file (writes are atomic).

@@ -1,4 +1,4 @@
-"""render_many with ``tile=``: each scene drawn as tiles (bezraster.tiles).
+"""render_many with ``tile=``: each scene drawn as tiles (bezraster.tools.tiles).
 
 1. Each scene is planned where the work runs (on a Dask worker, or in this
    process for a local run), which also checks it: a refused scene is one
@@ -98,5 +98,5 @@ def _refused(outcome: Outcome, report, err) -> None:
 
 
 def _tolerance(opts: Options) -> float:
-    from .flatten import check_tolerance
+    from ..flatten import check_tolerance
     return check_tolerance(opts.tolerance)

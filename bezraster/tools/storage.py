@@ -26,8 +26,8 @@ import re
 import tempfile
 import uuid
 
-from .atomic import write_atomically
-from .checks import MAX_INPUT_BYTES, read_limited
+from ..atomic import write_atomically
+from ..checks import MAX_INPUT_BYTES, read_limited
 from .errors import UsageError
 
 #: Stores whose single PUT is atomic (an object appears whole or not at all).

@@ -77,7 +77,7 @@ def render_many(inputs, output: str, *, client=None, jobs: int | None = None,
     (``"tcp://host:8786"``, or ``"local:N"`` for a LocalCluster of N worker
     processes for this call); None: this machine, in ``jobs`` processes
     (default one per core).  ``tile``: draw each scene as
-    tiles of this many pixels a side (bezraster.tiles) into the folder
+    tiles of this many pixels a side (bezraster.tools.tiles) into the folder
     ``output`` (several inputs: a folder each).  ``options``: scale, width,
     height, background, tolerance, as for the command line.  Usage errors
     (missing inputs, clashing outputs, bad options) raise batch.UsageError

@@ -18,9 +18,9 @@ from typing import Callable
 
 import numpy as np
 
-from .interop.skia import skia_path
-from .path import Path
-from .verbs import CLOSE, CUBIC, MOVE
+from ..interop.skia import skia_path
+from ..path import Path
+from ..verbs import CLOSE, CUBIC, MOVE
 
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
@@ -87,7 +87,7 @@ def blend2d_path(verbs: np.ndarray, points: np.ndarray):
     """A blend2d.Path of a bezraster path's contours, closed.  The blend2d-py
     binding (2025.2) has lines only (no curves, strokes or fill rules: it fills
     nonzero), so curves are flattened here, beforehand, to BLEND2D_TOLERANCE."""
-    from .flatten import flatten_path
+    from ..flatten import flatten_path
     verts, starts = flatten_path(verbs, np.asarray(points, dtype=np.float64), BLEND2D_TOLERANCE)
     path = _blend2d().Path()
     for a, b in zip(starts[:-1].tolist(), starts[1:].tolist()):
@@ -220,7 +220,7 @@ def text_page_text(glyphs: int = 2000, size: float = 14.0, width: int = 1024,
                    margin: float = 32.0) -> str:
     """Lines of lorem ipsum holding exactly ``glyphs`` non-space characters,
     wrapped at words to fit ``width - 2 margin`` px at ``size`` px."""
-    from .text import text_width
+    from ..text import text_width
 
     words, lines, line, left, i = LOREM.split(), [], "", glyphs, 0
     while left > 0:
@@ -240,7 +240,7 @@ def text_page_arrays(glyphs: int = 2000, size: float = 14.0, width: int = 1024,
                      margin: float = 32.0) -> tuple[np.ndarray, np.ndarray]:
     """A page of text as one path's (verbs, points), laid out by bezraster.text
     (bundled DejaVu Sans subset, kerning, unhinted fractional positions)."""
-    from .text import text_path
+    from ..text import text_path
 
     text = text_page_text(glyphs, size, width, margin)
     path = text_path(text, size, margin, margin + size, line_height=1.25)

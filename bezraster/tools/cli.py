@@ -2,7 +2,7 @@
 
 Exit status: 0 done, 1 a render failed, 2 bad input or usage.  A failed or
 refused render leaves no file behind (PNGs are written atomically: see
-bezraster/batch.py, which does the work of ``render``).
+bezraster/tools/batch.py, which does the work of ``render``).
 """
 
 from __future__ import annotations
@@ -26,9 +26,9 @@ class _LazyGroup(click.Group):
 
     #: name -> (module, command, its help: --help lists it without importing)
     lazy = {
-        "figure": (".figures.cli", "figure", "Draw an explanatory figure NAME: anatomy, shapes, "
+        "figure": ("..figures.cli", "figure", "Draw an explanatory figure NAME: anatomy, shapes, "
                    "motion, easing, circle, or all (the documentation set, into the folder -o)."),
-        "compare": (".compare.cli", "compare", "Render INPUT (.json scene or .svg) with "
+        "compare": ("..compare.cli", "compare", "Render INPUT (.json scene or .svg) with "
                     "bezraster and reference renderers; write comparison sheets (images, "
                     "difference heat map, metrics, times)."),
     }
@@ -129,7 +129,7 @@ def _positive(value, option: str):
 def _color(value):
     if value is None or value.strip().lower() == "none":
         return value
-    from .color import parse_color
+    from ..color import parse_color
     try:
         parse_color(value)
     except ValueError as exc:
@@ -138,7 +138,7 @@ def _color(value):
 
 
 def _tolerance(value):
-    from .flatten import check_tolerance
+    from ..flatten import check_tolerance
     try:
         return None if value is None else check_tolerance(value)
     except ValueError as exc:
@@ -148,7 +148,7 @@ def _tolerance(value):
 @main.command()
 def schema() -> None:
     """Print the JSON Schema of the scene format."""
-    from .scene_schema import schema_text
+    from ..scene_schema import schema_text
     click.echo(schema_text(), nl=False)
 
 
@@ -177,7 +177,7 @@ def warm_up(profile) -> None:
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of tables.")
 @click.option("--batch", is_flag=True,
               help="Instead: 240 scenes on a 2-worker LocalCluster against --jobs 1, per-task "
-                   "costs, and a 20000 px scene as tiles (bezraster.bench_batch).")
+                   "costs, and a 20000 px scene as tiles (bezraster.tools.bench_batch).")
 @click.option("--count", type=click.IntRange(min=1), default=None,
               help="--batch: scenes in the batch (default 240).")
 @click.option("--workers", type=click.IntRange(min=1), default=None,

@@ -11,7 +11,7 @@ The work is split so that nothing half-done ever reaches the output folder:
   was never written: never a partial PNG, never a good one overwritten
   with garbage.
 
-Workers (bezraster/workers.py) take one job at a time, so a worker that
+Workers (bezraster/tools/workers.py) take one job at a time, so a worker that
 dies (killed, out of memory, a crash) fails exactly the job it was
 rendering; it is replaced, and the rest of the batch keeps its
 parallelism.  Workers die with the parent, however it ends.  Ctrl-C,
@@ -35,9 +35,9 @@ import time
 from dataclasses import dataclass, field
 
 from . import storage
-from .atomic import write_atomically
+from ..atomic import write_atomically
 from .errors import UsageError
-from .png import encode_png
+from ..png import encode_png
 from .workers import Interrupted, map_unordered
 
 INPUT_TYPES = {".json": "scene", ".svg": "svg"}
@@ -186,16 +186,16 @@ def render_job(job: Job, options: Options) -> Outcome:
 
 
 def _render(job: Job, options: Options):
-    from .flatten import check_tolerance
+    from ..flatten import check_tolerance
     tolerance = check_tolerance(options.tolerance)
-    if job.kind == "tile":  # one tile of a big scene: a bezraster.tiles.TileJob draws itself
+    if job.kind == "tile":  # one tile of a big scene: a bezraster.tools.tiles.TileJob draws itself
         return job.render(options, tolerance), tolerance
     if job.kind == "svg":
-        from .svg import render_svg
+        from ..svg import render_svg
         canvas = render_svg(job.name, options.width, options.height, tolerance=tolerance,
                             background=options.background, scale=options.scale)
         return canvas, tolerance
-    from .scene import render
+    from ..scene import render
     if job.kind == "example":
         from .example import scene
         source = scene()
@@ -207,7 +207,7 @@ def _render(job: Job, options: Options):
 
 def _explain(exc: Exception, name: str) -> str:
     """The reason, without the input's name (the report puts it first)."""
-    from .scene_schema import SceneError
+    from ..scene_schema import SceneError
     if isinstance(exc, SceneError):
         return exc.describe()
     return str(exc).removeprefix(f"{name}: ")

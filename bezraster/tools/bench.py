@@ -66,7 +66,7 @@ def _timed(fn, repeats: int) -> list[float]:
 
 
 def _bezraster_runner(sc: BenchScene):
-    from .canvas import Canvas
+    from ..canvas import Canvas
 
     def run():
         canvas = Canvas(sc.width, sc.height, sc.background)
@@ -212,7 +212,7 @@ print(json.dumps({"import_s": t1 - t0, "render_s": t2 - t1,
 COLD_EXAMPLE = """
 import json, runpy, sys, time
 t0 = time.perf_counter()
-import bezraster.cli
+import bezraster.tools.cli
 t1 = time.perf_counter()
 sys.argv = ["bezraster", "render", "--example", "-o", OUTPUT]
 try:
@@ -275,7 +275,7 @@ def _child(code: str, cache_dir: str | None, output: str | None = None) -> dict:
     to a file in a temporary folder): wall time of the whole process, and
     the child's own figures."""
     env = dict(os.environ)
-    package_root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    package_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH")) if p)
     if cache_dir is not None:
         env["NUMBA_CACHE_DIR"] = cache_dir

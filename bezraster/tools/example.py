@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 
-from .text import text_path
+from ..text import text_path
 
 WIDTH, HEIGHT = 640, 360
 

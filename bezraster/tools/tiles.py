@@ -44,8 +44,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .batch import Job, Options
-from .display import Layer, Stroke, play
-from .transforms import IDENTITY
+from ..display import Layer, Stroke, play
+from ..transforms import IDENTITY
 
 #: Largest tiled canvas side: pixel centres stay exact in float64 far
 #: beyond this; the bound keeps tile counts (and index loops) sane.
@@ -188,7 +188,7 @@ def tiled(name: str, kind: str, options: Options, tile: int, run: str = "") -> T
     if key in _CACHE:
         _CACHE.move_to_end(key)
         return _CACHE[key]
-    from .scene import plan
+    from ..scene import plan
     drawing = plan(_scene_source(name, kind), scale=options.scale,
                    background=options.background, canvas_limits=False)
     _check_grid(Grid(drawing.width, drawing.height, tile), name)
@@ -205,7 +205,7 @@ def _scene_source(name: str, kind: str):
     from .storage import is_url, read_bytes
     if not is_url(name):
         return name
-    from .scene_schema import SceneError, parse_json
+    from ..scene_schema import SceneError, parse_json
     doc = parse_json(read_bytes(name), name)
     if not isinstance(doc, dict):
         raise SceneError([f"not a scene: expected a JSON object, got {type(doc).__name__}"], name)
@@ -213,7 +213,7 @@ def _scene_source(name: str, kind: str):
 
 
 def _check_grid(grid: Grid, name: str) -> None:
-    from .scene_schema import SceneError
+    from ..scene_schema import SceneError
     problems = [f"{key}: {value} pixels is over the tiled limit of {MAX_TILED_SIDE} pixels "
                 f"a side" for key, value in (("width", grid.width), ("height", grid.height))
                 if value > MAX_TILED_SIDE]
@@ -228,8 +228,8 @@ def _check_grid(grid: Grid, name: str) -> None:
 def render_tile(scene: Tiled, column: int, row: int, tolerance: float):
     """Tile (column, row) of a planned scene, as a Canvas of its own size: the
     operations that cross it, moved to the tile's origin and played."""
-    from .canvas import Canvas
-    from .scene_schema import SceneError
+    from ..canvas import Canvas
+    from ..scene_schema import SceneError
     x0, y0, x1, y1 = scene.grid.box(column, row)
     canvas = Canvas(x1 - x0, y1 - y0, scene.plan.background)
 

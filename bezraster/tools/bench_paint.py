@@ -16,9 +16,9 @@ import math
 import numpy as np
 
 from .bench_scenes import WHITE, BenchScene, DrawOp, _skia, random_blobs
-from .interop.skia import skia_path
-from .paint import LinearGradient
-from .path import Path
+from ..interop.skia import skia_path
+from ..paint import LinearGradient
+from ..path import Path
 
 _STOPS = [(0.0, "#1f77b4"), (0.3, "#ff7f0ec0"), (0.7, "#2ca02c"), (1.0, "#d62728")]
 

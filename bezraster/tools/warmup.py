@@ -30,15 +30,15 @@ class Step(NamedTuple):
 
 
 def _fills() -> None:
-    from .canvas import Canvas
-    from .path import Path
+    from ..canvas import Canvas
+    from ..path import Path
     canvas = Canvas(16, 16)
     canvas.fill(Path.circle(8, 8, 5), "black")
 
 
 def _strokes() -> None:
-    from .canvas import Canvas
-    from .path import Path
+    from ..canvas import Canvas
+    from ..path import Path
     canvas = Canvas(16, 16)
     wave = Path().move_to(2, 8).cubic_to(5, 0, 11, 16, 14, 8)
     canvas.stroke(wave, "black", width=2, join="round", cap="round")
@@ -47,10 +47,10 @@ def _strokes() -> None:
 
 
 def _geometry() -> None:
-    from .bezier import Bezier
-    from .flatten import DEFAULT_TOLERANCE, flatten_path
-    from .path import Path
-    from .raster import coverage_mask
+    from ..bezier import Bezier
+    from ..flatten import DEFAULT_TOLERANCE, flatten_path
+    from ..path import Path
+    from ..raster import coverage_mask
     circle = Path.circle(8, 8, 5)
     coverage_mask(circle, 16, 16)
     circle.stroked(2)
@@ -80,7 +80,7 @@ class CompileProfile(events.Listener):
     def on_start(self, event) -> None:
         if event.kind == "numba:compile":
             fn = event.data["dispatcher"].py_func
-            name = f"{fn.__module__.removeprefix(__package__ + '.')}.{fn.__qualname__}"
+            name = f"{fn.__module__.removeprefix('bezraster.')}.{fn.__qualname__}"
         else:  # LLVM work, charged to the kernel being compiled (None: a cache load)
             name = next((s[1] for s in reversed(self._stack) if s[0] == "numba:compile"), None)
         self._stack.append([event.kind, name, time.thread_time(), 0.0])
@@ -109,7 +109,7 @@ class CompileProfile(events.Listener):
 def warm_up(out=sys.stderr, profile: int = 0) -> list[Step]:
     """Compile (or load) every kernel; report each step on ``out`` (None:
     silent), and with ``profile`` the kernels that took longest."""
-    from .kernels import _jit
+    from ..kernels import _jit
 
     def say(text: str, end: str = "\n") -> None:
         if out is not None:

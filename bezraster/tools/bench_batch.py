@@ -158,7 +158,7 @@ def _print_batch(row: dict, out) -> None:
 
 
 def _warm_worker(scene_file: str) -> None:
-    from .scene import render
+    from ..scene import render
     render(scene_file)
 
 
@@ -221,7 +221,7 @@ def run_tiles(side: int = 20000, tile: int = 4096, shapes: int = 2000, out=sys.s
 
 
 def _child(code: str, *args: str) -> dict:
-    repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     proc = subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True,
                           cwd=repo, check=True)
     return json.loads(proc.stdout.strip().splitlines()[-1])
