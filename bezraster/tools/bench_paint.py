@@ -1,8 +1,8 @@
-"""Benchmark scenes of paint beyond flat colour (registered in bench.SCENES).
+"""Benchmark scenes of paint beyond flat colour (bench.SCENES holds them).
 
 (p1) a canvas-filling linear gradient, (p2) the 200 splines of (a) through an
 anti-aliased clip, (p3) the same splines in a translucent group.  Built as
-bench.py builds its scenes: every object made beforehand, the same work on
+bench_scenes.py builds its scenes: every object made beforehand, the same work on
 both sides (Skia: a gradient shader, ``clipPath`` with anti-aliasing,
 ``saveLayer`` with the group's alpha).
 
