@@ -341,6 +341,56 @@ def scene_tangled_splines() -> BenchScene:
                       "around a centre), alpha 0.6, nonzero", 1280, 960, WHITE, ops)
 
 
+# -------------------------------------- per-call scenes (issue 13): i, k
+def page_glyphs(glyphs: int = 2000, size: float = 13.0, width: int = 1024,
+                margin: float = 32.0) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The glyphs of text_page_text as one (verbs, points) each, placed as
+    text_path places them (blank glyphs left out)."""
+    from .text import _layout, load_font
+
+    font = load_font()
+    lay = _layout(text_page_text(glyphs, size, width, margin), size, margin, margin + size,
+                  None, "start", "alphabetic", 1.25, True)
+    out = []
+    for name, px, py in lay.glyphs:
+        verbs, points = font.outline(name)
+        if len(verbs):
+            out.append((np.array(verbs), points * lay.scale + (px, py)))
+    return out
+
+
+@scene("i")
+def scene_glyphs_one_by_one() -> BenchScene:
+    ops = [fill_op(v, p, (0.0, 0.0, 0.0, 1.0)) for v, p in page_glyphs()]
+    return BenchScene("i", "2000 glyphs at 13 px, one fill each, black", 1024, 1024, WHITE, ops,
+                      notes="the per-call cost: one Canvas.fill / drawPath per glyph")
+
+
+def star_subpaths(count: int = 800, arms: int = 5, seed: int = 11):
+    """One path of ``count`` curved stars (2 * arms cubics each) on a grid,
+    apart from each other: (verbs, points)."""
+    rng = np.random.default_rng(seed)
+    cols = 32
+    verbs, points = [], []
+    for k in range(count):
+        cx, cy = 16.0 + 32.0 * (k % cols), 16.0 + 40.0 * (k // cols)
+        r_out, turn = rng.uniform(9.0, 15.0), rng.uniform(0.0, 2 * np.pi)
+        angles = turn + np.pi * np.arange(2 * arms) / arms
+        radii = np.where(np.arange(2 * arms) % 2 == 0, r_out, 0.45 * r_out)
+        knots = np.column_stack([cx + radii * np.cos(angles), cy + radii * np.sin(angles)])
+        v, p = closed_spline(knots)
+        verbs.append(v)
+        points.append(p)
+    return np.concatenate(verbs), np.concatenate(points)
+
+
+@scene("k")
+def scene_star_subpaths() -> BenchScene:
+    return BenchScene("k", "one path of 800 curved stars (10 cubics each), alpha 0.6, nonzero",
+                      1024, 1024, WHITE,
+                      [fill_op(*star_subpaths(), (0.8, 0.2, 0.1, 0.6))])
+
+
 # ----------------------------------------------------------------- timing
 
 def _timed(fn, repeats: int) -> list[float]:
