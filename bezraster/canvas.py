@@ -19,12 +19,14 @@ from .checks import check_numbers
 from .color import parse_color
 from .flatten import check_tolerance
 from .kernels.composite import premultiplied_color
-from .kernels.fill import fill_path, stroke_path
+from .kernels.fill import fill_checked, stroke_path
+from . import fills as _fills
 from . import layers as _layers
 from .paint import Gradient
 from .png import encode_png
 from .raster import (MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule,
-                     path_arrays)
+                     checked_arrays, outside_box, path_arrays)
+from .scratch import grow_scratch as _grow_scratch
 from .scratch import keep_scratch as _keep_scratch
 from .scratch import scratch as _scratch
 from .stroke import MAX_DASHES, MAX_OUTLINE_VERTICES, hairline_color, prepare_stroke, refusal
@@ -90,14 +92,33 @@ class Canvas:
         if transform is not None:
             path_arrays(path, "Canvas.fill")  # a TypeError naming us for a non-path
             path = path.transformed(check_matrix("Canvas.fill: transform", transform))
-        verbs, points = path_arrays(path, "Canvas.fill")
-        if verbs.size == 0:
-            return self
-        bad, scratch = fill_path(self._pixels, verbs, points, MAX_COORDINATE, tol,
-                                 evenodd, bool(antialias), premul, _scratch())
-        _keep_scratch(scratch)
+        verbs, points, bad, box = checked_arrays(path, "Canvas.fill")  # cached on the Path
         if bad >= 0:
             raise bad_point_error(points, bad, "Canvas.fill")
+        if verbs.size == 0 or outside_box(box, self.width, self.height):
+            return self
+        wanted = fill_checked(self._pixels, verbs, points, tol, evenodd, bool(antialias), premul,
+                              _scratch())
+        if wanted:
+            _grow_scratch(wanted)
+        return self
+
+    def fill_many(self, paths, colors, fill_rule="nonzero", antialias: bool = True,
+                  tolerance: float | None = None, transform=None,
+                  blend: str = "normal") -> "Canvas":
+        """Fill each of ``paths`` in turn, as ``fill`` would one by one (the
+        same pixels, to the bit); returns self.
+
+        ``colors``: one colour (or gradient) per path, or one for all (a
+        string, or a tuple of 3 or 4 numbers); ``fill_rule`` likewise one
+        for all or one per path; the other keywords as in fill, for all.
+        Flat colours drawn with blend "normal" and no transform, under no
+        clip (into a layer or not), are checked before any is drawn, and
+        then drawn in one kernel call; other fills are drawn one at a time.
+        Errors name the index: ``Canvas.fill_many: paths[3]: ...``.
+        """
+        _fills.fill_many(self, paths, colors, fill_rule, antialias, tolerance, transform, blend,
+                         _premultiplied)
         return self
 
     def stroke(self, path, color, width: float = pen.WIDTH, join: str = pen.JOIN,

@@ -172,26 +172,48 @@ def play(canvas, ops, tolerance: float | None = None, refuse=None) -> None:
     ``refuse(where, error)``, when given, turns a ValueError of the canvas in a
     Fill or Stroke into the exception to raise (a scene names the shape), or
     returns None to skip that operation (an SVG document reports it and goes
-    on); without it the error propagates.
+    on); without it the error propagates.  Runs of flat-colour fills are
+    drawn with one ``Canvas.fill_many`` (bezraster/fills.py: the same pixels).
     """
-    for op in ops:
-        try:
-            if isinstance(op, Fill):
-                canvas.fill(op.path, op.paint, fill_rule=op.fill_rule, tolerance=tolerance,
-                            **_extra(op))
-            elif isinstance(op, Stroke):
-                canvas.stroke(op.path, op.paint, **op.style.keywords(), tolerance=tolerance,
-                              transform=op.transform, **_extra(op))
-            elif isinstance(op, Layer):
-                _play_layer(canvas, op, tolerance, refuse)
-            else:
-                raise TypeError(f"display.play: not an operation: {op!r}")
-        except ValueError as exc:
-            if refuse is None or not isinstance(op, (Fill, Stroke)):
-                raise
-            error = refuse(op.where, exc)
-            if error is not None:
-                raise error from exc
+    ops = list(ops)
+    i = 0
+    while i < len(ops):
+        j = i
+        while j < len(ops) and _plain_fill(ops[j]) and ops[j].antialias == ops[i].antialias:
+            j += 1
+        if j - i > 1:
+            from .fills import play_run  # loads the kernels, which display.py does not
+            play_run(canvas, ops[i:j], tolerance, lambda op: _play_op(canvas, op, tolerance,
+                                                                       refuse))
+            i = j
+        else:
+            _play_op(canvas, ops[i], tolerance, refuse)
+            i += 1
+
+
+def _plain_fill(op) -> bool:
+    """A fill that Canvas.fill_many draws in one call with its neighbours."""
+    return isinstance(op, Fill) and op.blend == "normal" and type(op.paint) in (str, tuple)
+
+
+def _play_op(canvas, op, tolerance, refuse) -> None:
+    try:
+        if isinstance(op, Fill):
+            canvas.fill(op.path, op.paint, fill_rule=op.fill_rule, tolerance=tolerance,
+                        **_extra(op))
+        elif isinstance(op, Stroke):
+            canvas.stroke(op.path, op.paint, **op.style.keywords(), tolerance=tolerance,
+                          transform=op.transform, **_extra(op))
+        elif isinstance(op, Layer):
+            _play_layer(canvas, op, tolerance, refuse)
+        else:
+            raise TypeError(f"display.play: not an operation: {op!r}")
+    except ValueError as exc:
+        if refuse is None or not isinstance(op, (Fill, Stroke)):
+            raise
+        error = refuse(op.where, exc)
+        if error is not None:
+            raise error from exc
 
 
 def _play_layer(canvas, layer: Layer, tolerance, refuse) -> None:

@@ -46,7 +46,7 @@ from .kernels import fill as _fill
 from .kernels import paint as _k
 from .paint import Source, check_blend, source_of
 from .raster import (MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule,
-                     path_arrays)
+                     checked_arrays, path_arrays)
 from . import scratch as _scratch_pool
 from .stroke import MAX_DASHES, MAX_OUTLINE_VERTICES, prepare_stroke, refusal
 from .transforms import check_matrix
@@ -119,13 +119,19 @@ class Layer:
         h, w = self.pixels.shape
         return (self.x0, self.y0, self.x0 + w, self.y0 + h) if h and w else None
 
+    def holds(self, box) -> bool:
+        """True when include(box) would leave the buffer as it is."""
+        if self.limit is None or (box := _intersect(box, self.limit)) is None:
+            return True
+        old = self.box
+        return old is not None and _intersect(box, old) == box
+
     def include(self, box) -> None:
         """Grow the buffer to hold ``box`` (clamped to the limit)."""
-        if self.limit is None or (box := _intersect(box, self.limit)) is None:
+        if self.holds(box):
             return
+        box = _intersect(box, self.limit)
         old = self.box
-        if old is not None and _intersect(box, old) == box:
-            return
         if old is not None:
             grown = [min(box[0], old[0]), min(box[1], old[1]),
                      max(box[2], old[2]), max(box[3], old[3])]
@@ -320,7 +326,7 @@ def fill(canvas, path, paint, fill_rule, antialias, tolerance, transform, blend)
     evenodd = check_fill_rule(fill_rule)
     tol = check_tolerance(tolerance)
     path, matrix = _mapped(path, transform, where)
-    verbs, points = path_arrays(path, where)
+    verbs, points, bad, control_box = checked_arrays(path, where)  # cached on the Path
     source = source_of(paint, matrix, where)
     box = raster_box(canvas) or (0, 0, 0, 0)  # an empty raster still checks the points
     if verbs.size == 0 or source is None:
@@ -328,7 +334,10 @@ def fill(canvas, path, paint, fill_rule, antialias, tolerance, transform, blend)
     x0, y0, x1, y1 = box
     if (canvas._layers and mode == _b.BLEND_NORMAL and source.shader == _k.SHADER_SOLID
             and (canvas._clip is None or canvas._clip.pos is None)):
-        _fill_layer_flat(canvas, verbs, points, box, tol, evenodd, antialias, source, where)
+        if bad >= 0:
+            raise bad_point_error(points, bad, where)
+        _fill_layer_flat(canvas, verbs, points, control_box, box, tol, evenodd, antialias,
+                         source)
         return
     raster = _translated(points, x0, y0)
     target, tx, ty = _current_target(canvas)
@@ -345,25 +354,24 @@ def fill(canvas, path, paint, fill_rule, antialias, tolerance, transform, blend)
         paint_spans(canvas, pos, cov, x0, y0, source, mode)
 
 
-def _fill_layer_flat(canvas, verbs, points, box, tol, evenodd, antialias, source, where):
+def _fill_layer_flat(canvas, verbs, points, control_box, box, tol, evenodd, antialias,
+                     source):
     """A flat colour with source-over into a layer under no clip: the layer
     grown to the path's control box first, then the fast path's own kernel
-    (fill.fill_path) on the layer's raster."""
+    (fill.fill_checked) on the layer's raster.  (fills.py draws runs of
+    these in one call, and must cut them where this grows the layer.)"""
     layer = canvas._layers[-1]
     if layer.box != layer.limit:  # (once grown to its limit, it holds everything drawable)
-        bad, px0, py0, px1, py1 = _k.point_box(points, MAX_COORDINATE)
-        if bad >= 0:
-            raise bad_point_error(points, bad, where)
+        px0, py0, px1, py1 = control_box
         layer.include((math.floor(px0), math.floor(py0), math.ceil(px1) + 1,
                        math.ceil(py1) + 1))
         if layer.box is None or _intersect(layer.box, box) is None:
             return
     raster = _translated(points, layer.x0, layer.y0)
-    bad, scratch = _fill.fill_path(layer.pixels, verbs, raster, MAX_COORDINATE, tol, evenodd,
-                                   bool(antialias), int(source.solid), _scratch_pool.scratch())
-    _scratch_pool.keep_scratch(scratch)
-    if bad >= 0:
-        raise bad_point_error(points, bad, where)
+    wanted = _fill.fill_checked(layer.pixels, verbs, raster, tol, evenodd, bool(antialias),
+                                int(source.solid), _scratch_pool.scratch())
+    if wanted:
+        _scratch_pool.grow_scratch(wanted)
 
 
 def stroke(canvas, path, paint, width, join, cap, miter_limit, dash, dash_offset, antialias,

@@ -20,7 +20,9 @@ such as ``"M 1 2"``.
 
 While building, verbs and coordinates go into Python lists (cheap appends);
 the arrays are built on first access and cached until the next append.  The
-cached arrays are read-only so that no consumer can corrupt the path.
+cached arrays are read-only so that no consumer can corrupt the path, and
+so that what the Canvas checked of them once (every point finite and in
+range, their bounding box) holds until the next append.
 """
 
 from __future__ import annotations
@@ -72,16 +74,31 @@ class Path:
     """A sequence of contours made of lines and Bezier curves of any degree."""
 
     __slots__ = ("_verbs", "_coords", "_verb_array", "_point_array",
-                 "_start", "_current", "_needs_move")
+                 "_start", "_current", "_needs_move", "_checked")
 
     def __init__(self) -> None:
         self._verbs: list[int] = []
         self._coords: list[float] = []  # flat x0, y0, x1, y1, ...
         self._verb_array: np.ndarray | None = None
         self._point_array: np.ndarray | None = None
+        # What the Canvas checked of the arrays (raster.checked_arrays), kept
+        # until the path changes: a path drawn again is not checked again.
+        self._checked: tuple | None = None
         self._start: tuple[float, float] | None = None    # current contour's MOVE point
         self._current: tuple[float, float] | None = None  # current point (None: no contour)
         self._needs_move = False  # True after close(): next drawing verb re-emits MOVE
+
+    def __getstate__(self):
+        """Pickled without what the Canvas checked (checked again on first use)."""
+        return None, {k: getattr(self, k) for k in self.__slots__ if k != "_checked"}
+
+    def __setstate__(self, state) -> None:
+        for name, value in state[1].items():
+            setattr(self, name, value)
+        self._checked = None
+        for array in (self._verb_array, self._point_array):
+            if array is not None:  # unpickled arrays are writable copies
+                array.setflags(write=False)
 
     # ----------------------------------------------------------------- arrays
     @property
@@ -175,7 +192,7 @@ class Path:
         self._verbs.append(verb)
         self._coords.extend(coords)
         self._current = (coords[-2], coords[-1])
-        self._verb_array = self._point_array = None
+        self._verb_array = self._point_array = self._checked = None
 
     def _require_current(self, where: str) -> None:
         if self._current is None:
@@ -189,7 +206,7 @@ class Path:
             self._coords.extend((x, y))
         self._start = self._current = (x, y)
         self._needs_move = False
-        self._verb_array = self._point_array = None
+        self._verb_array = self._point_array = self._checked = None
 
     def move_to(self, x: float, y: float) -> "Path":
         """Start a new contour at (x, y)."""
@@ -250,7 +267,7 @@ class Path:
         self._require_current("Path.close")
         if self._verbs[-1] != CLOSE:
             self._verbs.append(CLOSE)
-            self._verb_array = None
+            self._verb_array = self._checked = None
         self._current = self._start
         self._needs_move = True
         return self
@@ -269,7 +286,7 @@ class Path:
         self._coords.extend(coords)
         self._start, self._current = other._start, other._current
         self._needs_move = other._needs_move
-        self._verb_array = self._point_array = None
+        self._verb_array = self._point_array = self._checked = None
         return self
 
     add_path = extend  # Skia's name for the same operation

@@ -7,10 +7,14 @@ result is a list of spans, (row, x0, x1) with one coverage value each, in
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from .flatten import check_tolerance
 from .kernels import fill as _fill
+from .kernels.paint import point_box
+from .path import Path
 
 FILL_RULES = ("nonzero", "evenodd")
 
@@ -43,11 +47,48 @@ def path_arrays(path, where: str) -> tuple[np.ndarray, np.ndarray]:
     handing the kernels a mix would compile the whole pipeline twice (tens
     of seconds each on a cold cache).
     """
+    if type(path) is Path:  # its arrays are always read-only, C-contiguous, uint8 / float64
+        return path.verbs, path.points
     try:
         verbs, points = path.verbs, path.points
     except AttributeError:
         raise TypeError(f"{where}: expected a bezraster.Path, got {type(path).__name__}") from None
     return _read_only(verbs, np.uint8), _read_only(points, np.float64)
+
+
+class Checked(NamedTuple):
+    """A path's arrays as the kernels take them (path_arrays), and what was
+    checked of them: ``bad`` is the first point not finite or beyond
+    MAX_COORDINATE, or -1; then ``box`` (x0, y0, x1, y1) bounds the points."""
+    verbs: np.ndarray
+    points: np.ndarray
+    bad: int
+    box: tuple
+
+
+def checked_arrays(path, where: str) -> Checked:
+    """path_arrays and the check of its points, kept on a Path until it
+    changes (its arrays are read-only), so that drawing a path again costs
+    an attribute read, not a pass over its points."""
+    try:
+        cached = path._checked
+    except AttributeError:  # not a Path (or one unpickled: not checked yet)
+        cached = None
+    if cached is not None:
+        return cached
+    verbs, points = path_arrays(path, where)
+    bad, x0, y0, x1, y1 = point_box(points, MAX_COORDINATE)
+    cached = Checked(verbs, points, int(bad), (float(x0), float(y0), float(x1), float(y1)))
+    if isinstance(path, Path):
+        path._checked = cached
+    return cached
+
+
+def outside_box(box: tuple, width: float, height: float) -> bool:
+    """True when control points bounded by ``box`` leave nothing on a
+    width x height raster: all on one side of it (left of it too, where a
+    closed contour's crossings cancel in every row)."""
+    return box[0] >= width or box[1] >= height or box[2] <= 0.0 or box[3] <= 0.0
 
 
 def bad_point_error(points: np.ndarray, i: int, where: str) -> ValueError:

@@ -26,3 +26,11 @@ def keep_scratch(buf: np.ndarray) -> None:
     """Keep the kernel's buffer (returned all zero) for the next fill of this thread."""
     if buf.nbytes <= SCRATCH_KEEP_BYTES:
         _scratch_pool.buffer = buf
+
+
+def grow_scratch(size: int) -> None:
+    """Keep a zeroed buffer of ``size`` float64s for the next fill of this
+    thread (the kernels that report the size they wanted instead of
+    returning their buffer: kernels/fill.py fill_checked)."""
+    if size and size * 8 <= SCRATCH_KEEP_BYTES:
+        _scratch_pool.buffer = np.zeros(size)

@@ -134,6 +134,58 @@ def fill_path(pixels, verbs, points, limit, tol, evenodd, antialias, color, scra
 
 
 @kernel
+def fill_checked(pixels, verbs, points, tol, evenodd, antialias, color, scratch):
+    """fill_path for points already checked (raster.checked_arrays).
+
+    Returns the size of the larger scratch buffer the fill used, or 0 when
+    ``scratch`` served: the caller allocates it for next time.  Returning
+    the buffer itself would box an array on every call (about 0.5 us, a
+    tenth of a small glyph's fill)."""
+    width = float(pixels.shape[1])
+    height = float(pixels.shape[0])
+    verts, starts = fill_polylines(verbs, points, width, height, tol)
+    _, _, used = draw_polygons(verts, starts, width, height, evenodd, antialias, pixels, color,
+                               False, scratch)
+    return used.shape[0] if used.shape[0] > scratch.shape[0] else 0
+
+
+@kernel
+def fill_batch(pixels, verbs, points, verb_starts, colors, flags, limit, tol, scratch):
+    """fill_path for many paths in turn, in one call: path k is
+    verbs[verb_starts[k]:verb_starts[k + 1]] with the points they consume,
+    filled with colors[k]; bit 0 of flags[k] asks for even-odd, bit 1 for
+    anti-aliasing.  Each path is drawn by the same kernels on the same
+    pixels in the same order as one call each would, so the result is the
+    same to the bit.
+
+    Returns (bad, wanted): bad is -1, or the index in ``points`` of the
+    first point beyond ±limit (then nothing is drawn); wanted as
+    fill_checked returns it."""
+    bad = first_bad_point(points, limit)
+    if bad >= 0:
+        return bad, 0
+    width = float(pixels.shape[1])
+    height = float(pixels.shape[0])
+    wanted = 0
+    p0 = 0
+    for k in range(colors.shape[0]):
+        v = verbs[verb_starts[k]:verb_starts[k + 1]]
+        p1 = p0
+        for verb in v:  # MOVE and LINE take one point, CLOSE none, degree d d
+            p1 += 0 if verb == 255 else max(int(verb), 1)
+        if v.shape[0] == 0:
+            continue
+        verts, starts = fill_polylines(v, points[p0:p1], width, height, tol)
+        p0 = p1
+        _, _, used = draw_polygons(verts, starts, width, height, (flags[k] & 1) != 0,
+                                   (flags[k] & 2) != 0, pixels, colors[k], False, scratch)
+        if used.shape[0] > scratch.shape[0]:
+            scratch = used  # left all zero: the next path accumulates in it
+            wanted = used.shape[0]
+    return -1, wanted
+
+
+@kernel
 def _map_points(verts, matrix):
     """verts mapped by the affine matrix (a, b, c, d, e, f), in place."""
     a, b, c, d, e, f = matrix[0], matrix[1], matrix[2], matrix[3], matrix[4], matrix[5]
