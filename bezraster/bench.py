@@ -341,7 +341,7 @@ def scene_tangled_splines() -> BenchScene:
                       "around a centre), alpha 0.6, nonzero", 1280, 960, WHITE, ops)
 
 
-# -------------------------------------- per-call scenes (issue 13): i, k
+# ----------------------------------- per-call scenes (issue 13): i, j, k
 def page_glyphs(glyphs: int = 2000, size: float = 13.0, width: int = 1024,
                 margin: float = 32.0) -> list[tuple[np.ndarray, np.ndarray]]:
     """The glyphs of text_page_text as one (verbs, points) each, placed as
@@ -364,6 +364,24 @@ def scene_glyphs_one_by_one() -> BenchScene:
     ops = [fill_op(v, p, (0.0, 0.0, 0.0, 1.0)) for v, p in page_glyphs()]
     return BenchScene("i", "2000 glyphs at 13 px, one fill each, black", 1024, 1024, WHITE, ops,
                       notes="the per-call cost: one Canvas.fill / drawPath per glyph")
+
+
+@scene("j")
+def scene_glyphs_fill_many() -> BenchScene:
+    ops = [fill_op(v, p, (0.0, 0.0, 0.0, 1.0)) for v, p in page_glyphs()]
+    paths = [Path.from_arrays(v, p) for v, p in page_glyphs()]
+
+    def draw_bezraster(canvas):
+        canvas.fill_many(paths, (0.0, 0.0, 0.0, 1.0))
+
+    def each(renderer):
+        return lambda target: [getattr(op, renderer)(target) for op in ops]
+    draw_skia = each("draw_skia") if _skia() is not None else None
+    draw_blend2d = each("draw_blend2d") if _blend2d() is not None else None
+    return BenchScene("j", "the glyphs of (i) in one Canvas.fill_many", 1024, 1024, WHITE,
+                      [DrawOp(draw_bezraster, draw_skia, sum(op.segments for op in ops),
+                              draw_blend2d)],
+                      notes="Skia and Blend2D draw them one by one, as in (i)")
 
 
 def star_subpaths(count: int = 800, arms: int = 5, seed: int = 11):

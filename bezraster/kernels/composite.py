@@ -17,7 +17,9 @@ time ("SWAR"), (d & 0x00FF00FF) holds R and B in 16-bit lanes and
 ((d >> 8) & 0x00FF00FF) holds G and A; a lane times a scale <= 256 stays
 below 2^16, so lanes never carry into each other.
 
-A fully covered opaque span is a plain fill.
+A fully covered opaque span is a plain fill; a translucent one is blended
+in 32-bit lanes (_scale32), which the compiler vectorises eight pixels at a
+time.
 """
 
 from __future__ import annotations
@@ -51,17 +53,31 @@ def scale_pixel(p, scale):
     return rb | ag
 
 
+_LANES32 = np.uint32(0x00FF00FF)
+_UPPER32 = np.uint32(0xFF00FF00)
+
+
+@kernel(inline=True)
+def _scale32(p, s):
+    """scale_pixel in 32-bit lanes (p uint32, s uint32 <= 256): a lane times
+    s is at most 0xFF00FF00, so uint32 holds every product, and the compiler
+    packs twice as many pixels in a vector as in uint64 (scene a's composite
+    stage 3.1 -> 2.5 ms, tests/composite_floor.py; the same values,
+    tests/test_composite.py)."""
+    rb = (((p & _LANES32) * s) >> np.uint32(8)) & _LANES32
+    ag = (((p >> np.uint32(8)) & _LANES32) * s) & _UPPER32
+    return np.uint32(rb | ag)
+
+
 @kernel
 def _blend_run(flat, i0, i1, src, scale):
-    """Source-over of one source pixel value over flat[i0:i1]."""
-    s = np.uint64(src)
-    if i1 - i0 < 16:  # edge pixels: a slice costs more than it saves
-        for i in range(i0, i1):
-            flat[i] = np.uint32(s + scale_pixel(flat[i], scale))
-        return
+    """Source-over of one source pixel value over flat[i0:i1] (src and
+    scale = 256 - its alpha as any integers)."""
+    s = np.uint32(src)
+    k = np.uint32(scale)
     run = flat[i0:i1]  # a slice indexed from 0: the loop vectorises
     for i in range(run.size):
-        run[i] = np.uint32(s + scale_pixel(run[i], scale))
+        run[i] = np.uint32(s + _scale32(run[i], k))
 
 
 @kernel
@@ -74,23 +90,25 @@ def composite_spans(pixels, span_pos, span_cov, color):
     flat = pixels.reshape(-1)
     width = pixels.shape[1]
     last_cov = -1.0
-    src = np.uint64(0)
-    scale = np.uint64(0)
+    src = np.uint32(0)
+    scale = np.uint32(0)
     sa = 0
     for k in range(span_pos.shape[0]):
         cov = span_cov[k]
         if cov != last_cov:  # edge pixels vary; interior runs repeat
             last_cov = cov
             c8 = int(cov * 255.0 + 0.5)
-            src = np.uint64(color) if c8 >= 255 else scale_pixel(color, c8 + 1)
-            sa = int(src >> np.uint64(24))
-            scale = np.uint64(256 - sa)
+            src = np.uint32(color) if c8 >= 255 else np.uint32(scale_pixel(color, c8 + 1))
+            sa = int(src >> np.uint32(24))
+            scale = np.uint32(256 - sa)
         if src == 0:
             continue
         base = span_pos[k, 0] * width
         i0 = base + span_pos[k, 1]
         i1 = base + span_pos[k, 2]
         if sa == 255:
-            flat[i0:i1] = np.uint32(src)
+            flat[i0:i1] = src
+        elif i1 - i0 == 1:  # an edge pixel: no slice, no call
+            flat[i0] = np.uint32(src + _scale32(flat[i0], scale))
         else:
             _blend_run(flat, i0, i1, src, scale)
