@@ -9,14 +9,17 @@ one, and each stage is timed over all of them, per glyph:
 - its Python part (argument checks, the cached check of the path, the
   scratch buffer), without the kernel call;
 - numba's dispatch: an empty kernel with fill_checked's signature;
-- the kernel work by stage, timed inside one compiled loop (no dispatch):
-  flattening, cells, the sweep to spans (resolved_spans), compositing;
+- the kernel work, timed inside one compiled loop (no dispatch) up to
+  each stage: flattening, cells, the sweep to spans (resolved_spans),
+  compositing (so each stage is the difference from the row above);
 - ``Canvas.fill_many`` of all of them (one kernel call), when it exists;
 - skia-python's ``drawPath`` of the same glyphs, and Blend2D's fill_path.
 """
 
 from __future__ import annotations
 
+import gc
+import math
 import os
 import time
 
@@ -36,15 +39,23 @@ from bezraster.scratch import scratch
 BLACK = (0.0, 0.0, 0.0, 1.0)
 
 
-def best(fn, repeats: int = 7) -> float:
-    """Best of ``repeats`` timed runs of fn() after one untimed, seconds."""
-    fn()
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
+def best_of(fns: dict, rounds: int = 15) -> dict:
+    """Best time of each fn() (seconds) over ``rounds`` rounds that run each
+    once in turn, after one untimed run each: the machine is shared, and
+    interleaving gives every figure the same share of its load."""
+    for fn in fns.values():
         fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+    best = {name: math.inf for name in fns}
+    gc.disable()
+    try:
+        for _ in range(rounds):
+            for name, fn in fns.items():
+                t0 = time.perf_counter()
+                fn()
+                best[name] = min(best[name], time.perf_counter() - t0)
+    finally:
+        gc.enable()
+    return best
 
 
 @numba.njit(nogil=True)
@@ -87,12 +98,13 @@ def main() -> None:
     for g in glyphs:
         checked_arrays(g, "percall")
     per = 1e6 / n
-    rows = []
+    black = _premultiplied(BLACK)
+    fns = {}
 
     def fill_all():
         for g in glyphs:
             canvas.fill(g, BLACK)
-    rows.append(("Canvas.fill, whole call", best(fill_all) * per))
+    fns["Canvas.fill, whole call"] = fill_all
 
     def python_part():
         for g in glyphs:
@@ -102,15 +114,15 @@ def main() -> None:
             verbs, points, bad, box = checked_arrays(g, "Canvas.fill")
             outside_box(box, 1024, 1024)
             scratch()
-    rows.append(("  Python part (checks, cached path check, scratch)", best(python_part) * per))
+    fns["  Python part (checks, cached path check, scratch)"] = python_part
 
-    args = [(canvas._pixels, *checked_arrays(g, "")[:2], 0.01, False, True,
-             _premultiplied(BLACK), scratch()) for g in glyphs]
+    args = [(canvas._pixels, *checked_arrays(g, "")[:2], 0.01, False, True, black, scratch())
+            for g in glyphs]
 
     def dispatch():
         for a in args:
             _empty(*a)
-    rows.append(("  numba dispatch (empty kernel, same 8 arguments)", best(dispatch) * per))
+    fns["  numba dispatch (empty kernel, same 8 arguments)"] = dispatch
 
     verbs = np.concatenate([g.verbs for g in glyphs])
     points = np.concatenate([g.points for g in glyphs])
@@ -118,17 +130,12 @@ def main() -> None:
     vs = np.cumsum([0] + [g.verbs.size for g in glyphs])
     ps = np.cumsum([0] + [len(g.points) for g in glyphs])
     buf = np.zeros(1 << 16)
-    prev = 0.0
-    for stage, name in ((1, "flatten"), (2, "cells"), (3, "sweep to spans"), (4, "composite")):
-        t = best(lambda: _stages(canvas._pixels, verbs, points, vs, ps, _premultiplied(BLACK),
-                                 buf, stage)) * per
-        rows.append((f"  kernel: {name}", t - prev))
-        prev = t
-    rows.append(("  kernel work, all stages", prev))
+    stages = ("flatten", "cells", "sweep to spans", "composite")
+    for stage, name in enumerate(stages, 1):
+        fns[f"  kernel: up to {name}"] = (
+            lambda stage=stage: _stages(canvas._pixels, verbs, points, vs, ps, black, buf, stage))
     if hasattr(canvas, "fill_many"):
-        colors = [BLACK] * n
-        rows.append(("Canvas.fill_many of all (one kernel call)",
-                     best(lambda: canvas.fill_many(glyphs, colors)) * per))
+        fns["Canvas.fill_many of all (one kernel call)"] = lambda: canvas.fill_many(glyphs, BLACK)
     skia = bench._skia()
     if skia is not None:
         from bezraster.interop.skia import skia_path
@@ -140,7 +147,7 @@ def main() -> None:
         def skia_all():
             for s in sk:
                 sk_canvas.drawPath(s, paint)
-        rows.append(("skia-python drawPath", best(skia_all) * per))
+        fns["skia-python drawPath"] = skia_all
     blend2d = bench._blend2d()
     if blend2d is not None:
         bl = [bench.blend2d_path(g.verbs, g.points) for g in glyphs]
@@ -151,7 +158,9 @@ def main() -> None:
         def blend2d_all():
             for b in bl:
                 context.fill_path(b)
-        rows.append(("Blend2D fill_path (0.2 px polylines)", best(blend2d_all) * per))
+        fns["Blend2D fill_path (0.2 px polylines)"] = blend2d_all
+    best = best_of(fns)
+    rows = [(name, t * per) for name, t in best.items()]
     print(f"{n} glyphs at 13 px (bench scene i), per glyph; load average "
           f"{[round(v, 2) for v in os.getloadavg()]}")
     for name, us in rows:

@@ -201,12 +201,17 @@ def test_a_tile_draws_only_what_crosses_it(tmp_path, monkeypatch):
               for x in range(2, 100, 10) for y in range(2, 1000, 10)][:1000]
     doc = {"width": 400, "height": 1024, "background": "white", "shapes": shapes}
     drawn = []
-    real_fill = br.Canvas.fill
+    real_fill, real_fill_many = br.Canvas.fill, br.Canvas.fill_many
 
     def counting_fill(self, *args, **kwargs):
         drawn.append(self.width)
         return real_fill(self, *args, **kwargs)
+
+    def counting_fill_many(self, paths, *args, **kwargs):  # display.play's runs of fills
+        drawn.extend([self.width] * len(paths))
+        return real_fill_many(self, paths, *args, **kwargs)
     monkeypatch.setattr(br.Canvas, "fill", counting_fill)
+    monkeypatch.setattr(br.Canvas, "fill_many", counting_fill_many)
     scene = tiles.Tiled(plan(doc), 256)
     per_tile = {(c, r): len(scene.ops_in(c, r))
                 for r in range(scene.grid.rows) for c in range(scene.grid.columns)}
