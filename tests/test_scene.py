@@ -169,6 +169,7 @@ def test_unknown_keys_are_named_with_a_guess():
 def test_every_problem_is_listed_and_nothing_is_drawn(monkeypatch):
     calls = []
     monkeypatch.setattr(br.Canvas, "fill", lambda self, *a, **k: calls.append(a))
+    monkeypatch.setattr(br.Canvas, "fill_many", lambda self, *a, **k: calls.append(a))
     scene = {"width": 8, "height": 8, "shapes": [
         {"path": "M 0 0 L 4 4 Z", "fill": "red"},
         {"path": "M 0 0 L 4 4 Z", "fill": "red", "stroke_width": -1},
