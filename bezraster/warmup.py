@@ -34,6 +34,7 @@ def _fills() -> None:
     from .path import Path
     canvas = Canvas(16, 16)
     canvas.fill(Path.circle(8, 8, 5), "black")
+    canvas.fill_many([Path.circle(8, 8, 5), Path.rect(2, 2, 4, 4)], "black")  # scenes, SVG
 
 
 def _strokes() -> None:

@@ -200,6 +200,8 @@ AFTER_WARM_UP = """
         for aa in (True, False):
             c.fill(br.Path.circle(40, 30, 20), "#336699aa", fill_rule=rule, antialias=aa)
     c.fill(wave, (1, 0, 0, 0.5), transform=(1, 0, 0.2, 1, 0, 0), tolerance=0.05)
+    c.fill_many([br.Path.circle(20, 20, 9), wave], ["red", (0, 0, 1, 0.5)],
+                fill_rule=["nonzero", "evenodd"], antialias=False)
     for join, cap in (("miter", "butt"), ("round", "round"), ("bevel", "square")):
         c.stroke(wave, "black", width=3, join=join, cap=cap, antialias=join != "bevel")
     c.stroke(wave, "navy", width=2, dash=[4, 2, 1], dash_offset=-1)
