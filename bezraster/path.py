@@ -20,7 +20,9 @@ such as ``"M 1 2"``.
 
 While building, verbs and coordinates go into Python lists (cheap appends);
 the arrays are built on first access and cached until the next append.  The
-cached arrays are read-only so that no consumer can corrupt the path.
+cached arrays are read-only so that no consumer can corrupt the path, and
+so that what the Canvas checked of them once (every point finite and in
+range, their bounding box) holds until the next append.
 """
 
 from __future__ import annotations
@@ -72,15 +74,31 @@ class Contour(NamedTuple):
 class Path(Contours):
     """A sequence of contours made of lines and Bezier curves of any degree."""
 
-    __slots__ = ("_verb_array", "_point_array")
+    __slots__ = ("_verb_array", "_point_array", "_checked")
 
     def __init__(self) -> None:
         super().__init__()  # the verb and coordinate lists, and the contour state
         self._verb_array: np.ndarray | None = None
         self._point_array: np.ndarray | None = None
+        # What the Canvas checked of the arrays (raster.checked_arrays), kept
+        # until the path changes: a path drawn again is not checked again.
+        self._checked: tuple | None = None
 
     def _changed(self) -> None:
-        self._verb_array = self._point_array = None
+        self._verb_array = self._point_array = self._checked = None
+
+    def __getstate__(self):
+        """Pickled without what the Canvas checked (checked again on first use)."""
+        names = Contours.__slots__ + Path.__slots__
+        return None, {k: getattr(self, k) for k in names if k != "_checked"}
+
+    def __setstate__(self, state) -> None:
+        for name, value in state[1].items():
+            setattr(self, name, value)
+        self._checked = None
+        for array in (self._verb_array, self._point_array):
+            if array is not None:  # unpickled arrays are writable copies
+                array.setflags(write=False)
 
     # ----------------------------------------------------------------- arrays
     @property
