@@ -25,7 +25,7 @@ Every operation carries ``where``, the place of its source (a scene's
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import InitVar, dataclass, field
 
 from . import stroke_defaults as pen
 
@@ -47,8 +47,9 @@ class StrokeStyle:
     miter_limit: float = pen.MITER_LIMIT
     dash: tuple[float, ...] | None = pen.DASH
     dash_offset: float = pen.DASH_OFFSET
+    where: InitVar[str] = "StrokeStyle"  # who made it, for the messages (not a field)
 
-    def __post_init__(self):
+    def __post_init__(self, where):
         dash = None if self.dash is None or len(self.dash) == 0 else tuple(self.dash)
         object.__setattr__(self, "dash", dash)
         fields = (self.width, self.join, self.cap, self.miter_limit, dash, self.dash_offset)
@@ -56,7 +57,7 @@ class StrokeStyle:
             return  # known good, and importing display.py loads no kernels
         from .stroke import stroke_style  # the stroker's checks (imports the kernels)
         stroke_style(self.width, self.join, self.cap, self.miter_limit, dash, self.dash_offset,
-                     where="StrokeStyle")
+                     where=where)
 
     def keywords(self) -> dict:
         """The keyword arguments of Canvas.stroke for this pen."""
@@ -172,26 +173,53 @@ def play(canvas, ops, tolerance: float | None = None, refuse=None) -> None:
     ``refuse(where, error)``, when given, turns a ValueError of the canvas in a
     Fill or Stroke into the exception to raise (a scene names the shape), or
     returns None to skip that operation (an SVG document reports it and goes
-    on); without it the error propagates.
+    on); without it the error propagates.  Runs of flat-colour fills are
+    drawn with one ``Canvas.fill_many`` (bezraster/fills.py: the same pixels).
     """
-    for op in ops:
-        try:
-            if isinstance(op, Fill):
-                canvas.fill(op.path, op.paint, fill_rule=op.fill_rule, tolerance=tolerance,
-                            **_extra(op))
-            elif isinstance(op, Stroke):
-                canvas.stroke(op.path, op.paint, **op.style.keywords(), tolerance=tolerance,
-                              transform=op.transform, **_extra(op))
-            elif isinstance(op, Layer):
-                _play_layer(canvas, op, tolerance, refuse)
-            else:
-                raise TypeError(f"display.play: not an operation: {op!r}")
-        except ValueError as exc:
-            if refuse is None or not isinstance(op, (Fill, Stroke)):
-                raise
-            error = refuse(op.where, exc)
-            if error is not None:
-                raise error from exc
+    ops = list(ops)
+    # A bezraster Canvas draws runs of fills at once (fills.play_run); any
+    # other canvas-like target (the reference adapters) draws one at a time.
+    play_fills = getattr(canvas, "_play_fills", None)
+    if play_fills is None:
+        for op in ops:
+            _play_op(canvas, op, tolerance, refuse)
+        return
+    i = 0
+    while i < len(ops):
+        j = i
+        while j < len(ops) and _plain_fill(ops[j]) and ops[j].antialias == ops[i].antialias:
+            j += 1
+        if j - i > 1:
+            play_fills(ops[i:j], tolerance, lambda op: _play_op(canvas, op, tolerance, refuse))
+            i = j
+        else:
+            _play_op(canvas, ops[i], tolerance, refuse)
+            i += 1
+
+
+def _plain_fill(op) -> bool:
+    """A fill that Canvas.fill_many draws in one call with its neighbours."""
+    return isinstance(op, Fill) and op.blend == "normal" and type(op.paint) in (str, tuple)
+
+
+def _play_op(canvas, op, tolerance, refuse) -> None:
+    try:
+        if isinstance(op, Fill):
+            canvas.fill(op.path, op.paint, fill_rule=op.fill_rule, tolerance=tolerance,
+                        **_extra(op))
+        elif isinstance(op, Stroke):
+            canvas.stroke(op.path, op.paint, **op.style.keywords(), tolerance=tolerance,
+                          transform=op.transform, **_extra(op))
+        elif isinstance(op, Layer):
+            _play_layer(canvas, op, tolerance, refuse)
+        else:
+            raise TypeError(f"display.play: not an operation: {op!r}")
+    except ValueError as exc:
+        if refuse is None or not isinstance(op, (Fill, Stroke)):
+            raise
+        error = refuse(op.where, exc)
+        if error is not None:
+            raise error from exc
 
 
 def _play_layer(canvas, layer: Layer, tolerance, refuse) -> None:

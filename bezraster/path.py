@@ -20,7 +20,9 @@ such as ``"M 1 2"``.
 
 While building, verbs and coordinates go into Python lists (cheap appends);
 the arrays are built on first access and cached until the next append.  The
-cached arrays are read-only so that no consumer can corrupt the path.
+cached arrays are read-only so that no consumer can corrupt the path, and
+so that what the Canvas checked of them once (every point finite and in
+range, their bounding box) holds until the next append.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ import numpy as np
 from . import stroke_defaults as pen
 from . import svgpath
 from .checks import check_length, check_numbers, number, number_array
+from .contours import Contours
 from .transforms import check_matrix  # noqa: F401  (re-exported: bezraster.path.check_matrix)
 from .verbs import CLOSE, CUBIC, LINE, MAX_DEGREE, MOVE, QUAD, points_per_verb  # noqa: F401
 
@@ -68,20 +71,34 @@ class Contour(NamedTuple):
     closed: bool
 
 
-class Path:
+class Path(Contours):
     """A sequence of contours made of lines and Bezier curves of any degree."""
 
-    __slots__ = ("_verbs", "_coords", "_verb_array", "_point_array",
-                 "_start", "_current", "_needs_move")
+    __slots__ = ("_verb_array", "_point_array", "_checked")
 
     def __init__(self) -> None:
-        self._verbs: list[int] = []
-        self._coords: list[float] = []  # flat x0, y0, x1, y1, ...
+        super().__init__()  # the verb and coordinate lists, and the contour state
         self._verb_array: np.ndarray | None = None
         self._point_array: np.ndarray | None = None
-        self._start: tuple[float, float] | None = None    # current contour's MOVE point
-        self._current: tuple[float, float] | None = None  # current point (None: no contour)
-        self._needs_move = False  # True after close(): next drawing verb re-emits MOVE
+        # What the Canvas checked of the arrays (raster.checked_arrays), kept
+        # until the path changes: a path drawn again is not checked again.
+        self._checked: tuple | None = None
+
+    def _changed(self) -> None:
+        self._verb_array = self._point_array = self._checked = None
+
+    def __getstate__(self):
+        """Pickled without what the Canvas checked (checked again on first use)."""
+        names = Contours.__slots__ + Path.__slots__
+        return None, {k: getattr(self, k) for k in names if k != "_checked"}
+
+    def __setstate__(self, state) -> None:
+        for name, value in state[1].items():
+            setattr(self, name, value)
+        self._checked = None
+        for array in (self._verb_array, self._point_array):
+            if array is not None:  # unpickled arrays are writable copies
+                array.setflags(write=False)
 
     # ----------------------------------------------------------------- arrays
     @property
@@ -166,30 +183,9 @@ class Path:
         self._current = self._start if self._needs_move else (c[-2], c[-1])
 
     # ---------------------------------------------------------------- builder
-    def _append(self, verb: int, coords: Sequence[float]) -> None:
-        """Append one verb and its flat coordinates (trusted, already floats)."""
-        if self._needs_move:
-            self._verbs.append(MOVE)
-            self._coords.extend(self._start)
-            self._needs_move = False
-        self._verbs.append(verb)
-        self._coords.extend(coords)
-        self._current = (coords[-2], coords[-1])
-        self._verb_array = self._point_array = None
-
     def _require_current(self, where: str) -> None:
         if self._current is None:
             raise ValueError(f"{where}: no current point: call move_to first")
-
-    def _move(self, x: float, y: float) -> None:
-        if self._verbs and self._verbs[-1] == MOVE:  # collapse an empty contour
-            self._coords[-2:] = (x, y)
-        else:
-            self._verbs.append(MOVE)
-            self._coords.extend((x, y))
-        self._start = self._current = (x, y)
-        self._needs_move = False
-        self._verb_array = self._point_array = None
 
     def move_to(self, x: float, y: float) -> "Path":
         """Start a new contour at (x, y)."""
@@ -248,11 +244,7 @@ class Path:
         error like drawing without a current point.
         """
         self._require_current("Path.close")
-        if self._verbs[-1] != CLOSE:
-            self._verbs.append(CLOSE)
-            self._verb_array = None
-        self._current = self._start
-        self._needs_move = True
+        self._close()
         return self
 
     def extend(self, other: "Path") -> "Path":
@@ -269,7 +261,7 @@ class Path:
         self._coords.extend(coords)
         self._start, self._current = other._start, other._current
         self._needs_move = other._needs_move
-        self._verb_array = self._point_array = None
+        self._changed()
         return self
 
     add_path = extend  # Skia's name for the same operation
@@ -432,25 +424,12 @@ class Path:
         Arguments as Canvas.stroke; ``tolerance`` is in this path's units.
         Width 0 (a hairline) has no area: the outline is empty.
         """
-        from .flatten import check_tolerance
-        from .stroke import outline_arrays, stroke_style
+        from .display import StrokeStyle
+        from .stroke import outline  # the stroker loads the kernels: only when asked
         check_numbers("Path.stroked", width=width, miter_limit=miter_limit, dash=dash,
                       dash_offset=dash_offset)
-        style = stroke_style(width, join, cap, miter_limit, dash, dash_offset, "Path.stroked")
-        tol = check_tolerance(tolerance)
-        if style.width == 0.0 or self.verbs.size == 0:
-            return Path()
-        try:
-            verts, starts = outline_arrays(self.verbs, self.points, style, tol, dash)
-        except ValueError as exc:
-            raise ValueError(f"Path.stroked: {exc}") from None
-        verbs = []
-        for a, b in zip(starts[:-1].tolist(), starts[1:].tolist()):
-            if b - a >= 2:
-                verbs += [MOVE] + [LINE] * (b - a - 1) + [CLOSE]
-        keep = np.concatenate([np.arange(a, b) for a, b in zip(starts[:-1], starts[1:])
-                               if b - a >= 2] or [np.zeros(0, dtype=np.int64)])
-        return Path._from_trusted_arrays(np.array(verbs, dtype=np.uint8), verts[keep])
+        style = StrokeStyle(width, join, cap, miter_limit, dash, dash_offset, where="Path.stroked")
+        return Path._from_trusted_arrays(*outline(self, style, tolerance, "Path.stroked"))
 
     def transformed(self, matrix) -> "Path":
         """The path mapped by the affine matrix (a, b, c, d, e, f), SVG order:

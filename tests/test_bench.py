@@ -1,4 +1,4 @@
-"""Smoke tests of bezraster.bench on tiny scenes (no timing figures asserted)."""
+"""Smoke tests of bezraster.tools.bench on tiny scenes (no timing figures asserted)."""
 
 from __future__ import annotations
 
@@ -7,23 +7,26 @@ import json
 
 import numpy as np
 import pytest
+from click.testing import CliRunner
 
 import bezraster as br
-from bezraster import bench
+from bezraster.tools import bench
+from bezraster.tools import bench_scenes as scenes
+from bezraster.tools.cli import main
 
 skia = pytest.importorskip("skia")
 
 
-def _tiny(fill_rule: str = "nonzero") -> bench.BenchScene:
+def _tiny(fill_rule: str = "nonzero") -> scenes.BenchScene:
     """A 64 x 48 scene: a curved pentagram (its middle winds twice, so the fill
     rules differ there) and a few glyphs."""
     angles = np.arange(5) * 4 * np.pi / 5
     knots = np.column_stack([32 + 22 * np.cos(angles), 24 + 22 * np.sin(angles)])
-    verbs, points = bench.text_page_arrays(glyphs=6, size=12, width=64, margin=2)
-    return bench.BenchScene("tiny", "tiny test scene", 64, 48, bench.WHITE,
-                            [bench.fill_op(*bench.closed_spline(knots), (0.2, 0.3, 0.9, 0.6),
+    verbs, points = scenes.text_page_arrays(glyphs=6, size=12, width=64, margin=2)
+    return scenes.BenchScene("tiny", "tiny test scene", 64, 48, scenes.WHITE,
+                            [scenes.fill_op(*scenes.closed_spline(knots), (0.2, 0.3, 0.9, 0.6),
                                            fill_rule),
-                             bench.fill_op(verbs, points, (0.0, 0.0, 0.0, 1.0))])
+                             scenes.fill_op(verbs, points, (0.0, 0.0, 0.0, 1.0))])
 
 
 @pytest.fixture
@@ -71,16 +74,51 @@ def test_unknown_scenes_are_refused(tiny_scenes):
         bench.run_bench("tiny,nope", repeats=1, out=None)
     with pytest.raises(ValueError, match="repeats"):
         bench.run_bench("tiny", repeats=0, out=None)
-    with pytest.raises(SystemExit) as exc:
-        bench.main(["--scenes", "nope", "--no-cold"])
-    assert exc.value.code == 2
+    result = CliRunner().invoke(main, ["bench", "--scenes", "nope", "--no-cold"])
+    assert result.exit_code == 2 and "unknown bench scene 'nope'" in result.output
 
 
-def test_main_json(tiny_scenes, capsys):
-    assert bench.main(["--scenes", "tiny", "--repeats", "1", "--no-cold", "--json"]) == 0
-    doc = json.loads(capsys.readouterr().out)
+def test_the_command_prints_json(tiny_scenes):
+    result = CliRunner().invoke(main, ["bench", "--scenes", "tiny", "--repeats", "1",
+                                       "--no-cold", "--json"])
+    assert result.exit_code == 0, result.output
+    doc = json.loads(result.output)
     assert doc["scenes"][0]["scene"] == "tiny" and doc["cold"] is None
-    assert doc["machine"]["cpus"] >= 1
+    assert doc["repeats"] == 1 and doc["machine"]["cpus"] >= 1
+
+
+def test_the_command_prints_the_table(tiny_scenes):
+    result = CliRunner().invoke(main, ["bench", "--scenes", "tiny,tiny-eo", "--repeats", "1",
+                                       "--no-cold"])
+    assert result.exit_code == 0, result.output
+    lines = result.output.splitlines()
+    assert lines[0].startswith("bezraster bench: median of 1 warm runs")
+    assert [line.split()[0] for line in lines[-2:]] == ["tiny", "tiny-eo"]
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--count", "3"], "--count: only with --batch"),
+    (["--no-tiles", "--workers", "1"], "--no-tiles --workers: only with --batch"),
+    (["--batch", "--cold"], "--cold: not with --batch"),
+    (["--repeats", "0"], "0 is not in the range"),
+    (["--cold-repeats", "0", "--cold"], "0 is not in the range"),
+])
+def test_the_command_refuses_options_that_do_not_go_together(argv, message):
+    result = CliRunner().invoke(main, ["bench", *argv])
+    assert result.exit_code == 2 and message in result.output, result.output
+
+
+def test_the_batch_options_reach_the_batch(monkeypatch):
+    pytest.importorskip("distributed")
+    from bezraster.tools import bench_batch
+    calls = []
+    monkeypatch.setattr(bench_batch, "run", lambda *a, **k: calls.append((a, k)))
+    assert CliRunner().invoke(main, ["bench", "--batch"]).exit_code == 0
+    assert CliRunner().invoke(main, ["bench", "--batch", "--count", "4", "--workers", "1",
+                                     "--repeats", "2", "--tile-side", "900", "--no-tiles",
+                                     "--json"]).exit_code == 0
+    assert [(a, k["tiles"], k["as_json"]) for a, k in calls] == [
+        ((240, 2, 3, 20000), True, False), ((4, 1, 2, 900), False, True)]
 
 
 def test_standard_scenes_are_as_described():
@@ -88,10 +126,10 @@ def test_standard_scenes_are_as_described():
     a, c = bench.SCENES["a"](), bench.SCENES["c"]()
     assert len(a.ops) == 200 and a.segments == 200 * 8 and (a.width, a.height) == (1024, 1024)
     assert len(c.ops) == 1 and c.segments == 10000
-    verbs, points = bench.text_page_arrays()
+    verbs, points = scenes.text_page_arrays()
     assert len(bench.SCENES["b"]().ops) == 1
     assert points.min() >= 0 and points.max() <= 1024
-    text = bench.text_page_text()
+    text = scenes.text_page_text()
     assert sum(not ch.isspace() for ch in text) == 2000
     lines = text.split("\n")
     assert len(lines) > 10 and all(br.text_width(line, 14) <= 1024 - 64 for line in lines)

@@ -341,3 +341,24 @@ def test_a_dot_inside_another_stroke_unites_with_it(cap):
     path = br.Path().move_to(5, 10).line_to(35, 10).move_to(20, 10.5).line_to(20, 10.5)
     alpha = br.Canvas(40, 20).stroke(path, "black", width=6, cap=cap).to_premultiplied()[..., 3]
     assert (alpha[8:13, 17:24] == 255).all()
+
+
+def test_the_free_outline_is_path_stroked():
+    """stroke.outline(path, style) takes a display.StrokeStyle and returns the
+    arrays Path.stroked wraps; both name their caller in a refusal."""
+    from bezraster.display import StrokeStyle
+    from bezraster.stroke import outline
+    path = br.Path.circle(20, 20, 10).move_to(0, 0).line_to(30, 5)
+    style = StrokeStyle(3, join="round", cap="square", dash=[4, 2, 1])
+    verbs, points = outline(path, style, tolerance=0.05)
+    stroked = path.stroked(3, join="round", cap="square", dash=[4, 2, 1], tolerance=0.05)
+    assert verbs.dtype == np.uint8 and len(verbs) > 10
+    assert np.array_equal(verbs, stroked.verbs) and np.array_equal(points, stroked.points)
+    assert outline(path, StrokeStyle(0))[0].size == 0  # a hairline has no area
+    with pytest.raises(ValueError, match="^Path.stroked: join"):
+        path.stroked(2, join="mitre")
+    with pytest.raises(ValueError, match="^StrokeStyle: join"):
+        StrokeStyle(2, join="mitre")
+    far = br.Path().move_to(10, 10).cubic_to(1e12, 0, 0, 1e12, 50, 50)
+    with pytest.raises(ValueError, match="^stroke.outline: the stroke's"):
+        outline(far, StrokeStyle(1))

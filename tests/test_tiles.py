@@ -1,4 +1,4 @@
-"""Big canvases as tiles (bezraster.tiles, render --tile): tiles put together
+"""Big canvases as tiles (bezraster.tools.tiles, render --tile): tiles put together
 are the single-canvas render, calls are culled by their boxes (and the boxes
 hold everything a call draws), canvases beyond the Canvas limit, the index,
 bad input."""
@@ -18,8 +18,8 @@ from hypothesis import strategies as st
 from PIL import Image
 
 import bezraster as br
-from bezraster import tiles
-from bezraster.cli import main
+from bezraster.tools import tiles
+from bezraster.tools.cli import main
 from bezraster.display import play
 from bezraster.scene import plan
 
@@ -210,12 +210,17 @@ def test_a_tile_draws_only_what_crosses_it(tmp_path, monkeypatch):
               for x in range(2, 100, 10) for y in range(2, 1000, 10)][:1000]
     doc = {"width": 400, "height": 1024, "background": "white", "shapes": shapes}
     drawn = []
-    real_fill = br.Canvas.fill
+    real_fill, real_fill_many = br.Canvas.fill, br.Canvas.fill_many
 
     def counting_fill(self, *args, **kwargs):
         drawn.append(self.width)
         return real_fill(self, *args, **kwargs)
+
+    def counting_fill_many(self, paths, *args, **kwargs):  # display.play's runs of fills
+        drawn.extend([self.width] * len(paths))
+        return real_fill_many(self, paths, *args, **kwargs)
     monkeypatch.setattr(br.Canvas, "fill", counting_fill)
+    monkeypatch.setattr(br.Canvas, "fill_many", counting_fill_many)
     scene = tiles.Tiled(plan(doc), 256)
     per_tile = {(c, r): len(scene.ops_in(c, r))
                 for r in range(scene.grid.rows) for c in range(scene.grid.columns)}
