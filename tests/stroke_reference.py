@@ -233,7 +233,7 @@ def polyline_region(points, closed: bool, width: float, join: str = "miter",
 # --- curves: the SVG definition ----------------------------------------------------------
 
 def skia_path(verbs, points):
-    from bezraster.bench import skia_path as build  # a verb-by-verb copy into skia.Path
+    from bezraster.interop.skia import skia_path as build  # a verb-by-verb copy into skia.Path
     return build(verbs, points)
 
 
