@@ -27,7 +27,7 @@ import math
 import numpy as np
 import pytest
 import shapely
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, Phase, assume, given, settings
 from hypothesis import strategies as st
 
 import bezraster as br
@@ -51,6 +51,9 @@ MEAN_MIN_PIXELS = 50
 JOINS = ("miter", "round", "bevel")
 CAPS = ("butt", "round", "square")
 SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+#: For a known miss (a non-strict xfail): its failing examples are not
+#: shrunk, which took five minutes of CI for an answer already documented.
+KNOWN_MISS = settings(SETTINGS, phases=(Phase.explicit, Phase.reuse, Phase.generate))
 
 
 # --- paths -----------------------------------------------------------------------------------
@@ -157,7 +160,7 @@ def test_self_crossing_polylines_match_the_buffer(pts, closed, width, style, das
     "(docs/strokes.md); dash ends also sit up to the flattening's length deficit off the "
     "arc. The issue's target domain is held by "
     "test_random_self_crossing_round_strokes_meet_the_accuracy_target"))
-@SETTINGS
+@KNOWN_MISS
 @given(chain=cubic_chains(), width=st.floats(1.5, 24.0), style=styles, dash=dashes)
 def test_self_crossing_cubics_match_the_swept_normals(chain, width, style, dash):
     start, controls = chain
