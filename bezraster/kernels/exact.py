@@ -77,7 +77,7 @@ import math
 import numpy as np
 
 from ._jit import kernel
-from .scan import _row_piece
+from .scan import _row_piece, downward
 
 #: Most pieces of one resolved group (module notes): the cut checks every
 #: pair of pieces in a pixel column for a crossing, so a group of k pieces
@@ -446,10 +446,7 @@ def _row_pieces(x0, y0, x1, y1, row, width, pieces, n):
     dropped), as pieces (xa, ya, xb, yb, sign) with row-local ya < yb."""
     if y0 == y1:
         return n
-    sign = 1.0
-    if y0 > y1:
-        x0, y0, x1, y1 = x1, y1, x0, y0
-        sign = -1.0
+    x0, y0, x1, y1, sign = downward(x0, y0, x1, y1)
     lo = max(y0, row)
     hi = min(y1, row + 1.0)
     if hi <= lo:

@@ -93,6 +93,16 @@ def _row_piece(xa, ya, xb, yb, row, sign, width, cells, n):
     return n
 
 
+@kernel
+def downward(x0, y0, x1, y1):
+    """The edge with its ends in order of y, and its sign: (x0, y0, x1, y1,
+    +1 going down, -1 going up).  A plain call (no array arguments), which
+    LLVM inlines as it does _x_at."""
+    if y0 > y1:
+        return x1, y1, x0, y0, -1.0
+    return x0, y0, x1, y1, 1.0
+
+
 @kernel(inline=True)
 def _walk_edge(x0, y0, x1, y1, width, cells, n, band_lo, band_hi):
     """Cells of an edge lying inside the clip box, row by row, in the rows
@@ -101,10 +111,7 @@ def _walk_edge(x0, y0, x1, y1, width, cells, n, band_lo, band_hi):
     whole walk makes in its rows."""
     if y0 == y1:
         return n
-    sign = 1.0
-    if y0 > y1:
-        x0, y0, x1, y1 = x1, y1, x0, y0
-        sign = -1.0
+    x0, y0, x1, y1, sign = downward(x0, y0, x1, y1)
     # x at a row boundary by the fraction of the edge's height (in [0, 1]):
     # a slope dx/dy could overflow for a near-horizontal edge (tiny dy),
     # and 0 * inf is NaN, which would send the column walk astray.
@@ -223,10 +230,7 @@ def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n, band_lo, band_hi):
     """
     if y0 == y1:
         return n
-    sign = 1.0
-    if y0 > y1:
-        x0, y0, x1, y1 = x1, y1, x0, y0
-        sign = -1.0
+    x0, y0, x1, y1, sign = downward(x0, y0, x1, y1)
     r0 = max(band_lo, math.ceil(y0 - 0.5))
     r1 = min(band_hi - 1.0, math.ceil(y1 - 0.5) - 1.0)
     row = r0
