@@ -31,7 +31,7 @@ import math
 import numpy as np
 
 from ._jit import kernel
-from .stroke import _begin, _put
+from .stroke import _begin, _chord, _put
 
 #: Cap extension of an open hairline end, device px, by cap code (butt,
 #: round, square; see stroke.CAP_*).
@@ -52,10 +52,7 @@ def _pieces(px, py, m, closed, extend, piece):
     ends lengthened by ``extend``."""
     count = m if closed else m - 1
     for k in range(count):
-        j = k + 1 if k + 1 < m else 0
-        dx = px[j] - px[k]
-        dy = py[j] - py[k]
-        length = math.hypot(dx, dy)
+        j, dx, dy, length = _chord(px, py, m, k)
         ux, uy = dx / length, dy / length
         piece[k, 0], piece[k, 1] = px[k], py[k]
         piece[k, 2], piece[k, 3] = px[j], py[j]

@@ -206,15 +206,22 @@ def _distinct(verts, corner, tangent, a, b, closed, eps, px, py, pc, tg):
     return m
 
 
+@kernel(inline=True)
+def _chord(px, py, m, k):
+    """(j, dx, dy, length) of the chord from point k to the next, j (0 after
+    the last: the closing chord).  Inlined: it runs per vertex."""
+    j = k + 1 if k + 1 < m else 0
+    dx = px[j] - px[k]
+    dy = py[j] - py[k]
+    return j, dx, dy, math.hypot(dx, dy)
+
+
 @kernel
 def _segments(px, py, m, closed, seg):
     """seg[k] = (unit direction x, y, length) of the m - 1 (closed: m) chords."""
     count = m if closed else m - 1
     for k in range(count):
-        j = k + 1 if k + 1 < m else 0
-        dx = px[j] - px[k]
-        dy = py[j] - py[k]
-        length = math.hypot(dx, dy)
+        _, dx, dy, length = _chord(px, py, m, k)
         seg[k, 0] = dx / length
         seg[k, 1] = dy / length
         seg[k, 2] = length
