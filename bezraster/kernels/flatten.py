@@ -147,6 +147,18 @@ def _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol):
 LENGTH_TOLERANCE = 0.01
 
 
+@kernel(inline=True)
+def _push(stack, sp, ax, ay, bx, by, cx, cy, dx, dy, depth):
+    """Put a cubic and its depth on flatten_cubic's stack at sp; sp + 1.
+    Inlined: it runs per split."""
+    stack[sp, 0], stack[sp, 1] = ax, ay
+    stack[sp, 2], stack[sp, 3] = bx, by
+    stack[sp, 4], stack[sp, 5] = cx, cy
+    stack[sp, 6], stack[sp, 7] = dx, dy
+    stack[sp, 8] = depth
+    return sp + 1
+
+
 @kernel
 def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths):
     """Append a cubic's polyline (start point excluded) to ``out`` from row n.
@@ -155,16 +167,7 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
     notes (empty: not measured).  Returns the new row count, or OVERFLOW
     when ``out`` is full.
     """
-    stack[0, 0] = x0
-    stack[0, 1] = y0
-    stack[0, 2] = x1
-    stack[0, 3] = y1
-    stack[0, 4] = x2
-    stack[0, 5] = y2
-    stack[0, 6] = x3
-    stack[0, 7] = y3
-    stack[0, 8] = 0.0
-    sp = 1
+    sp = _push(stack, 0, x0, y0, x1, y1, x2, y2, x3, y3, 0.0)
     cap = out.shape[0]
     while sp > 0:
         sp -= 1
@@ -192,18 +195,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
         abx, aby, ux, uy, mx, my, vx, vy, cdx, cdy = _de_casteljau(ax, ay, bx, by, cx, cy, dx,
                                                                    dy, t)
         # Right piece below the left so that the left comes out first.
-        stack[sp, 0], stack[sp, 1] = mx, my
-        stack[sp, 2], stack[sp, 3] = vx, vy
-        stack[sp, 4], stack[sp, 5] = cdx, cdy
-        stack[sp, 6], stack[sp, 7] = dx, dy
-        stack[sp, 8] = depth + 1.0
-        sp += 1
-        stack[sp, 0], stack[sp, 1] = ax, ay
-        stack[sp, 2], stack[sp, 3] = abx, aby
-        stack[sp, 4], stack[sp, 5] = ux, uy
-        stack[sp, 6], stack[sp, 7] = mx, my
-        stack[sp, 8] = depth + 1.0
-        sp += 1
+        sp = _push(stack, sp, mx, my, vx, vy, cdx, cdy, dx, dy, depth + 1.0)
+        sp = _push(stack, sp, ax, ay, abx, aby, ux, uy, mx, my, depth + 1.0)
     return n
 
 
