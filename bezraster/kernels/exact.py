@@ -362,16 +362,12 @@ def _x_of(points, n, y, upward, k):
     return 0.0, False, k
 
 
-@kernel
-def _cross(a, na, b, nb):
-    """Whether two y-monotone polylines (y, x) cross: x_a - x_b takes both
-    signs at the vertices of either (touching does not count).
-
-    Each side's vertices are visited in the other's direction of travel, so
-    the search for the other's x resumes where it stopped: linear in
-    na + nb (a search that does not find y leaves the place unchanged)."""
-    up_a = a[na - 1, 0] < a[0, 0]
-    up_b = b[nb - 1, 0] < b[0, 0]
+@kernel(inline=True)
+def _sides(a, na, up_a, b, nb, up_b):
+    """(pos, neg): whether x_a - x_b is > 0, < 0 at some vertex of a within
+    b's y extent, a's vertices visited in b's direction of travel (one half
+    of _cross; b - a is the exact negation of a - b, so the other half is
+    this with a and b swapped).  Inlined: it runs per vertex."""
     pos = False
     neg = False
     k = 0
@@ -383,16 +379,22 @@ def _cross(a, na, b, nb):
             d = a[i, 1] - x
             pos = pos or d > 0.0
             neg = neg or d < 0.0
-    k = 0
-    for t in range(nb):
-        i = t if up_a == up_b else nb - 1 - t
-        x, ok, found = _x_of(a, na, b[i, 0], up_a, k)
-        if ok:
-            k = found
-            d = x - b[i, 1]
-            pos = pos or d > 0.0
-            neg = neg or d < 0.0
-    return pos and neg
+    return pos, neg
+
+
+@kernel
+def _cross(a, na, b, nb):
+    """Whether two y-monotone polylines (y, x) cross: x_a - x_b takes both
+    signs at the vertices of either (touching does not count).
+
+    Each side's vertices are visited in the other's direction of travel, so
+    the search for the other's x resumes where it stopped: linear in
+    na + nb (a search that does not find y leaves the place unchanged)."""
+    up_a = a[na - 1, 0] < a[0, 0]
+    up_b = b[nb - 1, 0] < b[0, 0]
+    pos_a, neg_a = _sides(a, na, up_a, b, nb, up_b)
+    pos_b, neg_b = _sides(b, nb, up_b, a, na, up_a)  # signs of x_b - x_a
+    return (pos_a or neg_b) and (neg_a or pos_b)
 
 
 @kernel
