@@ -38,7 +38,7 @@ import numpy as np
 
 from ._jit import kernel
 from .composite import composite_spans
-from .scan import accumulate, cells_to_spans, edge_cells, sweep_row
+from .scan import accumulate, bounds, cells_to_spans, edge_cells, sweep_row
 
 #: Paths whose cell bound is at most this (32 MiB of cells) are converted in
 #: one pass; larger ones in bands.
@@ -65,13 +65,7 @@ CHUNK_CELLS = 1 << 16
 @kernel
 def cell_window(verts, width, height):
     """(first column, last column, first row, end row) cells can fall in."""
-    xmin = ymin = math.inf
-    xmax = ymax = -math.inf
-    for i in range(verts.shape[0]):
-        xmin = min(xmin, verts[i, 0])
-        xmax = max(xmax, verts[i, 0])
-        ymin = min(ymin, verts[i, 1])
-        ymax = max(ymax, verts[i, 1])
+    xmin, ymin, xmax, ymax = bounds(verts)
     c0 = int(math.floor(min(max(xmin, 0.0), width - 1.0)))
     # +1: pixel-centre sampling turns on the pixel right of x.5 (aliased).
     c1 = int(math.floor(min(max(xmax, 0.0), width - 1.0))) + 1

@@ -43,6 +43,7 @@ import numpy as np
 
 from ._jit import kernel
 from .hairline import hairline_polylines
+from .scan import bounds
 from .stroke import CAP_ROUND, JOIN_MITER, JOIN_ROUND, arc_steps, stroke_polylines
 
 #: Most vertices of one stroke's outline (float64 pairs: 128 MiB).
@@ -154,13 +155,7 @@ def bounded_outline(verts, corner, tangent, begin, end, closed, r, join, cap, li
 @kernel
 def _canvas_reach(points, corners):
     """Largest distance from the box of ``points`` to the ``corners``."""
-    x0 = y0 = math.inf
-    x1 = y1 = -math.inf
-    for i in range(points.shape[0]):
-        x0 = min(x0, points[i, 0])
-        x1 = max(x1, points[i, 0])
-        y0 = min(y0, points[i, 1])
-        y1 = max(y1, points[i, 1])
+    x0, y0, x1, y1 = bounds(points)
     reach = 0.0
     for k in range(corners.shape[0]):
         cx, cy = corners[k, 0], corners[k, 1]

@@ -147,6 +147,19 @@ def _y_at(x0, y0, x1, y1, x):
 
 
 @kernel
+def bounds(points):
+    """(x min, y min, x max, y max) of points (n, 2); inf, -inf when empty."""
+    x0 = y0 = math.inf
+    x1 = y1 = -math.inf
+    for i in range(points.shape[0]):
+        x0 = min(x0, points[i, 0])
+        x1 = max(x1, points[i, 0])
+        y0 = min(y0, points[i, 1])
+        y1 = max(y1, points[i, 1])
+    return x0, y0, x1, y1
+
+
+@kernel
 def edge_cell_bound(x0, y0, x1, y1, width, height):
     """At most how many cells add_edge makes for this edge.
 
