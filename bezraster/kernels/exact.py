@@ -877,7 +877,6 @@ def _safe_ordered(verts, chains, entries, order, first, last, row, wind, evenodd
                 if apart:
                     ws[1, m] = a
                 else:
-                    e = order[first + a]
                     ws[1, m], _, _ = _x_of(bp[a], nb[a], y, bp[a, nb[a] - 1, 0] < bp[a, 0, 0], 0)
                 ws[2, m] = chains[int(entries[order[first + a], _CHAIN]), _SIGN]
                 m += 1
