@@ -1,4 +1,4 @@
-"""The golden scenes (goldens/cases/) and the tools that make their references.
+"""The golden scenes (goldens/cases/<kind>/, layout.py) and the tools that make their references.
 
 Run the tools from the repository root as modules, e.g.
 ``python -m goldens.generate --exact-stale``: nothing here imports bezraster's

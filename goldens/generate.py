@@ -1,6 +1,6 @@
 """Draw the reference image of every golden scene with skia-python.
 
-    python -m goldens.generate                 # every goldens/cases/*.json
+    python -m goldens.generate                 # every goldens/cases/<kind>/*.json
     python -m goldens.generate arc_circle_svg  # only the named case(s)
     python -m goldens.generate --check-svg     # also cross-check the path-data parser
     python -m goldens.generate --exact         # also the exact-area references (slow:
@@ -8,7 +8,7 @@
     python -m goldens.generate --exact-stale   # exact references only where missing or
                                                # older than their scene
 
-Each goldens/cases/<name>.json gets goldens/cases/<name>.png beside it: straight
+Each goldens/cases/<kind>/<name>.json gets <name>.png beside it (layout.py): straight
 (unpremultiplied) RGBA8, the layout of `bezraster.Canvas.to_array()`.
 
 With --exact it also gets <name>.exact.png, the scene drawn with exact area
@@ -60,10 +60,10 @@ import skia
 from PIL import Image
 from PIL.PngImagePlugin import PngInfo
 
+from goldens import layout
 from goldens.skia_scene import (fill_paint, read_straight_rgba, render_scene, shape_path,
                                 skia_matrix, straight_rgba8)
 
-CASES_DIR = Path(__file__).resolve().parent / "cases"
 
 
 # --- cross-check of the SVG tokenizer against Skia's own parser ----------------------
@@ -146,16 +146,6 @@ def png_scene_sha1(filename: Path) -> str | None:
 
 # --- command line ----------------------------------------------------------------------
 
-def case_files(names, cases_dir: Path = CASES_DIR) -> list[Path]:
-    if not names:
-        return sorted(cases_dir.glob("*.json"))
-    files = [cases_dir / f"{n.removesuffix('.json')}.json" for n in names]
-    missing = [str(f) for f in files if not f.exists()]
-    if missing:
-        raise SystemExit(f"no such case: {', '.join(missing)}")
-    return files
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("cases", nargs="*", help="case names (default: all)")
@@ -168,7 +158,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     status = 0
     stale = []
-    for f in case_files(args.cases):
+    for f in layout.named_paths(args.cases):
         sc = json.loads(f.read_text())
         save_png(render_scene(sc), f.with_suffix(".png"), sc, f"skia-python {skia.__version__}")
         line = f"{f.stem}"
@@ -183,7 +173,8 @@ def main(argv=None) -> int:
             line += f"  svg-parser max alpha diff vs SkParsePath: {worst}"
             status |= worst > 0
         print(line)
-    print(f"skia-python {skia.__version__}: {len(case_files(args.cases))} goldens in {CASES_DIR}")
+    print(f"skia-python {skia.__version__}: {len(layout.named_paths(args.cases))} goldens in "
+          f"{layout.CASES_DIR}")
     if stale:
         print(f"exact references missing or older than their scene (run with --exact): "
               f"{' '.join(stale)}")

@@ -32,16 +32,15 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from pathlib import Path
 
 import numpy as np
 import skia
 from PIL import ImageColor
 
 from goldens import generate as g
+from goldens import layout
 from goldens import skia_scene
 
-CASES_DIR = Path(__file__).resolve().parent / "cases" / "paint"
 
 BLEND = {
     "normal": skia.BlendMode.kSrcOver, "multiply": skia.BlendMode.kMultiply,
@@ -169,7 +168,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("cases", nargs="*", help="case names (default: all)")
     args = ap.parse_args(argv)
-    files = g.case_files(args.cases, CASES_DIR)
+    files = layout.named_paths(args.cases, ("paint",))
     for f in files:
         sc = json.loads(f.read_text())
         g.save_png(render_scene(sc), f.with_suffix(".png"), sc, f"skia-python {skia.__version__}")
@@ -178,7 +177,7 @@ def main(argv=None) -> int:
                    f.with_name(f.stem + ".exact.png"), sc,
                    f"goldens/paint_oracle.py (shapely {paint_oracle.oracle.shapely.__version__}, "
                    f"FLAT_TOL {paint_oracle.fill_oracle.FLAT_TOL})")
-    print(f"skia-python {skia.__version__}: {len(files)} paint goldens in {CASES_DIR}")
+    print(f"skia-python {skia.__version__}: {len(files)} paint goldens in {layout.CASES_DIR / 'paint'}")
     return 0
 
 

@@ -1,4 +1,4 @@
-"""Write the golden scenes, goldens/cases/<name>.json, in the scene format (docs/usage.md).
+"""Write the golden scenes, goldens/cases/<kind>/<name>.json, in the scene format (docs/usage.md).
 
 Run `python -m goldens.make_cases` (from the repository root) to rewrite every
 JSON; then `python -m goldens.generate` draws the reference PNGs with Skia.
@@ -26,7 +26,8 @@ import random
 import sys
 from pathlib import Path
 
-CASES_DIR = Path(__file__).resolve().parent / "cases"
+from goldens import layout
+
 FONT_DIR = Path("/usr/share/fonts/truetype/dejavu")
 SEED = 20240611
 
@@ -460,11 +461,10 @@ def to_json(sc: dict) -> str:
 
 
 def main() -> int:
-    CASES_DIR.mkdir(parents=True, exist_ok=True)
     cases = all_cases()
     for name, sc in cases.items():
-        (CASES_DIR / f"{name}.json").write_text(to_json(sc))
-    print(f"wrote {len(cases)} scenes to {CASES_DIR}")
+        layout.write_scene(name, to_json(sc))
+    print(f"wrote {len(cases)} scenes to {layout.CASES_DIR}/<kind>/")
     return 0
 
 

@@ -32,11 +32,10 @@ from __future__ import annotations
 import json
 import math
 import sys
-from pathlib import Path
 
+from goldens import layout
 from goldens.make_cases import to_json  # noqa: E402  (one shape per line, as the fill cases)
 
-CASES_DIR = Path(__file__).resolve().parent / "cases" / "paint"
 W, H = 128, 96
 
 BLEND_MODES = ["normal", "multiply", "screen", "overlay", "darken", "lighten", "color-dodge",
@@ -271,11 +270,10 @@ def all_cases() -> dict:
 
 
 def main() -> int:
-    CASES_DIR.mkdir(parents=True, exist_ok=True)
     cases = all_cases()
     for name, sc in cases.items():
-        (CASES_DIR / f"{name}.json").write_text(to_json(sc))
-    print(f"wrote {len(cases)} scenes to {CASES_DIR}")
+        layout.write_scene(name, to_json(sc))
+    print(f"wrote {len(cases)} scenes to {layout.CASES_DIR}/<kind>/")
     return 0
 
 

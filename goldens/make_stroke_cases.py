@@ -1,4 +1,4 @@
-"""Write the stroke golden scenes, goldens/cases/stroke_<name>.json (the scene format of docs/usage.md).
+"""Write the stroke golden scenes, goldens/cases/stroke/stroke_<name>.json (the scene format of docs/usage.md).
 
 Run `python -m goldens.make_stroke_cases` (from the repository root) to rewrite
 them; then `python -m goldens.generate --exact-stale` draws Skia's references
@@ -26,7 +26,8 @@ import math
 import random
 import sys
 
-from goldens.make_cases import (CASES_DIR, circle_cubics, circle_svg, glyph_path, pts,
+from goldens import layout
+from goldens.make_cases import (circle_cubics, circle_svg, glyph_path, pts,
                         polygon_svg, scene, to_json)
 
 SEED = 20261213
@@ -383,11 +384,10 @@ def all_cases() -> dict:
 
 
 def main() -> int:
-    CASES_DIR.mkdir(parents=True, exist_ok=True)
     cases = all_cases()
     for name, sc in cases.items():
-        (CASES_DIR / f"{name}.json").write_text(to_json(sc))
-    print(f"wrote {len(cases)} stroke scenes to {CASES_DIR}")
+        layout.write_scene(name, to_json(sc))
+    print(f"wrote {len(cases)} stroke scenes to {layout.CASES_DIR}/<kind>/")
     return 0
 
 

@@ -33,9 +33,9 @@ import math
 import numpy as np
 from PIL import Image
 
+from goldens import layout
 from goldens import support as gs
 
-CASES_DIR = gs.REPO / "goldens" / "cases" / "paint"
 
 TOLERANCE = gs.Tolerance(excess_max=6, excess_mean=0.3)
 #: The issue's target for the worst case.
@@ -43,7 +43,7 @@ PSNR_TARGET = 34.0
 
 
 def case_names() -> list[str]:
-    return sorted(p.stem for p in CASES_DIR.glob("*.json"))
+    return [f.stem for f in layout.case_paths(("paint",))]
 
 
 def case_kind(name: str) -> str:
@@ -52,12 +52,12 @@ def case_kind(name: str) -> str:
 
 
 def load_scene(name: str) -> dict:
-    return json.loads((CASES_DIR / f"{name}.json").read_text())
+    return json.loads(layout.case_file(name).read_text())
 
 
 def load_reference(name: str, which: str = "") -> np.ndarray:
     """<name>.png (Skia) or <name>.exact.png, refused when missing or stale."""
-    f = CASES_DIR / (f"{name}.{which}.png" if which else f"{name}.png")
+    f = layout.case_file(name, f".{which}.png" if which else ".png")
     if not f.exists():
         raise gs.StaleReference(f"{f.name} is missing: run python -m goldens.generate_paint {name}")
     with Image.open(f) as im:

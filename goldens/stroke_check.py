@@ -31,7 +31,7 @@ import shapely
 
 from bezraster.testing import oracle
 from goldens import stroke_oracle as so
-from goldens.generate import CASES_DIR
+from goldens import layout
 from goldens.svg_stroke import join, segment_sweep
 
 
@@ -82,7 +82,7 @@ def closed_forms() -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
 
 def case_check(name: str) -> dict:
     """Figures of one case, worst over its stroked shapes (1/255; areas in px^2)."""
-    sc = json.loads((CASES_DIR / f"{name}.json").read_text())
+    sc = json.loads(layout.case_file(name).read_text())
     W, H = sc["width"], sc["height"]
     row = {"svg max": None, "svg mean": None, "skia only": 0.0, "svg only": 0.0,
            "4x max": 0.0, "union max": 0.0, "not rebuilt": set()}
@@ -124,7 +124,7 @@ def main(argv=None) -> int:
         for label, skia_cov, reference, exact in closed_forms():
             (m1, a1), (m2, a2) = compare(skia_cov, exact), compare(reference, exact)
             print(f"| {label} | {m1:.3f} / {a1:.4f} | {m2:.3f} / {a2:.4f} |", flush=True)
-    names = args.cases or sorted(p.stem for p in CASES_DIR.glob("stroke_*.json"))
+    names = args.cases or [f.stem for f in layout.case_paths(("stroke",))]
     print("\n### Every stroke case\n")
     print("Skia's outline (resScale 1024) against the SVG-definition rebuild: max / mean (1/255) and")
     print("the area (px^2) only one of them covers; Skia's outline against 4 x resScale; and how far")

@@ -3,7 +3,7 @@
 Used by tests/test_goldens.py and goldens/measure.py (which measured the
 figures the bounds below come from; tables in goldens/README.md).
 
-Three references per case, all in goldens/cases/ beside the scene:
+Three references per case, all beside the scene in goldens/cases/<kind>/ (layout.py):
 
 - <name>.png: Skia's render (goldens/generate.py), the golden.
 - <name>.exact.png: exact area coverage (goldens/fill_oracle.py, shapely).
@@ -82,24 +82,23 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
+from goldens import layout
+
 REPO = Path(__file__).resolve().parent.parent
-CASES_DIR = REPO / "goldens" / "cases"
 FAILURES_DIR = REPO / "golden-failures"
 
 
 # --- cases and references ------------------------------------------------------------
 
 def case_names() -> list[str]:
-    return sorted(p.stem for p in CASES_DIR.glob("*.json"))
+    return [f.stem for f in layout.case_paths()]
 
 
-def case_kind(name: str) -> str:
-    """The kind is the case name's first word (lines, quad, glyph, many, ...)."""
-    return name.split("_", 1)[0]
+case_kind = layout.kind
 
 
 def load_scene(name: str) -> dict:
-    return json.loads((CASES_DIR / f"{name}.json").read_text())
+    return json.loads(layout.case_file(name).read_text())
 
 
 def scene_sha1(scene: dict) -> str:
@@ -117,7 +116,7 @@ def load_reference(name: str, which: str = "", required: bool = True) -> np.ndar
     Refuses a PNG whose recorded scene digest is not the scene's: a reference
     older than its scene must be regenerated, not trusted.
     """
-    f = CASES_DIR / (f"{name}.{which}.png" if which else f"{name}.png")
+    f = layout.case_file(name, f".{which}.png" if which else ".png")
     if not f.exists():
         if required:
             raise StaleReference(f"{f.name} is missing: run python -m goldens.generate "
@@ -167,7 +166,7 @@ def add_options(parser) -> None:
     ``from goldens.support import add_options as pytest_addoption``
     (or by calling it from its own pytest_addoption)."""
     parser.addoption("--regen-goldens", action="store_true", default=False,
-                     help="redraw goldens/cases/*.png with skia-python before comparing")
+                     help="redraw goldens/cases/<kind>/*.png with skia-python before comparing")
 
 
 def regen_requested(config) -> bool:

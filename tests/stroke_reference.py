@@ -40,8 +40,6 @@ of its intersection with each pixel square (tests/oracle.polygon_areas).
 from __future__ import annotations
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import shapely
@@ -49,8 +47,7 @@ import shapely.ops
 
 from oracle import polygon_areas
 
-sys.path.append(str(Path(__file__).resolve().parent.parent / "goldens"))
-import svg_stroke  # noqa: E402  (the SVG definition of a stroke; imports no bezraster)
+from goldens import svg_stroke  # the SVG definition of a stroke; imports no bezraster
 
 QUAD_SEGS = 512
 CAP_STYLE = {"butt": "flat", "square": "square", "round": "round"}

@@ -19,16 +19,16 @@ import pytest
 from click.testing import CliRunner
 from PIL import Image
 
+from goldens import layout
 from goldens import support as gs
 from bezraster import compare as cmp
 from bezraster.compare.cli import compare as compare_command, sheet_names
 
 skia = pytest.importorskip("skia")
-CASES = gs.CASES_DIR
 
 
 def case(name: str) -> str:
-    return str(CASES / f"{name}.json")
+    return str(layout.case_file(name))
 
 
 def flat_agreement(a: np.ndarray, b: np.ndarray) -> int:

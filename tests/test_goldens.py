@@ -1,4 +1,4 @@
-"""Golden tests: every scene in goldens/cases/ rendered by bezraster, compared with
+"""Golden tests: every scene in goldens/cases/<kind>/ rendered by bezraster, compared with
 Skia's reference image beside it (metric and bounds: goldens/support.py,
 figures: goldens/README.md).
 
@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from goldens import layout
 from goldens import support as gs
 
 CASES = gs.case_names()
@@ -48,6 +49,19 @@ def compare_or_explain(name: str, scene: dict, model_allowance: bool = True):
 def test_there_are_enough_cases():
     assert len(CASES) >= 45
     assert len(STROKE_CASES) >= 40
+
+
+def test_every_case_file_is_in_its_kinds_folder():
+    """goldens/layout.py: a case's files sit in cases/<first word of its name>/, so that a
+    name finds them; a stray file would be a case no test reads."""
+    files = [f for f in layout.CASES_DIR.rglob("*") if f.is_file()]
+    assert len(files) >= 3 * len(CASES)
+    misplaced = [str(f.relative_to(layout.CASES_DIR)) for f in files
+                 if f.parent.parent != layout.CASES_DIR
+                 or layout.kind(f.name.split(".", 1)[0]) != f.parent.name]
+    assert misplaced == []
+    orphans = [f.name for f in files if not layout.case_file(f.name.split(".", 1)[0]).exists()]
+    assert orphans == []
 
 
 def test_stroke_cases_cover_every_rule():
@@ -239,10 +253,11 @@ def test_wrong_render_of_a_model_limited_case_is_rejected():
 def test_stale_reference_is_refused(tmp_path, monkeypatch):
     """A reference drawn from another version of the scene is not trusted."""
     name = "lines_triangle"
-    (tmp_path / f"{name}.json").write_text(
-        (gs.CASES_DIR / f"{name}.json").read_text().replace("8.3", "8.4"))
-    (tmp_path / f"{name}.png").write_bytes((gs.CASES_DIR / f"{name}.png").read_bytes())
-    monkeypatch.setattr(gs, "CASES_DIR", tmp_path)
+    copy = tmp_path / layout.kind(name)
+    copy.mkdir()
+    (copy / f"{name}.json").write_text(layout.case_file(name).read_text().replace("8.3", "8.4"))
+    (copy / f"{name}.png").write_bytes(layout.case_file(name, ".png").read_bytes())
+    monkeypatch.setattr(layout, "CASES_DIR", tmp_path)
     with pytest.raises(gs.StaleReference, match="another version"):
         gs.load_expected(name)
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from goldens import layout
 from goldens import support as gs
 from goldens import paint_support as ps
 
@@ -160,10 +161,11 @@ def test_wrong_paint_drawn_by_skia_is_rejected(name, kind):
 
 def test_stale_paint_reference_is_refused(tmp_path, monkeypatch):
     name = "paint_clip_circle"
-    (tmp_path / f"{name}.json").write_text(
-        (ps.CASES_DIR / f"{name}.json").read_text().replace("36.2", "36.3"))
+    copy = tmp_path / layout.kind(name)
+    copy.mkdir()
+    (copy / f"{name}.json").write_text(layout.case_file(name).read_text().replace("36.2", "36.3"))
     for suffix in (".png", ".exact.png"):
-        (tmp_path / f"{name}{suffix}").write_bytes((ps.CASES_DIR / f"{name}{suffix}").read_bytes())
-    monkeypatch.setattr(ps, "CASES_DIR", tmp_path)
+        (copy / f"{name}{suffix}").write_bytes(layout.case_file(name, suffix).read_bytes())
+    monkeypatch.setattr(layout, "CASES_DIR", tmp_path)
     with pytest.raises(gs.StaleReference):
         ps.load_references(name)

@@ -17,9 +17,9 @@ from PIL import Image
 
 from bezraster.tools import batch
 from bezraster.tools.cli import main
+from goldens import layout
 
 REPO = Path(__file__).resolve().parents[1]
-CASES = REPO / "goldens" / "cases"
 
 GOOD = {"width": 32, "height": 16, "background": "white",
         "shapes": [{"path": "M 2 2 L 30 2 L 16 14 Z", "fill": "#ff0000",
@@ -265,7 +265,7 @@ def test_unwritable_target_is_a_failure_not_a_crash(tmp_path):
 def test_jobs_2_writes_the_same_bytes_as_jobs_1(tmp_path):
     names = ["cubic_blob", "glyph_sans_12px", "alpha_three_circles", "degree_quartic_quintic",
              "transform_skew_and_mirror"]
-    inputs = [CASES / f"{n}.json" for n in names]
+    inputs = [layout.case_file(n) for n in names]
     one, two = tmp_path / "one", tmp_path / "two"
     assert invoke("render", *inputs, "-o", one, "--jobs", "1").exit_code == 0
     result = invoke("render", *inputs, "-o", two, "--jobs", "2")

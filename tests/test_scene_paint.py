@@ -18,9 +18,8 @@ STOPS = [[0, "#ff0000"], [0.5, "#00ff0080"], [1, "#0000ff"]]
 
 
 def test_every_paint_golden_scene_is_valid():
-    from pathlib import Path as FilePath
-    cases = FilePath(__file__).parent.parent / "goldens" / "cases" / "paint"
-    files = sorted(cases.glob("*.json"))
+    from goldens import layout
+    files = layout.case_paths(("paint",))
     assert len(files) >= 40
     for f in files:
         assert schema_problems(json.loads(f.read_text())) == [], f.name

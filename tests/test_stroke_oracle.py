@@ -28,9 +28,7 @@ bezraster.Canvas has no `stroke`.
 from __future__ import annotations
 
 import math
-import sys
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -39,11 +37,7 @@ import shapely.affinity
 
 import bezraster as br
 
-sys.path.append(str(Path(__file__).resolve().parent.parent / "goldens"))
-import svg_stroke  # noqa: E402  (its join pieces are exact for straight lines)
-
-pytestmark = pytest.mark.skipif(not hasattr(br.Canvas, "stroke"),
-                                reason="bezraster.Canvas.stroke has not landed yet")
+from goldens import svg_stroke  # its join pieces are exact for straight lines
 
 TARGET_MEAN = 2.0  # in 1/255, as tests/test_oracle.py
 TARGET_MAX = 8.0
