@@ -63,3 +63,12 @@ def write_scene(name: str, text: str) -> Path:
     f.parent.mkdir(parents=True, exist_ok=True)
     f.write_text(text)
     return f
+
+
+def write_scenes(cases: dict, to_json, what: str = "scenes") -> int:
+    """The main of the make_*cases scripts: write every case (name -> scene dict) as
+    ``to_json`` spells it, say how many, return 0."""
+    for name, sc in cases.items():
+        write_scene(name, to_json(sc))
+    print(f"wrote {len(cases)} {what} to {CASES_DIR}/<kind>/")
+    return 0

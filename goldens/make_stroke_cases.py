@@ -383,13 +383,5 @@ def all_cases() -> dict:
     return cases
 
 
-def main() -> int:
-    cases = all_cases()
-    for name, sc in cases.items():
-        layout.write_scene(name, to_json(sc))
-    print(f"wrote {len(cases)} stroke scenes to {layout.CASES_DIR}/<kind>/")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(layout.write_scenes(all_cases(), to_json, "stroke scenes"))
