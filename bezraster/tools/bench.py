@@ -65,29 +65,39 @@ def _timed(fn, repeats: int) -> list[float]:
     return times
 
 
+def _runner(sc: BenchScene, begin, draw: str, end=None):
+    """A function that draws every op of ``sc`` with its ``draw`` attribute (draw_bezraster,
+    draw_skia, draw_blend2d) on the canvas ``begin()`` makes: begin returns (result, canvas);
+    ``end(canvas)`` finishes it, where the renderer needs that."""
+    def run():
+        result, canvas = begin()
+        for op in sc.ops:
+            getattr(op, draw)(canvas)
+        if end is not None:
+            end(canvas)
+        return result
+    return run
+
+
 def _bezraster_runner(sc: BenchScene):
     from ..canvas import Canvas
 
-    def run():
+    def begin():
         canvas = Canvas(sc.width, sc.height, sc.background)
-        for op in sc.ops:
-            op.draw_bezraster(canvas)
-        return canvas
-    return run
+        return canvas, canvas
+    return _runner(sc, begin, "draw_bezraster")
 
 
 def _skia_runner(sc: BenchScene):
     skia = _skia()
     background = skia.Color4f(*sc.background)
 
-    def run():
+    def begin():
         surface = skia.Surface(sc.width, sc.height)  # N32 premultiplied, as bezraster's
         canvas = surface.getCanvas()
         canvas.clear(background)
-        for op in sc.ops:
-            op.draw_skia(canvas)
-        return surface
-    return run
+        return surface, canvas
+    return _runner(sc, begin, "draw_skia")
 
 
 def _blend2d_runner(sc: BenchScene):
@@ -97,16 +107,13 @@ def _blend2d_runner(sc: BenchScene):
         return None
     rgba = tuple(int(round(255 * c)) for c in sc.background)
 
-    def run():
+    def begin():
         image = blend2d.Image(sc.width, sc.height)
         context = blend2d.Context(image)
         context.set_fill_style_rgba(*rgba)
         context.fill_all()
-        for op in sc.ops:
-            op.draw_blend2d(context)
-        context.end()
-        return image
-    return run
+        return image, context
+    return _runner(sc, begin, "draw_blend2d", end=lambda context: context.end())
 
 
 def machine_info() -> dict:
