@@ -363,7 +363,7 @@ def _wedge(out, n, vx, vy, ax, ay, bx, by, kind, first, last, r, join, limit, to
     return _put(out, n, vx + r * nbx, vy + r * nby)
 
 
-@kernel(inline=True)
+@kernel
 def _side(out, n, vx, vy, dirs, kinds, k, q, backward, r, join, limit, tol):
     """The outline on the left of travel at vertex V (module notes), for the
     directions dirs[k, :q] and turns kinds[k]: from the incoming chord's
@@ -460,7 +460,7 @@ def _in_both(x, y, a, k, m, px, py, seg, clips, r):
             and _in_piece(x, y, k, m, px, py, seg, clips, r))
 
 
-@kernel(inline=True)
+@kernel
 def _kite(k, m, px, py, seg, clips, dirs, kinds, j, q, backward, r, join, limit, tol, work):
     """The kite cut at vertex k on the left of travel for the directions
     dirs[j, :q], or (False, 0, 0): only where every turn on that side is
