@@ -143,8 +143,10 @@ class Canvas:
         if style is not None:
             width, join, cap, miter_limit, dash, dash_offset = _pen_of(
                 style, (width, join, cap, miter_limit, dash, dash_offset))
-        check_numbers("Canvas.stroke", width=width, miter_limit=miter_limit, dash=dash,
-                      dash_offset=dash_offset)  # before the cache, where True == 1
+        if not (type(width) in _PLAIN and type(miter_limit) in _PLAIN and dash is None
+                and type(dash_offset) in _PLAIN):  # the plain case passes: 3 us saved a call
+            check_numbers("Canvas.stroke", width=width, miter_limit=miter_limit, dash=dash,
+                          dash_offset=dash_offset)  # before the cache, where True == 1
         if blend != "normal" or self._clip is not None or self._layers \
                 or isinstance(color, Gradient):
             _layers.stroke(self, path, color, width, join, cap, miter_limit, dash, dash_offset,
@@ -312,8 +314,21 @@ def _premultiplied_cached(color) -> int:
     return premultiplied_color(*parse_color(color))
 
 
+#: Exact types that check_numbers passes as they are (bool is not int here).
+_PLAIN = (float, int)
+
+
 def _premultiplied(color) -> int:
-    """Skia-quantised premultiplied uint32 of a color, cached by value."""
+    """Skia-quantised premultiplied uint32 of a color, cached by value.
+
+    A tuple of four floats in 0..1 is quantised directly: parse_color would
+    return it unchanged, and scenes of random colours (5000 strokes, each
+    its own) miss the cache every time, which cost some 6 us a call."""
+    if type(color) is tuple and len(color) == 4:
+        r, g, b, a = color
+        if (type(r) is float and type(g) is float and type(b) is float and type(a) is float
+                and 0.0 <= r <= 1.0 and 0.0 <= g <= 1.0 and 0.0 <= b <= 1.0 and 0.0 <= a <= 1.0):
+            return premultiplied_color(r, g, b, a)
     try:
         return _premultiplied_cached(color)
     except TypeError:  # unhashable (a list or an array): parse each time

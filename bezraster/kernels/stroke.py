@@ -502,6 +502,23 @@ def _unclipped(clips, j):
 
 
 @kernel(inline=True)
+def _closed_form_kite(vx, vy, ux, uy, lu, wx, wy, lw, unclipped, r):
+    """_interior_kite's first two verdicts from scalars (an inlined helper
+    with array arguments pays their reference counts at every vertex):
+    (side, x, y) as it returns them, or side 2 when its containment tests
+    must decide."""
+    cross = ux * wy - uy * wx
+    dot = ux * wx + uy * wy
+    if cross == 0.0 or dot <= -1.0 + 1e-9 or _straight(ux, uy, wx, wy):
+        return 0.0, 0.0, 0.0
+    if dot > 0.0 and r * abs(cross) <= min(lu, lw) and unclipped:
+        side = 1.0 if cross > 0.0 else -1.0
+        f = side * r / (1.0 + dot)
+        return side, vx + (-uy - wy) * f, vy + (ux + wx) * f
+    return 2.0, 0.0, 0.0
+
+
+@kernel(inline=True)
 def _interior_kite(k, m, px, py, seg, clips, r):
     """The kite cut at vertex k inside a curve: (side 1 left, -1 right or 0
     for none, x, y).  A and B (the inner offset corners) are corners of their
@@ -579,6 +596,9 @@ def _plan(px, py, pc, tg, m, closed, seg, r, join, limit, tol, q, dirs, kinds, c
     cuts (kite[k] = (side: 1 left, -1 right, 0 none, x, y))."""
     clips[:m] = 0.0
     for k in range(m):
+        if pc[k] != 1 and (closed or 0 < k < m - 1):
+            q[k] = 0  # inside a curve, as _directions finds (and no clips)
+            continue
         q[k] = _directions(k, m, closed, pc, tg, seg, r, dirs, kinds)
         _piece_clips(k, q[k], dirs, kinds, m, clips)
     all_cut = closed
@@ -588,10 +608,19 @@ def _plan(px, py, pc, tg, m, closed, seg, r, join, limit, tol, q, dirs, kinds, c
         if not closed and (k == 0 or k == m - 1):
             continue
         if q[k] == 0:
-            side, x, y = _interior_kite(k, m, px, py, seg, clips, r)
+            a = k - 1 if k > 0 else m - 1
+            side, x, y = _closed_form_kite(px[k], py[k], seg[a, 0], seg[a, 1], seg[a, 2],
+                                           seg[k, 0], seg[k, 1], seg[k, 2],
+                                           (clips[a, 0] == 0.0 and clips[a, 1] == 0.0 and clips[a, 2] == 0.0
+                                            and clips[a, 3] == 0.0 and clips[k, 0] == 0.0
+                                            and clips[k, 1] == 0.0 and clips[k, 2] == 0.0
+                                            and clips[k, 3] == 0.0), r)
+            if side == 2.0:  # not decided in closed form
+                side, x, y = _interior_kite(k, m, px, py, seg, clips, r)
             if side != 0.0:
                 kite[k, 0], kite[k, 1], kite[k, 2] = side, x, y
-                reach = max(reach, math.hypot(x - px[k], y - py[k]) + r)
+                if closed:
+                    reach = max(reach, math.hypot(x - px[k], y - py[k]) + r)
             else:
                 all_cut = False
             continue
@@ -648,6 +677,17 @@ def _outline(px, py, seg, m, closed, q, dirs, kinds, kite, r, join, cap, limit, 
         n = _put(out, n, px[0] + r * ty, py[0] - r * tx)
         n = _cap(out, n, px[0], py[0], -tx, -ty, r, cap, tol)
     for k in range(m):
+        if kite[k, 0] == 1.0:
+            if n < out.shape[0]:
+                out[n, 0] = kite[k, 1]
+                out[n, 1] = kite[k, 2]
+            n += 1
+            continue
+        if q[k] == 0 and kite[k, 0] != 1.0:
+            a = k - 1 if k > 0 else m - 1
+            n = _interior_side(out, n, px[k], py[k], seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1],
+                               False, r, tol)
+            continue
         n = _emit(out, n, k, m, px, py, seg, q, dirs, kinds, kite, False, r, join, limit, tol,
                   back_dirs, back_kinds)
     if closed:
@@ -657,6 +697,18 @@ def _outline(px, py, seg, m, closed, q, dirs, kinds, kite, r, join, cap, limit, 
         tx, ty = dirs[e, q[e] - 1, 0], dirs[e, q[e] - 1, 1]
         n = _cap(out, n, px[e], py[e], tx, ty, r, cap, tol)
     for t in range(m):
+        if kite[m - 1 - t, 0] == -1.0:
+            if n < out.shape[0]:
+                out[n, 0] = kite[m - 1 - t, 1]
+                out[n, 1] = kite[m - 1 - t, 2]
+            n += 1
+            continue
+        k = m - 1 - t
+        if q[k] == 0:
+            a = k - 1 if k > 0 else m - 1
+            n = _interior_side(out, n, px[k], py[k], -seg[k, 0], -seg[k, 1], -seg[a, 0],
+                               -seg[a, 1], True, r, tol)
+            continue
         n = _emit(out, n, m - 1 - t, m, px, py, seg, q, dirs, kinds, kite, True, r, join, limit,
                   tol, back_dirs, back_kinds)
     if not closed and n <= out.shape[0] and n - start > 1:
