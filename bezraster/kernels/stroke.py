@@ -409,6 +409,25 @@ def _side(out, n, vx, vy, dirs, kinds, k, q, backward, r, join, limit, tol):
 
 
 @kernel(inline=True)
+def _interior_point(vx, vy, ax, ay, bx, by, backward, r, tol):
+    """(True, x, y) when _interior_side emits the single vertex (x, y) (a
+    straight joint, or an outer side whose miter tip is within tol), else
+    (False, 0, 0); from scalars, so that the common vertex passes no array
+    to an inlined helper (they pay reference counts at every call)."""
+    if _straight(ax, ay, bx, by):
+        return True, vx - r * ay, vy + r * ax
+    cross = ax * by - ay * bx
+    if not (cross < 0.0 or (cross == 0.0 and not backward)):
+        return False, 0.0, 0.0
+    dot = min(1.0, max(-1.0, ax * bx + ay * by))
+    cos_half = math.sqrt(0.5 * (1.0 + dot))
+    if not (cos_half > 0.0 and r * (1.0 / cos_half - 1.0) <= tol):
+        return False, 0.0, 0.0
+    f = r / (1.0 + dot)
+    return True, vx + (-ay - by) * f, vy + (ax + bx) * f
+
+
+@kernel(inline=True)
 def _interior_side(out, n, vx, vy, ax, ay, bx, by, backward, r, tol):
     """_side for a vertex inside a curve, travelling from chord a to chord b:
     the round wedge (its miter tip when within tol) or the path through V."""
@@ -685,6 +704,14 @@ def _outline(px, py, seg, m, closed, q, dirs, kinds, kite, r, join, cap, limit, 
             continue
         if q[k] == 0 and kite[k, 0] != 1.0:
             a = k - 1 if k > 0 else m - 1
+            one, x, y = _interior_point(px[k], py[k], seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1],
+                                        False, r, tol)
+            if one:
+                if n < out.shape[0]:
+                    out[n, 0] = x
+                    out[n, 1] = y
+                n += 1
+                continue
             n = _interior_side(out, n, px[k], py[k], seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1],
                                False, r, tol)
             continue
@@ -706,6 +733,14 @@ def _outline(px, py, seg, m, closed, q, dirs, kinds, kite, r, join, cap, limit, 
         k = m - 1 - t
         if q[k] == 0:
             a = k - 1 if k > 0 else m - 1
+            one, x, y = _interior_point(px[k], py[k], -seg[k, 0], -seg[k, 1], -seg[a, 0],
+                                        -seg[a, 1], True, r, tol)
+            if one:
+                if n < out.shape[0]:
+                    out[n, 0] = x
+                    out[n, 1] = y
+                n += 1
+                continue
             n = _interior_side(out, n, px[k], py[k], -seg[k, 0], -seg[k, 1], -seg[a, 0],
                                -seg[a, 1], True, r, tol)
             continue
