@@ -695,57 +695,42 @@ def _outline(px, py, seg, m, closed, q, dirs, kinds, kite, r, join, cap, limit, 
         tx, ty = dirs[0, 0, 0], dirs[0, 0, 1]
         n = _put(out, n, px[0] + r * ty, py[0] - r * tx)
         n = _cap(out, n, px[0], py[0], -tx, -ty, r, cap, tol)
-    for k in range(m):
-        if kite[k, 0] == 1.0:
-            if n < out.shape[0]:
-                out[n, 0] = kite[k, 1]
-                out[n, 1] = kite[k, 2]
-            n += 1
-            continue
-        if q[k] == 0 and kite[k, 0] != 1.0:
+    for side in range(2):  # the left side forward, then the right side back
+        backward = side == 1
+        if backward:
+            if closed:
+                nc = _begin(starts, nc, n)
+            else:
+                e = m - 1
+                tx, ty = dirs[e, q[e] - 1, 0], dirs[e, q[e] - 1, 1]
+                n = _cap(out, n, px[e], py[e], tx, ty, r, cap, tol)
+        for t in range(m):
+            k = m - 1 - t if backward else t
+            if kite[k, 0] == (-1.0 if backward else 1.0):  # the kite's point stands for the side
+                if n < out.shape[0]:
+                    out[n, 0] = kite[k, 1]
+                    out[n, 1] = kite[k, 2]
+                n += 1
+                continue
+            if q[k] != 0:  # a corner or an end: the pieces' boundary, through the arrays
+                n = _emit(out, n, k, m, px, py, seg, q, dirs, kinds, kite, backward, r, join,
+                          limit, tol, back_dirs, back_kinds)
+                continue
+            # Inside a curve, from plain numbers (array helpers pay reference counts per
+            # vertex): travelling from chord u to chord w.
             a = k - 1 if k > 0 else m - 1
-            one, x, y = _interior_point(px[k], py[k], seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1],
-                                        False, r, tol)
+            if backward:
+                ux, uy, wx, wy = -seg[k, 0], -seg[k, 1], -seg[a, 0], -seg[a, 1]
+            else:
+                ux, uy, wx, wy = seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1]
+            one, x, y = _interior_point(px[k], py[k], ux, uy, wx, wy, backward, r, tol)
             if one:
                 if n < out.shape[0]:
                     out[n, 0] = x
                     out[n, 1] = y
                 n += 1
                 continue
-            n = _interior_side(out, n, px[k], py[k], seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1],
-                               False, r, tol)
-            continue
-        n = _emit(out, n, k, m, px, py, seg, q, dirs, kinds, kite, False, r, join, limit, tol,
-                  back_dirs, back_kinds)
-    if closed:
-        nc = _begin(starts, nc, n)
-    else:
-        e = m - 1
-        tx, ty = dirs[e, q[e] - 1, 0], dirs[e, q[e] - 1, 1]
-        n = _cap(out, n, px[e], py[e], tx, ty, r, cap, tol)
-    for t in range(m):
-        if kite[m - 1 - t, 0] == -1.0:
-            if n < out.shape[0]:
-                out[n, 0] = kite[m - 1 - t, 1]
-                out[n, 1] = kite[m - 1 - t, 2]
-            n += 1
-            continue
-        k = m - 1 - t
-        if q[k] == 0:
-            a = k - 1 if k > 0 else m - 1
-            one, x, y = _interior_point(px[k], py[k], -seg[k, 0], -seg[k, 1], -seg[a, 0],
-                                        -seg[a, 1], True, r, tol)
-            if one:
-                if n < out.shape[0]:
-                    out[n, 0] = x
-                    out[n, 1] = y
-                n += 1
-                continue
-            n = _interior_side(out, n, px[k], py[k], -seg[k, 0], -seg[k, 1], -seg[a, 0],
-                               -seg[a, 1], True, r, tol)
-            continue
-        n = _emit(out, n, m - 1 - t, m, px, py, seg, q, dirs, kinds, kite, True, r, join, limit,
-                  tol, back_dirs, back_kinds)
+            n = _interior_side(out, n, px[k], py[k], ux, uy, wx, wy, backward, r, tol)
     if not closed and n <= out.shape[0] and n - start > 1:
         if out[n - 1, 0] == out[start, 0] and out[n - 1, 1] == out[start, 1]:
             n -= 1  # back at the first point
