@@ -38,7 +38,7 @@ import numpy as np
 
 from ._jit import kernel
 from .composite import composite_spans
-from .scan import accumulate, bounds, cells_to_spans, edge_cells, sweep_row
+from .scan import accumulate, bounds, cells_from, cells_to_spans, sweep_row
 
 #: Paths whose cell bound is at most this (32 MiB of cells) are converted in
 #: one pass; larger ones in bands.
@@ -140,21 +140,14 @@ def banded_spans(verts, starts, width, height, evenodd, antialias, keep, bound, 
     for lo in range(first, end, band):
         hi = min(lo + band, end)
         band_start = n_kept  # kept cells before this are of earlier bands
-        n = 0
-        for c in range(starts.shape[0] - 1):
-            a = starts[c]
-            b = starts[c + 1]
-            if b - a < 2:
-                continue
-            for i in range(a, b):
-                j = i + 1 if i + 1 < b else a
-                if n > CHUNK_CELLS:
-                    n_kept, streaming, out_pos, out_cov, m = _flush(
-                        chunk, n, kept, n_kept, band_start, streaming, scratch, lo, c0, w,
-                        width, evenodd, pixels, color, collect, out_pos, out_cov, m)
-                    n = 0
-                n = edge_cells(verts, i, j, width, height, antialias, chunk, n, float(lo),
-                               float(hi))
+        n, c, i = cells_from(verts, starts, 0, 0, width, height, antialias, chunk, 0,
+                             CHUNK_CELLS, float(lo), float(hi))
+        while c < starts.shape[0] - 1:  # a full chunk: flush it and go on
+            n_kept, streaming, out_pos, out_cov, m = _flush(
+                chunk, n, kept, n_kept, band_start, streaming, scratch, lo, c0, w, width,
+                evenodd, pixels, color, collect, out_pos, out_cov, m)
+            n, c, i = cells_from(verts, starts, c, i, width, height, antialias, chunk, 0,
+                                 CHUNK_CELLS, float(lo), float(hi))
         n_kept, streaming, out_pos, out_cov, m = _flush(
             chunk, n, kept, n_kept, band_start, streaming, scratch, lo, c0, w, width, evenodd,
             pixels, color, collect, out_pos, out_cov, m)

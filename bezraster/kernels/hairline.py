@@ -107,12 +107,11 @@ def _kite(vx, vy, piece, a, b, sign):
 def _plan(px, py, m, closed, piece, kite):
     """kite[k] = (side: 1 left, -1 right, 0 none, x, y) at each vertex where
     the minor axis switches (the cycle exception of kernels/stroke.py)."""
-    all_cut = closed
-    reach = 0.0
     for k in range(m):
         kite[k, 0] = 0.0
-        if not closed and (k == 0 or k == m - 1):
-            continue
+    all_cut = closed
+    reach = 0.0
+    for k in range(0 if closed else 1, m if closed else m - 1):  # no cut at an open end
         a = k - 1 if k > 0 else m - 1
         if piece[a, 4] == piece[k, 4] and piece[a, 5] == piece[k, 5]:
             all_cut = False

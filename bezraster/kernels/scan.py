@@ -300,16 +300,32 @@ def polylines_to_cells(verts, starts, width, height, antialias):
 def cells_of(verts, starts, width, height, antialias, bound):
     """polylines_to_cells with the cell bound already known."""
     cells = np.empty((bound, 4))
-    n = 0
-    for c in range(starts.shape[0] - 1):
+    n, _, _ = cells_from(verts, starts, 0, 0, width, height, antialias, cells, 0, bound,
+                         0.0, height)
+    return cells[:n]
+
+
+@kernel
+def cells_from(verts, starts, c, i, width, height, antialias, cells, n, limit, band_lo,
+               band_hi):
+    """Cells of the closed polylines' edges in rows [band_lo, band_hi), from
+    edge i of contour c on (each contour's closing edge last), added at
+    cells[n:] until more than ``limit`` are there.  Returns (n, c, i): where
+    to resume, c being the contour count when every edge is done.  The
+    banded scan (bands.py) empties ``cells`` between calls; cells_of makes
+    them all in one."""
+    while c < starts.shape[0] - 1:
         a = starts[c]
         b = starts[c + 1]
-        if b - a < 2:
-            continue
-        for i in range(a, b):
-            j = i + 1 if i + 1 < b else a  # the closing edge last
-            n = edge_cells(verts, i, j, width, height, antialias, cells, n, 0.0, height)
-    return cells[:n]
+        i = max(i, a)
+        while b - a >= 2 and i < b:
+            if n > limit:
+                return n, c, i
+            j = i + 1 if i + 1 < b else a
+            n = edge_cells(verts, i, j, width, height, antialias, cells, n, band_lo, band_hi)
+            i += 1
+        c += 1
+    return n, c, i
 
 
 @kernel
