@@ -123,6 +123,59 @@ def _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n):
 
 
 @kernel(inline=True)
+def _chord_shift(x0, y0, x1, y1, x2, y2, x3, y3, shift, row, tol):
+    """Add half the shift that gives a cubic piece's chord (row - 1 to row)
+    the piece's signed area to both its ends (see "Fills" above)."""
+    ax, ay = x1 - x0, y1 - y0
+    bx, by = x2 - x0, y2 - y0
+    cx, cy = x3 - x0, y3 - y0
+    # Signed area between the piece and its chord, 1/2 int B x B' (Q0 = 0).
+    area = 0.15 * ((ax * by - ay * bx) + (ax * cy - ay * cx) + 2.0 * (bx * cy - by * cx))
+    l2 = cx * cx + cy * cy
+    if l2 == 0.0:
+        return
+    h = area / math.sqrt(l2)  # the signed mean height of the piece over its chord
+    h = min(max(h, -tol), tol)  # a flat piece's is within tol; guards folded pieces
+    k = 0.5 * h / math.sqrt(l2)
+    shift[row - 1, 0] += k * cy
+    shift[row - 1, 1] -= k * cx
+    shift[row, 0] += k * cy
+    shift[row, 1] -= k * cx
+
+
+@kernel
+def _uniform_shifts(ax, ay, bx, by, cx, cy, dx, dy, count, shift, n, tol):
+    """_chord_shift for each of _emit_uniform's pieces (rows n .. n + count
+    - 1), each piece's controls from its ends' points and derivatives."""
+    a1x, a1y = 3.0 * (bx - ax), 3.0 * (by - ay)
+    a2x, a2y = 3.0 * (cx - 2.0 * bx + ax), 3.0 * (cy - 2.0 * by + ay)
+    a3x, a3y = dx - ax + 3.0 * (bx - cx), dy - ay + 3.0 * (by - cy)
+    step = 1.0 / count
+    px, py = ax, ay
+    gx, gy = a1x * step / 3.0, a1y * step / 3.0  # B'(t) step / 3 at the piece's start
+    for i in range(count):
+        t = (i + 1) * step
+        if i == count - 1:
+            qx, qy = dx, dy
+        else:
+            qx = ax + t * (a1x + t * (a2x + t * a3x))
+            qy = ay + t * (a1y + t * (a2y + t * a3y))
+        hx = (a1x + t * (2.0 * a2x + 3.0 * t * a3x)) * step / 3.0
+        hy = (a1y + t * (2.0 * a2y + 3.0 * t * a3y)) * step / 3.0
+        _chord_shift(px, py, px + gx, py + gy, qx - hx, qy - hy, qx, qy, shift, n + i, tol)
+        px, py, gx, gy = qx, qy, hx, hy
+
+
+@kernel
+def apply_shifts(out, corner, shift, n):
+    """Move the vertices inside curves (corner 0) by their collected shifts."""
+    for v in range(n):
+        if corner[v] == 0:
+            out[v, 0] += shift[v, 0]
+            out[v, 1] += shift[v, 1]
+
+
+@kernel(inline=True)
 def _de_casteljau(x0, y0, x1, y1, x2, y2, x3, y3, t):
     """A cubic split at t: the left half's inner controls (ab, p), the point
     m, and the right half's inner controls (q, cd)."""
@@ -160,12 +213,13 @@ def _push(stack, sp, ax, ay, bx, by, cx, cy, dx, dy, depth):
 
 
 @kernel
-def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths):
+def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths, shift):
     """Append a cubic's polyline (start point excluded) to ``out`` from row n.
 
     ``stack``: scratch (MAX_DEPTH + 2, 9); ``lengths``: see the module
-    notes (empty: not measured).  Returns the new row count, or OVERFLOW
-    when ``out`` is full.
+    notes (empty: not measured); ``shift``: (cap, 2) beside ``out`` to
+    collect the chords' area shifts (see "Fills" above), or (0, 2).
+    Returns the new row count, or OVERFLOW when ``out`` is full.
     """
     sp = _push(stack, 0, x0, y0, x1, y1, x2, y2, x3, y3, 0.0)
     cap = out.shape[0]
@@ -188,6 +242,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
                 return OVERFLOW
             if culled:
                 _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol)
+            elif shift.shape[0] > 0:
+                _uniform_shifts(ax, ay, bx, by, cx, cy, dx, dy, count, shift, n, tol)
             n = _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n)
             continue
         # de Casteljau at t = floor(count / 2) / count.
@@ -201,13 +257,13 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
 
 
 @kernel
-def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n, lengths):
+def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n, lengths, shift):
     """A quadratic as its degree-elevated cubic: the same curve, and the same
     Wang count (the cubic's second differences are a third of the
     quadratic's, and d(d-1)/8 goes from 1/4 to 3/4)."""
     return flatten_cubic(x0, y0, (x0 + 2.0 * x1) / 3.0, (y0 + 2.0 * y1) / 3.0,
                          (2.0 * x1 + x2) / 3.0, (2.0 * y1 + y2) / 3.0, x2, y2,
-                         tol, clip, stack, out, n, lengths)
+                         tol, clip, stack, out, n, lengths, shift)
 
 
 @kernel
@@ -285,10 +341,10 @@ def flatten_bezier(xs, ys, tol, clip, out, n, lengths):
     stack = np.empty((_STACK, 9))
     if d == 2:
         return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n,
-                            lengths)
+                            lengths, np.zeros((0, 2)))
     if d == 3:
         return flatten_cubic(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], xs[3], ys[3],
-                             tol, clip, stack, out, n, lengths)
+                             tol, clip, stack, out, n, lengths, np.zeros((0, 2)))
     return flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
 
 
@@ -318,7 +374,7 @@ def _roots_in_unit(c0, c1, c2, cuts, k):
 
 @kernel
 def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, cuts,
-                lengths):
+                lengths, shift):
     """flatten_cubic, after cutting the cubic where a . B'(t) = 0 for each row
     a of ``axes`` (B'(t) is a quadratic: at most two cuts per row)."""
     k = 0
@@ -327,7 +383,8 @@ def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, 
         k = _roots_in_unit(ax * (x1 - x0) + ay * (y1 - y0), ax * (x2 - x1) + ay * (y2 - y1),
                            ax * (x3 - x2) + ay * (y3 - y2), cuts, k)
     if k == 0:
-        return flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths)
+        return flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths,
+                             shift)
     cuts[:k].sort()
     done = 0.0
     for i in range(k + 1):
@@ -340,7 +397,8 @@ def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, 
                                                                    x3, y3, u)
         if i == k:
             mx, my = x3, y3
-        n = flatten_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, lengths)
+        n = flatten_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, lengths,
+                          shift)
         if n < 0:
             return n
         x0, y0, x1, y1, x2, y2 = mx, my, qx, qy, cdx, cdy
@@ -404,23 +462,23 @@ def cusp_parameter(x0, y0, x1, y1, x2, y2, x3, y3):
 
 @kernel
 def _cusp_halves(x0, y0, x1, y1, x2, y2, x3, y3, t, tol, clip, stack, out, n, axes, cuts,
-                 corner, lengths):
+                 corner, lengths, shift):
     """A cubic flattened in two halves split at its cusp t, the vertex at the
     cusp marked 2 in ``corner`` (kernels/stroke.py draws a dot there)."""
     abx, aby, px, py, mx, my, qx, qy, cdx, cdy = _de_casteljau(x0, y0, x1, y1, x2, y2, x3, y3,
                                                                t)
     n = split_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, axes, cuts,
-                    lengths)
+                    lengths, shift)
     if n < 0:
         return n
     corner[n - 1] = 2
     return split_cubic(mx, my, qx, qy, cdx, cdy, x3, y3, tol, clip, stack, out, n, axes, cuts,
-                       lengths)
+                       lengths, shift)
 
 
 @kernel
 def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent, axes,
-                 lengths):
+                 lengths, shift):
     """Flatten a whole path (verb codes of bezraster.path) into ``out``.
 
     Writes vertices into ``out`` (cap, 2) and contour start rows into
@@ -448,6 +506,10 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
     degrees and the minor axis switches).
 
     ``lengths``: the arc lengths of culled pieces (module notes), or empty.
+
+    ``shift`` (cap, 2), all zero on entry, or (0, 2): fills only; the
+    vertices inside curves are moved so that each chord keeps its piece's
+    area ("Fills" in the module notes).
     """
     stack = np.empty((_STACK, 9))
     cuts = np.empty(2 * axes.shape[0] + 2)
@@ -492,17 +554,17 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             p += 2
             n = split_cubic(cx, cy, (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0,
                             (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0, x, y, tol, clip,
-                            stack, out, n, axes, cuts, lengths)
+                            stack, out, n, axes, cuts, lengths, shift)
         elif verb == 3:
             x, y = points[p + 2, 0], points[p + 2, 1]
             x1, y1, x2, y2 = points[p, 0], points[p, 1], points[p + 1, 0], points[p + 1, 1]
             t = cusp_parameter(cx, cy, x1, y1, x2, y2, x, y) if want else -1.0
             if t > 0.0:  # flatten the two halves; the cusp's vertex is marked 2
                 n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, clip, stack, out, n,
-                                 axes, cuts, corner, lengths)
+                                 axes, cuts, corner, lengths, shift)
             else:
                 n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, clip, stack, out, n, axes,
-                                cuts, lengths)
+                                cuts, lengths, shift)
             p += 3
         else:  # a Bezier of degree `verb` >= 4
             k = int(verb) + 1
@@ -524,6 +586,8 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
         cx = x
         cy = y
     starts[n_contours] = n
+    if shift.shape[0] > 0:
+        apply_shifts(out, corner, shift, n)
     return n, n_contours
 
 
@@ -665,7 +729,7 @@ def flatten_path_measured(verbs, points, tol, clip, want_tangents, axes, measure
         tangent = np.zeros((size if want_tangents else 0, 4))
         lengths = np.zeros(size if measure else 0)
         n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
-                                     tangent, axes, lengths)
+                                     tangent, axes, lengths, np.zeros((0, 2)))
         if n != OVERFLOW:
             return (out[:n], starts[:n_contours + 1], corner[:n], closed[:n_contours],
                     tangent[:n] if want_tangents else tangent, lengths[:n], True)
@@ -682,6 +746,25 @@ def flatten_path_sized(verbs, points, tol, clip):
     verts, starts, corner, closed, _, _, _ = flatten_path_measured(
         verbs, points, tol, clip, False, np.zeros((0, 2)), False, -1)
     return verts, starts, corner, closed
+
+
+@kernel
+def flatten_fill(verbs, points, tol, clip, compensate):
+    """The polygons to fill a path with: (vertices, contour_starts).  With
+    ``compensate``, chords within ``tol`` of the curve moved to keep its
+    area ("Fills" in the module notes); without, flatten_path_sized's."""
+    starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
+    closed = np.zeros(verbs.shape[0] + 1, dtype=np.uint8)
+    size = estimate_vertices(verbs, points, tol)
+    while True:
+        out = np.empty((size, 2))
+        corner = np.zeros(size, dtype=np.uint8)
+        shift = np.zeros((size if compensate else 0, 2))
+        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
+                                     np.zeros((0, 4)), np.zeros((0, 2)), np.zeros(0), shift)
+        if n != OVERFLOW:
+            return out[:n], starts[:n_contours + 1]
+        size *= 4
 
 
 @kernel
