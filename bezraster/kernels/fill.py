@@ -16,7 +16,7 @@ from .bands import BAND_CELLS, banded_spans
 from .composite import composite_spans
 from .dash import dash_count, dash_polylines
 from .exact import resolve_overlaps
-from .flatten import flatten_path_measured, flatten_path_sized, hairline_axes
+from .flatten import fill_flatten, flatten_path_measured, hairline_axes
 from .outline import (REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_outline,
                       bounded_pen, shed_outside)
 from .scan import cell_bound, cells_of, cells_to_spans
@@ -59,8 +59,7 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
 def fill_polylines(verbs, points, width, height, tol):
     """The flattened contours of a path to fill (culled to the canvas)."""
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
-    verts, starts, _, _ = flatten_path_sized(verbs, points, tol, clip)
-    return verts, starts
+    return fill_flatten(verbs, points, tol, clip)
 
 
 @kernel

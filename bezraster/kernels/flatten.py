@@ -134,13 +134,17 @@ def _chord_shift(x0, y0, x1, y1, x2, y2, x3, y3, shift, row, tol):
     l2 = cx * cx + cy * cy
     if l2 == 0.0:
         return
-    h = area / math.sqrt(l2)  # the signed mean height of the piece over its chord
-    h = min(max(h, -tol), tol)  # a flat piece's is within tol; guards folded pieces
-    k = 0.5 * h / math.sqrt(l2)
+    # The chord's outward unit normal times the area: a vertex is moved by
+    # the sum of its two chords' over the sum of their lengths.
+    length = math.sqrt(l2)
+    area = min(max(area, -tol * length), tol * length)  # guards folded pieces
+    k = area / length
     shift[row - 1, 0] += k * cy
     shift[row - 1, 1] -= k * cx
+    shift[row - 1, 2] += length
     shift[row, 0] += k * cy
     shift[row, 1] -= k * cx
+    shift[row, 2] += length
 
 
 @kernel
@@ -167,12 +171,14 @@ def _uniform_shifts(ax, ay, bx, by, cx, cy, dx, dy, count, shift, n, tol):
 
 
 @kernel
-def apply_shifts(out, corner, shift, n):
-    """Move the vertices inside curves (corner 0) by their collected shifts."""
+def apply_shifts(out, corner, shift, n, scale):
+    """Move the vertices inside curves and at smooth joins (corner 0) by
+    ``scale`` times their collected shifts (1: equal areas; tests use
+    others to show that a wrong compensation is caught)."""
     for v in range(n):
-        if corner[v] == 0:
-            out[v, 0] += shift[v, 0]
-            out[v, 1] += shift[v, 1]
+        if corner[v] == 0 and shift[v, 2] > 0.0:
+            out[v, 0] += scale * shift[v, 0] / shift[v, 2]
+            out[v, 1] += scale * shift[v, 1] / shift[v, 2]
 
 
 @kernel(inline=True)
@@ -201,7 +207,7 @@ LENGTH_TOLERANCE = 0.01
 
 
 @kernel(inline=True)
-def _push(stack, sp, ax, ay, bx, by, cx, cy, dx, dy, depth):
+def _push(stack, sp, ax, ay, bx, by, cx, cy, dx, dy, depth, ends):
     """Put a cubic and its depth on flatten_cubic's stack at sp; sp + 1.
     Inlined: it runs per split."""
     stack[sp, 0], stack[sp, 1] = ax, ay
@@ -209,19 +215,55 @@ def _push(stack, sp, ax, ay, bx, by, cx, cy, dx, dy, depth):
     stack[sp, 4], stack[sp, 5] = cx, cy
     stack[sp, 6], stack[sp, 7] = dx, dy
     stack[sp, 8] = depth
+    stack[sp, 9] = ends
     return sp + 1
 
 
 @kernel
-def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths, shift):
+def _loose_count(x0, y0, x1, y1, x2, y2, x3, y3, tol, loose):
+    """How many uniform pieces a compensated piece needs (1: it is flat):
+    each within loose[0] of the curve with sagitta x length at most
+    loose[1] ("Fills" above), or within tol, whichever needs fewer."""
+    ux = 3.0 * x1 - 2.0 * x0 - x3
+    uy = 3.0 * y1 - 2.0 * y0 - y3
+    vx = 3.0 * x2 - x0 - 2.0 * x3
+    vy = 3.0 * y2 - y0 - 2.0 * y3
+    d2 = (max(ux * ux, vx * vx) + max(uy * uy, vy * vy)) / 16.0
+    if d2 <= tol * tol:
+        return 1
+    l2 = (x3 - x0) ** 2 + (y3 - y0) ** 2
+    if d2 <= loose[0] * loose[0] and d2 * l2 <= loose[1] * loose[1]:
+        return 1
+    fine = _cubic_wang_count(x0, y0, x1, y1, x2, y2, x3, y3, tol)
+    coarse = _cubic_wang_count(x0, y0, x1, y1, x2, y2, x3, y3, loose[0])
+    # Pieces of a uniform n have sagitta <= 3 M / 4 n^2 and length <= P / n
+    # (P the control polygon's length): n^3 >= 3 M P / 4 area.
+    ax, ay = x0 - 2.0 * x1 + x2, y0 - 2.0 * y1 + y2
+    bx, by = x1 - 2.0 * x2 + x3, y1 - 2.0 * y2 + y3
+    m = math.sqrt(max(ax * ax + ay * ay, bx * bx + by * by))
+    p = (math.hypot(x1 - x0, y1 - y0) + math.hypot(x2 - x1, y2 - y1)
+         + math.hypot(x3 - x2, y3 - y2))
+    c = (0.75 * m * p / loose[1]) ** (1.0 / 3.0)
+    by_area = 1000000000 if c > 1e9 else int(math.ceil(c))
+    return min(fine, max(coarse, by_area))
+
+
+@kernel
+def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths, shift,
+                  loose):
     """Append a cubic's polyline (start point excluded) to ``out`` from row n.
 
-    ``stack``: scratch (MAX_DEPTH + 2, 9); ``lengths``: see the module
-    notes (empty: not measured); ``shift``: (cap, 2) beside ``out`` to
-    collect the chords' area shifts (see "Fills" above), or (0, 2).
+    ``stack``: scratch (MAX_DEPTH + 2, 10); ``lengths``: see the module
+    notes (empty: not measured).  ``shift``: (cap, 2) beside ``out`` to
+    collect the chords' area shifts, or (0, 2); when given, pieces that do
+    not end at the cubic's own ends (which stay put) may be held to
+    ``loose`` (see _loose_count) instead of ``tol`` ("Fills" above).
     Returns the new row count, or OVERFLOW when ``out`` is full.
     """
-    sp = _push(stack, 0, x0, y0, x1, y1, x2, y2, x3, y3, 0.0)
+    # Column 9: bit 0, the piece starts at the cubic's start; bit 1, it
+    # ends at its end (kept only when compensating).
+    compensate = shift.shape[0] > 0
+    sp = _push(stack, 0, x0, y0, x1, y1, x2, y2, x3, y3, 0.0, loose[2] if compensate else 0.0)
     cap = out.shape[0]
     while sp > 0:
         sp -= 1
@@ -230,11 +272,24 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
         cx, cy = stack[sp, 4], stack[sp, 5]
         dx, dy = stack[sp, 6], stack[sp, 7]
         depth = stack[sp, 8]
+        ends = int(stack[sp, 9])
         count = 1
         culled = _box_outside(ax, ay, bx, by, cx, cy, dx, dy, clip)
-        if not (depth >= MAX_DEPTH or culled
-                or _cubic_is_flat(ax, ay, bx, by, cx, cy, dx, dy, tol)):
+        if depth >= MAX_DEPTH or culled:
+            pass
+        elif compensate and ends == 0:
+            count = _loose_count(ax, ay, bx, by, cx, cy, dx, dy, tol, loose)
+        elif not _cubic_is_flat(ax, ay, bx, by, cx, cy, dx, dy, tol):
             count = _cubic_wang_count(ax, ay, bx, by, cx, cy, dx, dy, tol)
+        if ends != 0 and count > 1:
+            # Cut off the end piece, Wang-flat within tol; the rest may be
+            # held to loose.
+            t = 1.0 / count if ends & 1 else 1.0 - 1.0 / count
+            abx, aby, ux, uy, mx, my, vx, vy, cdx, cdy = _de_casteljau(ax, ay, bx, by, cx, cy,
+                                                                       dx, dy, t)
+            sp = _push(stack, sp, mx, my, vx, vy, cdx, cdy, dx, dy, depth + 1.0, ends & 2)
+            sp = _push(stack, sp, ax, ay, abx, aby, ux, uy, mx, my, depth + 1.0, ends & 1)
+            continue
         if count <= UNIFORM_MAX:
             # Wang's count is small: its uniform pieces are within tol, and
             # evaluating them directly is cheaper than splitting further.
@@ -243,7 +298,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
             if culled:
                 _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol)
             elif shift.shape[0] > 0:
-                _uniform_shifts(ax, ay, bx, by, cx, cy, dx, dy, count, shift, n, tol)
+                _uniform_shifts(ax, ay, bx, by, cx, cy, dx, dy, count, shift, n,
+                                max(tol, loose[0]))
             n = _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n)
             continue
         # de Casteljau at t = floor(count / 2) / count.
@@ -251,19 +307,19 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
         abx, aby, ux, uy, mx, my, vx, vy, cdx, cdy = _de_casteljau(ax, ay, bx, by, cx, cy, dx,
                                                                    dy, t)
         # Right piece below the left so that the left comes out first.
-        sp = _push(stack, sp, mx, my, vx, vy, cdx, cdy, dx, dy, depth + 1.0)
-        sp = _push(stack, sp, ax, ay, abx, aby, ux, uy, mx, my, depth + 1.0)
+        sp = _push(stack, sp, mx, my, vx, vy, cdx, cdy, dx, dy, depth + 1.0, 0.0)
+        sp = _push(stack, sp, ax, ay, abx, aby, ux, uy, mx, my, depth + 1.0, 0.0)
     return n
 
 
 @kernel
-def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n, lengths, shift):
+def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n, lengths, shift, loose):
     """A quadratic as its degree-elevated cubic: the same curve, and the same
     Wang count (the cubic's second differences are a third of the
     quadratic's, and d(d-1)/8 goes from 1/4 to 3/4)."""
     return flatten_cubic(x0, y0, (x0 + 2.0 * x1) / 3.0, (y0 + 2.0 * y1) / 3.0,
                          (2.0 * x1 + x2) / 3.0, (2.0 * y1 + y2) / 3.0, x2, y2,
-                         tol, clip, stack, out, n, lengths, shift)
+                         tol, clip, stack, out, n, lengths, shift, loose)
 
 
 @kernel
@@ -338,13 +394,13 @@ def flatten_bezier(xs, ys, tol, clip, out, n, lengths):
         out[n, 0] = xs[1]
         out[n, 1] = ys[1]
         return n + 1
-    stack = np.empty((_STACK, 9))
+    stack = np.empty((_STACK, 10))
     if d == 2:
         return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n,
-                            lengths, np.zeros((0, 2)))
+                            lengths, np.zeros((0, 3)), (tol, 0.0, 0.0, 0.0))
     if d == 3:
         return flatten_cubic(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], xs[3], ys[3],
-                             tol, clip, stack, out, n, lengths, np.zeros((0, 2)))
+                             tol, clip, stack, out, n, lengths, np.zeros((0, 3)), (tol, 0.0, 0.0, 0.0))
     return flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
 
 
@@ -374,7 +430,7 @@ def _roots_in_unit(c0, c1, c2, cuts, k):
 
 @kernel
 def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, cuts,
-                lengths, shift):
+                lengths, shift, loose):
     """flatten_cubic, after cutting the cubic where a . B'(t) = 0 for each row
     a of ``axes`` (B'(t) is a quadratic: at most two cuts per row)."""
     k = 0
@@ -384,7 +440,7 @@ def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, 
                            ax * (x3 - x2) + ay * (y3 - y2), cuts, k)
     if k == 0:
         return flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths,
-                             shift)
+                             shift, loose)
     cuts[:k].sort()
     done = 0.0
     for i in range(k + 1):
@@ -398,7 +454,7 @@ def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, 
         if i == k:
             mx, my = x3, y3
         n = flatten_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, lengths,
-                          shift)
+                          shift, loose)
         if n < 0:
             return n
         x0, y0, x1, y1, x2, y2 = mx, my, qx, qy, cdx, cdy
@@ -462,23 +518,23 @@ def cusp_parameter(x0, y0, x1, y1, x2, y2, x3, y3):
 
 @kernel
 def _cusp_halves(x0, y0, x1, y1, x2, y2, x3, y3, t, tol, clip, stack, out, n, axes, cuts,
-                 corner, lengths, shift):
+                 corner, lengths, shift, loose):
     """A cubic flattened in two halves split at its cusp t, the vertex at the
     cusp marked 2 in ``corner`` (kernels/stroke.py draws a dot there)."""
     abx, aby, px, py, mx, my, qx, qy, cdx, cdy = _de_casteljau(x0, y0, x1, y1, x2, y2, x3, y3,
                                                                t)
     n = split_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, axes, cuts,
-                    lengths, shift)
+                    lengths, shift, loose)
     if n < 0:
         return n
     corner[n - 1] = 2
     return split_cubic(mx, my, qx, qy, cdx, cdy, x3, y3, tol, clip, stack, out, n, axes, cuts,
-                       lengths, shift)
+                       lengths, shift, loose)
 
 
 @kernel
 def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent, axes,
-                 lengths, shift):
+                 lengths, shift, loose):
     """Flatten a whole path (verb codes of bezraster.path) into ``out``.
 
     Writes vertices into ``out`` (cap, 2) and contour start rows into
@@ -511,7 +567,7 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
     vertices inside curves are moved so that each chord keeps its piece's
     area ("Fills" in the module notes).
     """
-    stack = np.empty((_STACK, 9))
+    stack = np.empty((_STACK, 10))
     cuts = np.empty(2 * axes.shape[0] + 2)
     n_contours = 0
     n = 0
@@ -520,7 +576,10 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
     cy = 0.0
     cap = out.shape[0]
     want = tangent.shape[0] > 0
-    for verb in verbs:
+    compensate = shift.shape[0] > 0
+    joined = False  # (compensating) the segment before ends smoothly into this one
+    for iv in range(verbs.shape[0]):
+        verb = verbs[iv]
         if verb == 0:  # MOVE
             cx = points[p, 0]
             cy = points[p, 1]
@@ -540,6 +599,13 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             continue
         p0 = p
         n0 = n
+        ends = 0.0
+        smooth = False
+        if compensate and (verb == 2 or verb == 3):
+            # Which ends stay put: any but a smooth join of two curves.
+            smooth = _smooth_join(verbs, points, iv, p)
+            ends = (0.0 if joined else 1.0) + (0.0 if smooth else 2.0)
+        joined = smooth
         if verb == 1:
             x, y = points[p, 0], points[p, 1]
             p += 1
@@ -554,17 +620,18 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             p += 2
             n = split_cubic(cx, cy, (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0,
                             (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0, x, y, tol, clip,
-                            stack, out, n, axes, cuts, lengths, shift)
+                            stack, out, n, axes, cuts, lengths, shift,
+                            (loose[0], loose[1], ends, loose[3]))
         elif verb == 3:
             x, y = points[p + 2, 0], points[p + 2, 1]
             x1, y1, x2, y2 = points[p, 0], points[p, 1], points[p + 1, 0], points[p + 1, 1]
             t = cusp_parameter(cx, cy, x1, y1, x2, y2, x, y) if want else -1.0
             if t > 0.0:  # flatten the two halves; the cusp's vertex is marked 2
                 n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, clip, stack, out, n,
-                                 axes, cuts, corner, lengths, shift)
+                                 axes, cuts, corner, lengths, shift, loose)
             else:
                 n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, clip, stack, out, n, axes,
-                                cuts, lengths, shift)
+                                cuts, lengths, shift, (loose[0], loose[1], ends, loose[3]))
             p += 3
         else:  # a Bezier of degree `verb` >= 4
             k = int(verb) + 1
@@ -582,13 +649,34 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             return OVERFLOW, 0
         if want and verb >= 2:
             _end_tangents(cx, cy, points, p0, p - p0, tangent, n0, n)
-        corner[n - 1] = 1
+        corner[n - 1] = 0 if smooth else 1  # smooth: movable (compensating only)
         cx = x
         cy = y
     starts[n_contours] = n
     if shift.shape[0] > 0:
-        apply_shifts(out, corner, shift, n)
+        apply_shifts(out, corner, shift, n, loose[3])
     return n, n_contours
+
+
+@kernel
+@kernel
+def _smooth_join(verbs, points, iv, p):
+    """Whether curve verbs[iv] (its points from p) ends where the next
+    segment, also a curve, starts in the same direction (within
+    SMOOTH_SINE)."""
+    if iv + 1 >= verbs.shape[0] or not (verbs[iv + 1] == 2 or verbs[iv + 1] == 3):
+        return False
+    k = 2 if verbs[iv] == 2 else 3
+    ex, ey = points[p + k - 1, 0], points[p + k - 1, 1]
+    ax, ay = ex - points[p + k - 2, 0], ey - points[p + k - 2, 1]
+    bx, by = points[p + k, 0] - ex, points[p + k, 1] - ey
+    la, lb = math.hypot(ax, ay), math.hypot(bx, by)
+    return (ax * bx + ay * by > 0.0
+            and abs(ax * by - ay * bx) <= SMOOTH_SINE * la * lb)
+
+
+#: Joins turning by less than this (sine) count as smooth for compensation.
+SMOOTH_SINE = 0.02
 
 
 @kernel
@@ -729,7 +817,7 @@ def flatten_path_measured(verbs, points, tol, clip, want_tangents, axes, measure
         tangent = np.zeros((size if want_tangents else 0, 4))
         lengths = np.zeros(size if measure else 0)
         n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
-                                     tangent, axes, lengths, np.zeros((0, 2)))
+                                     tangent, axes, lengths, np.zeros((0, 3)), (tol, 0.0, 0.0, 0.0))
         if n != OVERFLOW:
             return (out[:n], starts[:n_contours + 1], corner[:n], closed[:n_contours],
                     tangent[:n] if want_tangents else tangent, lengths[:n], True)
@@ -749,7 +837,7 @@ def flatten_path_sized(verbs, points, tol, clip):
 
 
 @kernel
-def flatten_fill(verbs, points, tol, clip, compensate):
+def flatten_fill(verbs, points, tol, clip, compensate, loose):
     """The polygons to fill a path with: (vertices, contour_starts).  With
     ``compensate``, chords within ``tol`` of the curve moved to keep its
     area ("Fills" in the module notes); without, flatten_path_sized's."""
@@ -759,12 +847,28 @@ def flatten_fill(verbs, points, tol, clip, compensate):
     while True:
         out = np.empty((size, 2))
         corner = np.zeros(size, dtype=np.uint8)
-        shift = np.zeros((size if compensate else 0, 2))
+        shift = np.zeros((size if compensate else 0, 3))
         n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
-                                     np.zeros((0, 4)), np.zeros((0, 2)), np.zeros(0), shift)
+                                     np.zeros((0, 4)), np.zeros((0, 2)), np.zeros(0), shift,
+                                     loose)
         if n != OVERFLOW:
             return out[:n], starts[:n_contours + 1]
         size *= 4
+
+
+#: Fills: a compensated chord away from fixed vertices may also be within
+#: FILL_SAGITTA * tol of the curve with sagitta x length <= FILL_AREA * tol
+#: (px^2), instead of within tol ("Fills" in the module notes; measured in
+#: docs/measurements.md).
+FILL_SAGITTA = 20.0
+FILL_AREA = 4.0
+
+
+@kernel
+def fill_flatten(verbs, points, tol, clip):
+    """flatten_fill as fills use it (kernels/fill.py): compensated, loosened."""
+    return flatten_fill(verbs, points, tol, clip, True,
+                        (FILL_SAGITTA * tol, FILL_AREA * tol, 0.0, 1.0))
 
 
 @kernel

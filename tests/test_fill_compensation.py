@@ -1,0 +1,110 @@
+"""Area-compensated flattening for fills (kernels/flatten.py, "Fills").
+
+Property: on random smooth closed cubic shapes and circles, the fill's
+polygon gives every pixel its exact area (bezraster.testing.oracle: shapely
+on a 1e-4 px sampling of the curves, independent of the kernels) within
+mean 1/255 over the outline's pixels and 3/255 at worst.  The same check
+fails when the compensation is wrong: vertices moved by 2s instead of 2s/3
+(s the sagitta; ``scale`` 3) or not at all (``scale`` 0, the loosened
+chords left inside the curve).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import oracle as o
+from bezraster.kernels import flatten as K
+from bezraster.path import Path
+
+TOL = 0.01  # the default tolerance
+MEAN, MAX = 1.0, 3.0  # in 1/255
+
+
+def _polygon_coverage(verbs, points, width, height, scale):
+    """Coverage of the fill's polygon with the shifts times ``scale``."""
+    import bezraster as br
+    clip = np.array([-1.0, -1.0, width + 1.0, height + 1.0])
+    loose = (K.FILL_SAGITTA * TOL, K.FILL_AREA * TOL, 0.0, float(scale))
+    verts, starts = K.flatten_fill(verbs, np.ascontiguousarray(points), TOL, clip, True, loose)
+    pv, pp = [], []
+    for a, b in zip(starts[:-1], starts[1:]):
+        pv += [o.MOVE] + [o.LINE] * (b - a - 1) + [o.CLOSE]
+        pp.append(verts[a:b])
+    poly = Path.from_arrays(np.array(pv, dtype=np.uint8), np.vstack(pp))
+    return br.coverage_mask(poly, width, height, "nonzero", True, TOL)
+
+
+def _errors(verbs, points, width, height, scale=1.0):
+    exact = o.exact_coverage(verbs, points, width, height)
+    err = (_polygon_coverage(verbs, points, width, height, scale) - exact) * 255
+    edge = (exact > o.EDGE_EPS) & (exact < 1 - o.EDGE_EPS)
+    return float(np.abs(err[edge]).mean()), float(np.abs(err).max())
+
+
+def _blob(seed, radius, knots):
+    rng = np.random.default_rng(seed)
+    c = 2 + radius + rng.uniform(0, 1, 2)
+    verbs, points = o.random_blob(rng, c, radius, knots)
+    size = int(math.ceil(2 * radius + 5))
+    return verbs, points, size, size
+
+
+def _ellipse(rx, ry, fx, fy):
+    k = 4.0 / 3.0 * (math.sqrt(2.0) - 1.0)
+    cx, cy = 2 + rx + fx, 2 + ry + fy
+    pts = [(cx + rx, cy), (cx + rx, cy + k * ry), (cx + k * rx, cy + ry), (cx, cy + ry),
+           (cx - k * rx, cy + ry), (cx - rx, cy + k * ry), (cx - rx, cy),
+           (cx - rx, cy - k * ry), (cx - k * rx, cy - ry), (cx, cy - ry),
+           (cx + k * rx, cy - ry), (cx + rx, cy - k * ry), (cx + rx, cy)]
+    verbs = np.array([o.MOVE] + [o.CUBIC] * 4 + [o.CLOSE], dtype=np.uint8)
+    return verbs, np.array(pts), int(2 * rx + 6), int(2 * ry + 6)
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1), radius=st.floats(3.0, 40.0),
+       knots=st.integers(4, 10))
+def test_random_blobs_keep_their_pixel_areas(seed, radius, knots):
+    mean, worst = _errors(*_blob(seed, radius, knots))
+    assert mean <= MEAN and worst <= MAX, (mean, worst)
+
+
+@settings(max_examples=25, deadline=None)
+@given(rx=st.floats(1.5, 60.0), ry=st.floats(1.5, 60.0), fx=st.floats(0, 1),
+       fy=st.floats(0, 1))
+def test_ellipses_keep_their_pixel_areas(rx, ry, fx, fy):
+    mean, worst = _errors(*_ellipse(rx, ry, fx, fy))
+    assert mean <= MEAN and worst <= MAX, (mean, worst)
+
+
+@pytest.mark.parametrize("scale", [3.0, 0.0])
+def test_a_wrong_compensation_is_caught(scale):
+    """Shifts of 2s (scale 3) or none (scale 0) fail the same bounds."""
+    cases = [_blob(7, 20.0, 6), _blob(11, 35.0, 8), _ellipse(30.0, 17.0, 0.3, 0.6)]
+    failed = 0
+    for case in cases:
+        assert _errors(*case, 1.0)[0] <= MEAN
+        mean, worst = _errors(*case, scale)
+        failed += mean > MEAN or worst > MAX
+    assert failed == len(cases)
+
+
+def test_fills_use_the_compensated_polygon():
+    """What the rasterizer fills is flatten_fill's polygon at scale 1."""
+    import bezraster as br
+    verbs, points, w, h = _ellipse(20.0, 9.0, 0.25, 0.5)
+    got = br.coverage_mask(o.as_br_path(verbs, points), w, h, "nonzero", True, TOL)
+    np.testing.assert_allclose(got, _polygon_coverage(verbs, points, w, h, 1.0), atol=1e-12)
+
+
+def test_fewer_vertices_than_chords_within_tol():
+    verbs, points, w, h = _ellipse(40.0, 25.0, 0.0, 0.0)
+    clip = np.array([-1.0, -1.0, w + 1.0, h + 1.0])
+    plain, _ = K.flatten_fill(verbs, points, TOL, clip, False, (TOL, 0.0, 0.0, 0.0))
+    fill, _ = K.fill_flatten(verbs, points, TOL, clip)
+    assert len(fill) < 0.8 * len(plain)
