@@ -1,13 +1,23 @@
 """Flattening: Bezier curves and paths to polylines within a tolerance.
 
-``tolerance`` is a distance in device pixels: every point of the curve is
+``tolerance`` is a distance in device pixels.  For polylines (flatten_curve,
+flatten_path, strokes, dashes, hairlines) every point of the curve is
 within ``tolerance`` of the polyline and every polyline vertex lies on the
-curve.  The default, DEFAULT_TOLERANCE, was chosen by measurement against
-the exact-area oracle (see tests/oracle.py and the README): chords lie
-inside convex arcs, and the area lost per pixel of outline measured about
-0.55 * tolerance, while the segment count grows as 1 / sqrt(tolerance).
-At 0.01 px the mean error on glyphs is 0.77/255 (target 2/255); at 0.02
-circles already miss that target.
+curve.  For fills it bounds coverage instead: chords are moved to keep the
+curve's area (kernels/flatten.py, "Fills"), and a moved chord may be
+longer, with sagitta x length up to 4 x tolerance px^2 and sagitta up to
+20 x tolerance, so that each pixel's area error stays below that of chords
+within ``tolerance`` lying inside the curve (measured: docs/measurements.md).
+The polygon filled is then within about 2/3 x 20 x tolerance of the curve
+(0.13 px at the default), and within ``tolerance`` next to corners.
+
+The default, DEFAULT_TOLERANCE, was chosen by measurement against the
+exact-area oracle (see tests/oracle.py and the README): uncompensated
+chords lie inside convex arcs, and the area lost per pixel of outline
+measured about 0.55 * tolerance, while the segment count grows as
+1 / sqrt(tolerance).  At 0.01 px the mean error on glyphs was 0.77/255
+with such chords (target 2/255); with the fills' compensation it is about
+0.37/255 with a third fewer vertices.
 
 The subdivision itself (adaptive de Casteljau, never more pieces than
 Wang's formula) is in kernels/flatten.py; this module checks inputs.
@@ -81,13 +91,17 @@ def flatten_curve(control_points, tolerance: float | None = None) -> np.ndarray:
 
 
 def flatten_path(verbs: np.ndarray, points: np.ndarray, tolerance: float,
-                 clip: tuple[float, float, float, float] | None = None):
+                 clip: tuple[float, float, float, float] | None = None, fill: bool = False):
     """Polylines of a path's contours: (vertices (n, 2), contour_starts).
 
     ``clip`` (xmin, ymin, xmax, ymax): pieces wholly beyond it are not
     subdivided (see kernels/flatten.py for why that is exact for filling).
-    Inputs must already be checked (finite points, valid verbs).
+    ``fill``: the polygons a fill draws (chords moved to keep the curve's
+    area, see the module notes) instead of polylines with vertices on the
+    curve.  Inputs must already be checked (finite points, valid verbs).
     """
     box = _NO_CLIP if clip is None else np.asarray(clip, dtype=np.float64)
+    if fill:
+        return _k.fill_flatten(verbs, points, tolerance, box)
     verts, starts, _, _ = _k.flatten_path_sized(verbs, points, tolerance, box)
     return verts, starts

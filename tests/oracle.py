@@ -226,9 +226,10 @@ SWEEP_TOLERANCES = (0.005, 0.01, 0.02, 0.05, 0.1, 0.25)
 
 
 def flattened_vertices(case: Case, tolerance: float) -> int:
-    """How many polyline vertices bezraster's flattener makes (a cost proxy)."""
-    from bezraster.flatten import flatten_path
-    verts, _ = flatten_path(case.verbs, np.ascontiguousarray(case.points), tolerance)
+    """How many polygon vertices bezraster's fills make (a cost proxy)."""
+    from bezraster.kernels.fill import fill_polylines
+    verts, _ = fill_polylines(case.verbs, np.ascontiguousarray(case.points),
+                              float(case.width), float(case.height), tolerance)
     return len(verts)
 
 

@@ -59,8 +59,8 @@ def test_self_crossing_polygons_are_exact(contours, rule):
 @given(start=point, controls=st.lists(point, min_size=6, max_size=12).filter(
     lambda c: len(c) % 3 == 0), rule=st.sampled_from(["nonzero", "evenodd"]))
 def test_self_crossing_cubics_are_exact(start, controls, rule):
-    """Against the polygon the curve is flattened to (bezraster.flatten_path:
-    the chords the raster core is given), within rounding: the overlap cut
+    """Against the polygon the curve is flattened to (bezraster.flatten_path
+    with fill: the polygon the raster core is given), within rounding: the overlap cut
     adds no error of its own.  Against the curve itself this held to
     3.1/255 once, with the flattening error taken as at most 2.6/255; a
     pixel the curve crosses over 1.5 px of its length has 2.67 (measured),
@@ -70,7 +70,8 @@ def test_self_crossing_cubics_are_exact(start, controls, rule):
     for i in range(0, len(controls), 3):
         path.cubic_to(*controls[i], *controls[i + 1], *controls[i + 2])
     path.close()
-    verts, starts = flatten_path(path.verbs, path.points, br.DEFAULT_TOLERANCE)
+    verts, starts = flatten_path(path.verbs, path.points, br.DEFAULT_TOLERANCE,
+                                 (-1.0, -1.0, W + 1.0, H + 1.0), fill=True)
     chords = polygon_path([verts[a:b] for a, b in zip(starts[:-1], starts[1:]) if b - a > 0])
     alpha = br.Canvas(W, H).fill(path, (0, 0, 0, 1), fill_rule=rule).to_premultiplied()[..., 3]
     truth = exact_coverage(chords.verbs, chords.points, W, H, rule)

@@ -33,6 +33,42 @@ Dashes need the length a culled piece stands for: with ``lengths`` given
 (a float array beside the output, all zero), the vertex that ends a culled
 piece gets the piece's arc length there (kernels/arclength.py).
 
+Fills: chords that keep the curve's area
+-----------------------------------------
+A chord inside a convex arc loses the arc's segment: for a piece of chord
+length L and sagitta s, 2/3 s L (a parabola's segment), all of it on one
+side.  Coverage sees areas, not distances, so for fills (fill_flatten) the
+chords are moved to straddle the arc: each chord's signed area against its
+piece, A = 3/20 (a x b + a x c + 2 b x c) for the piece's control points
+relative to its start (a, b, c; 1/2 the integral of B x B'), asks for the
+chord to move by h = A / L along its normal, and a vertex is moved by the
+sum of its two chords' A n over the sum of their L (an area-weighted mean,
+so that a short chord beside a long one does not halve the long one's
+shift).  For a parabolic piece h = 2/3 s: the vertices move out by 2s/3 and
+the chords cross the arc at a third of the way from each end (a circle's
+equal-area polygon, vertices at R (1 + theta^2 / 12)).  The error left
+along a chord, s (1/3 - 4 u^2) for u in [-1/2, 1/2], integrates to zero;
+over any stretch of outline it is at most 0.064 s L in absolute value at
+each end of the stretch, where chords lying inside lose up to 2/3 s L per
+chord.  So a pixel's area error is bounded by about s L, not by s alone,
+and a compensated chord may be longer: a piece is emitted as its chord if
+it is within ``tol`` (as without compensation), or within FILL_SAGITTA
+tol with s L <= FILL_AREA tol px^2 (_loose_count; for uniform pieces
+n^3 >= 3 M P / 4 K, M the largest second difference, P the control
+polygon's length).  Measured against the exact-area oracle (see
+docs/measurements.md): glyph vertices -34%, mean error halved.
+
+Vertices that stay put: a curve's ends at corners (moving them would move
+the corner, and the lines beside it), contour starts, and the ends of
+culled pieces (their chords are exact: see Culling; they add no shift).
+The pieces that end there are held to ``tol`` (and cut off as one Wang
+piece of it, so that the rest of the curve may be loose); at a smooth join
+of two curves (SMOOTH_SINE) the shared vertex moves like an inner one.
+Vertices are moved in place after the path is flattened, so adjacent
+chords still share them and contours stay closed (kernels/exact.py relies
+on both).  Strokes, hairlines, dashes and flatten_curve keep vertices on
+the curve: the stroker needs on-curve points and true tangents.
+
 Depth is capped at MAX_DEPTH; at the cap the chord is emitted whatever its
 error (reached only by pathological input, e.g. 1e300 coordinates).
 """
