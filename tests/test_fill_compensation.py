@@ -108,3 +108,17 @@ def test_fewer_vertices_than_chords_within_tol():
     plain, _ = K.flatten_fill(verbs, points, TOL, clip, False, (TOL, 0.0, 0.0, 0.0))
     fill, _ = K.fill_flatten(verbs, points, TOL, clip)
     assert len(fill) < 0.8 * len(plain)
+
+
+def test_corners_stay_put_and_smooth_joins_move_out():
+    """Curve ends at corners are vertices as given; a smooth join of two
+    curves moves outward like a vertex inside a curve."""
+    verbs = np.array([o.MOVE, o.QUAD, o.QUAD, o.CLOSE], dtype=np.uint8)
+    points = np.array([(2.0, 2.0), (30.0, 2.0), (30.0, 16.0), (30.0, 30.0), (2.0, 30.0)])
+    clip = np.array([-1.0, -1.0, 41.0, 41.0])
+    verts, _ = K.fill_flatten(verbs, points, TOL, clip)
+    assert verts[0].tolist() == [2.0, 2.0] and verts[-1].tolist() == [2.0, 30.0]
+    join = verts[np.argmin(np.abs(verts[:, 1] - 16.0))]
+    assert abs(join[1] - 16.0) < TOL and 30.0 < join[0] < 30.0 + TOL * K.FILL_SAGITTA
+    plain, _ = K.flatten_fill(verbs, points, TOL, clip, True, (TOL, 1e-9, 0.0, 0.0))
+    assert [30.0, 16.0] in plain.tolist()  # the same vertex, unmoved
