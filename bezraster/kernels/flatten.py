@@ -820,9 +820,14 @@ def estimate_vertices(verbs, points, tol):
             total += min(4096, _cubic_wang_count(cx, cy, points[p, 0], points[p, 1],
                                                  points[p + 1, 0], points[p + 1, 1],
                                                  points[p + 2, 0], points[p + 2, 1], tol))
+        elif verb == 2:  # as its degree-elevated cubic (flatten_quad)
+            qx, qy = points[p, 0], points[p, 1]
+            ex, ey = points[p + 1, 0], points[p + 1, 1]
+            total += min(4096, _cubic_wang_count(cx, cy, (cx + 2.0 * qx) / 3.0,
+                                                 (cy + 2.0 * qy) / 3.0, (2.0 * qx + ex) / 3.0,
+                                                 (2.0 * qy + ey) / 3.0, ex, ey, tol))
         else:
-            k = 3 if verb == 2 else int(verb)
-            total += 64 * k
+            total += 64 * int(verb)
         k = 1 if verb <= 1 else int(verb)
         p += k
         cx = points[p - 1, 0]
