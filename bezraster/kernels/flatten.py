@@ -270,18 +270,18 @@ def _loose_count(x0, y0, x1, y1, x2, y2, x3, y3, tol, loose):
     l2 = (x3 - x0) ** 2 + (y3 - y0) ** 2
     if d2 <= loose[0] * loose[0] and d2 * l2 <= loose[1] * loose[1]:
         return 1
-    fine = _cubic_wang_count(x0, y0, x1, y1, x2, y2, x3, y3, tol)
-    coarse = _cubic_wang_count(x0, y0, x1, y1, x2, y2, x3, y3, loose[0])
-    # Pieces of a uniform n have sagitta <= 3 M / 4 n^2 and length <= P / n
-    # (P the control polygon's length): n^3 >= 3 M P / 4 area.
+    # Wang: uniform pieces within tol need n^2 >= 3 M / 4 tol (M the
+    # largest second difference); pieces of a uniform n have sagitta <=
+    # 3 M / 4 n^2 and length <= P / n (P the control polygon's length), so
+    # sagitta x length <= area needs n^3 >= 3 M P / 4 area.
     ax, ay = x0 - 2.0 * x1 + x2, y0 - 2.0 * y1 + y2
     bx, by = x1 - 2.0 * x2 + x3, y1 - 2.0 * y2 + y3
-    m = math.sqrt(max(ax * ax + ay * ay, bx * bx + by * by))
-    p = (math.hypot(x1 - x0, y1 - y0) + math.hypot(x2 - x1, y2 - y1)
-         + math.hypot(x3 - x2, y3 - y2))
-    c = (0.75 * m * p / loose[1]) ** (1.0 / 3.0)
-    by_area = 1000000000 if c > 1e9 else int(math.ceil(c))
-    return min(fine, max(coarse, by_area))
+    m = 0.75 * math.sqrt(max(ax * ax + ay * ay, bx * bx + by * by))
+    fine = math.sqrt(m / tol)
+    p = (math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2) + math.sqrt((x2 - x1) ** 2 + (y2 - y1) ** 2)
+         + math.sqrt((x3 - x2) ** 2 + (y3 - y2) ** 2))
+    c = min(fine, max(math.sqrt(m / loose[0]), (m * p / loose[1]) ** (1.0 / 3.0)))
+    return 1000000000 if c > 1e9 else max(1, int(math.ceil(c)))
 
 
 @kernel
@@ -317,7 +317,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
             count = _loose_count(ax, ay, bx, by, cx, cy, dx, dy, tol, loose)
         elif not _cubic_is_flat(ax, ay, bx, by, cx, cy, dx, dy, tol):
             count = _cubic_wang_count(ax, ay, bx, by, cx, cy, dx, dy, tol)
-        if ends != 0 and count > 1:
+        if ends != 0 and count > (3 if ends == 3 else 2):
+            # (Fewer cut pieces could not beat count uniform ones.)
             # Cut off the end piece, Wang-flat within tol; the rest may be
             # held to loose.
             t = 1.0 / count if ends & 1 else 1.0 - 1.0 / count
