@@ -42,9 +42,9 @@ chords are moved to straddle the arc: each chord's signed area against its
 piece, A = 3/20 (a x b + a x c + 2 b x c) for the piece's control points
 relative to its start (a, b, c; 1/2 the integral of B x B'), asks for the
 chord to move by h = A / L along its normal, and a vertex is moved by the
-sum of its two chords' A n over the sum of their L (an area-weighted mean,
+sum of its two chords' A n L over the sum of their L^2 (a weighted mean,
 so that a short chord beside a long one does not halve the long one's
-shift).  For a parabolic piece h = 2/3 s: the vertices move out by 2s/3 and
+shift; L^2 rather than L saves a square root per chord).  For a parabolic piece h = 2/3 s: the vertices move out by 2s/3 and
 the chords cross the arc at a third of the way from each end (a circle's
 equal-area polygon, vertices at R (1 + theta^2 / 12)).  The error left
 along a chord, s (1/3 - 4 u^2) for u in [-1/2, 1/2], integrates to zero;
@@ -64,7 +64,7 @@ culled pieces (their chords are exact: see Culling; they add no shift).
 The pieces that end there are held to ``tol`` (and cut off as one Wang
 piece of it, so that the rest of the curve may be loose); at a smooth join
 of two curves (SMOOTH_SINE) the shared vertex moves like an inner one.
-Vertices are moved in place after the path is flattened, so adjacent
+Vertices are moved in place as the chord after them is emitted, so adjacent
 chords still share them and contours stay closed (kernels/exact.py relies
 on both).  Strokes, hairlines, dashes and flatten_curve keep vertices on
 the curve: the stroker needs on-curve points and true tangents.
@@ -159,62 +159,56 @@ def _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n):
 
 
 @kernel(inline=True)
-def _chord_shift(x0, y0, x1, y1, x2, y2, x3, y3, shift, row, tol):
-    """Add half the shift that gives a cubic piece's chord (row - 1 to row)
-    the piece's signed area to both its ends (see "Fills" above)."""
+def _chord_shift(x0, y0, x1, y1, x2, y2, x3, y3, out, carry, row, tol, scale):
+    """A cubic piece's chord, row - 1 to row, is emitted: move vertex row -
+    1, if movable (carry[3]), by the sum of its two chords' area x outward
+    normal x length over the sum of their squared lengths (see "Fills"
+    above), and leave
+    this chord's share for vertex row in ``carry``, marked movable."""
     ax, ay = x1 - x0, y1 - y0
     bx, by = x2 - x0, y2 - y0
     cx, cy = x3 - x0, y3 - y0
     # Signed area between the piece and its chord, 1/2 int B x B' (Q0 = 0).
     area = 0.15 * ((ax * by - ay * bx) + (ax * cy - ay * cx) + 2.0 * (bx * cy - by * cx))
+    # Weights L^2 (not L: no square root; a long chord beside a short one
+    # counts the more, as it should): sum of A c_perp over sum of L^2.
     l2 = cx * cx + cy * cy
-    if l2 == 0.0:
-        return
-    # The chord's outward unit normal times the area: a vertex is moved by
-    # the sum of its two chords' over the sum of their lengths.
-    length = math.sqrt(l2)
-    area = min(max(area, -tol * length), tol * length)  # guards folded pieces
-    k = area / length
-    shift[row - 1, 0] += k * cy
-    shift[row - 1, 1] -= k * cx
-    shift[row - 1, 2] += length
-    shift[row, 0] += k * cy
-    shift[row, 1] -= k * cx
-    shift[row, 2] += length
+    if area * area > tol * tol * l2:  # guards folded pieces: |A| <= tol L
+        area = math.copysign(tol * math.sqrt(l2), area)
+    sx, sy = area * cy, -area * cx
+    if carry[3] != 0.0 and carry[2] + l2 > 0.0:
+        w = scale / (carry[2] + l2)
+        out[row - 1, 0] += (carry[0] + sx) * w
+        out[row - 1, 1] += (carry[1] + sy) * w
+    carry[0], carry[1], carry[2], carry[3] = sx, sy, l2, 1.0
 
 
 @kernel
-def _uniform_shifts(ax, ay, bx, by, cx, cy, dx, dy, count, shift, n, tol):
-    """_chord_shift for each of _emit_uniform's pieces (rows n .. n + count
-    - 1), each piece's controls from its ends' points and derivatives."""
+def _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n, carry, tol, scale):
+    """_emit_uniform, each piece's chord compensated (_chord_shift; the
+    piece's controls from its ends' points and derivatives)."""
     a1x, a1y = 3.0 * (bx - ax), 3.0 * (by - ay)
     a2x, a2y = 3.0 * (cx - 2.0 * bx + ax), 3.0 * (cy - 2.0 * by + ay)
     a3x, a3y = dx - ax + 3.0 * (bx - cx), dy - ay + 3.0 * (by - cy)
     step = 1.0 / count
     px, py = ax, ay
     gx, gy = a1x * step / 3.0, a1y * step / 3.0  # B'(t) step / 3 at the piece's start
-    for i in range(count):
-        t = (i + 1) * step
-        if i == count - 1:
+    for i in range(1, count + 1):
+        t = i * step
+        if i == count:
             qx, qy = dx, dy
         else:
             qx = ax + t * (a1x + t * (a2x + t * a3x))
             qy = ay + t * (a1y + t * (a2y + t * a3y))
         hx = (a1x + t * (2.0 * a2x + 3.0 * t * a3x)) * step / 3.0
         hy = (a1y + t * (2.0 * a2y + 3.0 * t * a3y)) * step / 3.0
-        _chord_shift(px, py, px + gx, py + gy, qx - hx, qy - hy, qx, qy, shift, n + i, tol)
+        out[n, 0] = qx
+        out[n, 1] = qy
+        _chord_shift(px, py, px + gx, py + gy, qx - hx, qy - hy, qx, qy, out, carry, n, tol,
+                     scale)
+        n += 1
         px, py, gx, gy = qx, qy, hx, hy
-
-
-@kernel
-def apply_shifts(out, corner, shift, n, scale):
-    """Move the vertices inside curves and at smooth joins (corner 0) by
-    ``scale`` times their collected shifts (1: equal areas; tests use
-    others to show that a wrong compensation is caught)."""
-    for v in range(n):
-        if corner[v] == 0 and shift[v, 2] > 0.0:
-            out[v, 0] += scale * shift[v, 0] / shift[v, 2]
-            out[v, 1] += scale * shift[v, 1] / shift[v, 2]
+    return n
 
 
 @kernel(inline=True)
@@ -290,8 +284,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
     """Append a cubic's polyline (start point excluded) to ``out`` from row n.
 
     ``stack``: scratch (MAX_DEPTH + 2, 10); ``lengths``: see the module
-    notes (empty: not measured).  ``shift``: (cap, 2) beside ``out`` to
-    collect the chords' area shifts, or (0, 2); when given, pieces that do
+    notes (empty: not measured).  ``shift``: the (4,) carry of
+    _chord_shift, or (0,); when given, pieces that do
     not end at the cubic's own ends (which stay put) may be held to
     ``loose`` (see _loose_count) instead of ``tol`` ("Fills" above).
     Returns the new row count, or OVERFLOW when ``out`` is full.
@@ -332,11 +326,14 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
             # evaluating them directly is cheaper than splitting further.
             if n + count > cap:
                 return OVERFLOW
+            if compensate and not culled:
+                n = _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n, shift,
+                                      max(tol, loose[0]), loose[3])
+                continue
             if culled:
                 _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol)
-            elif shift.shape[0] > 0:
-                _uniform_shifts(ax, ay, bx, by, cx, cy, dx, dy, count, shift, n,
-                                max(tol, loose[0]))
+            if compensate:
+                shift[3] = 0.0  # a culled chord's ends stay put
             n = _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n)
             continue
         # de Casteljau at t = floor(count / 2) / count.
@@ -434,10 +431,10 @@ def flatten_bezier(xs, ys, tol, clip, out, n, lengths):
     stack = np.empty((_STACK, 10))
     if d == 2:
         return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n,
-                            lengths, np.zeros((0, 3)), (tol, 0.0, 0.0, 0.0))
+                            lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
     if d == 3:
         return flatten_cubic(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], xs[3], ys[3],
-                             tol, clip, stack, out, n, lengths, np.zeros((0, 3)), (tol, 0.0, 0.0, 0.0))
+                             tol, clip, stack, out, n, lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
     return flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
 
 
@@ -600,9 +597,10 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
 
     ``lengths``: the arc lengths of culled pieces (module notes), or empty.
 
-    ``shift`` (cap, 2), all zero on entry, or (0, 2): fills only; the
-    vertices inside curves are moved so that each chord keeps its piece's
-    area ("Fills" in the module notes).
+    ``shift`` (4,), all zero on entry, or (0,): fills only; the vertices
+    inside curves and at smooth joins of two curves are moved, as their
+    second chord is emitted, so that each chord keeps its piece's area
+    ("Fills" in the module notes; _chord_shift's carry).
     """
     stack = np.empty((_STACK, 10))
     cuts = np.empty(2 * axes.shape[0] + 2)
@@ -630,6 +628,8 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             out[n, 1] = cy
             corner[n] = 1
             n += 1
+            if compensate:
+                shift[3] = 0.0
             continue
         if verb == 255:  # CLOSE: filling closes contours anyway
             closed[n_contours - 1] = 1
@@ -686,12 +686,12 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             return OVERFLOW, 0
         if want and verb >= 2:
             _end_tangents(cx, cy, points, p0, p - p0, tangent, n0, n)
-        corner[n - 1] = 0 if smooth else 1  # smooth: movable (compensating only)
+        corner[n - 1] = 1
+        if compensate:
+            shift[3] = 1.0 if smooth else 0.0  # may the next chord move this vertex?
         cx = x
         cy = y
     starts[n_contours] = n
-    if shift.shape[0] > 0:
-        apply_shifts(out, corner, shift, n, loose[3])
     return n, n_contours
 
 
@@ -707,9 +707,9 @@ def _smooth_join(verbs, points, iv, p):
     ex, ey = points[p + k - 1, 0], points[p + k - 1, 1]
     ax, ay = ex - points[p + k - 2, 0], ey - points[p + k - 2, 1]
     bx, by = points[p + k, 0] - ex, points[p + k, 1] - ey
-    la, lb = math.hypot(ax, ay), math.hypot(bx, by)
+    cross = ax * by - ay * bx
     return (ax * bx + ay * by > 0.0
-            and abs(ax * by - ay * bx) <= SMOOTH_SINE * la * lb)
+            and cross * cross <= SMOOTH_SINE ** 2 * (ax * ax + ay * ay) * (bx * bx + by * by))
 
 
 #: Joins turning by less than this (sine) count as smooth for compensation.
@@ -859,7 +859,7 @@ def flatten_path_measured(verbs, points, tol, clip, want_tangents, axes, measure
         tangent = np.zeros((size if want_tangents else 0, 4))
         lengths = np.zeros(size if measure else 0)
         n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
-                                     tangent, axes, lengths, np.zeros((0, 3)), (tol, 0.0, 0.0, 0.0))
+                                     tangent, axes, lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
         if n != OVERFLOW:
             return (out[:n], starts[:n_contours + 1], corner[:n], closed[:n_contours],
                     tangent[:n] if want_tangents else tangent, lengths[:n], True)
@@ -889,7 +889,7 @@ def flatten_fill(verbs, points, tol, clip, compensate, loose):
     while True:
         out = np.empty((size, 2))
         corner = np.zeros(size, dtype=np.uint8)
-        shift = np.zeros((size if compensate else 0, 3))
+        shift = np.zeros(4 if compensate else 0)
         n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
                                      np.zeros((0, 4)), np.zeros((0, 2)), np.zeros(0), shift,
                                      loose)
