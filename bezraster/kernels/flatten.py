@@ -906,10 +906,21 @@ FILL_SAGITTA = 20.0
 FILL_AREA = 4.0
 
 
+#: Fills cull only pieces this far (px) beyond ``clip``.  A vertex next to
+#: a culled piece stays put, where it moves when the piece is drawn, so a
+#: canvas drawn as tiles (bezraster.tools.tiles: other clips) would differ
+#: near the tiles' culls; a chord reaching FILL_CULL_MARGIN into the canvas
+#: has sagitta <= FILL_AREA tol / FILL_CULL_MARGIN, so its moved end shifts
+#: it by under 0.0002 px there at the default tolerance.
+FILL_CULL_MARGIN = 128.0
+
+
 @kernel
 def fill_flatten(verbs, points, tol, clip):
     """flatten_fill as fills use it (kernels/fill.py): compensated, loosened."""
-    return flatten_fill(verbs, points, tol, clip, True,
+    box = np.array([clip[0] - FILL_CULL_MARGIN, clip[1] - FILL_CULL_MARGIN,
+                    clip[2] + FILL_CULL_MARGIN, clip[3] + FILL_CULL_MARGIN])
+    return flatten_fill(verbs, points, tol, box, True,
                         (FILL_SAGITTA * tol, FILL_AREA * tol, 0.0, 1.0))
 
 
