@@ -33,6 +33,42 @@ Dashes need the length a culled piece stands for: with ``lengths`` given
 (a float array beside the output, all zero), the vertex that ends a culled
 piece gets the piece's arc length there (kernels/arclength.py).
 
+Fills: chords that keep the curve's area
+-----------------------------------------
+A chord inside a convex arc loses the arc's segment: for a piece of chord
+length L and sagitta s, 2/3 s L (a parabola's segment), all of it on one
+side.  Coverage sees areas, not distances, so for fills (fill_flatten) the
+chords are moved to straddle the arc: each chord's signed area against its
+piece, A = 3/20 (a x b + a x c + 2 b x c) for the piece's control points
+relative to its start (a, b, c; 1/2 the integral of B x B'), asks for the
+chord to move by h = A / L along its normal, and a vertex is moved by the
+sum of its two chords' A n L over the sum of their L^2 (a weighted mean,
+so that a short chord beside a long one does not halve the long one's
+shift; L^2 rather than L saves a square root per chord).  For a parabolic piece h = 2/3 s: the vertices move out by 2s/3 and
+the chords cross the arc at a third of the way from each end (a circle's
+equal-area polygon, vertices at R (1 + theta^2 / 12)).  The error left
+along a chord, s (1/3 - 4 u^2) for u in [-1/2, 1/2], integrates to zero;
+over any stretch of outline it is at most 0.064 s L in absolute value at
+each end of the stretch, where chords lying inside lose up to 2/3 s L per
+chord.  So a pixel's area error is bounded by about s L, not by s alone,
+and a compensated chord may be longer: a piece is emitted as its chord if
+it is within ``tol`` (as without compensation), or within FILL_SAGITTA
+tol with s L <= FILL_AREA tol px^2 (_loose_count; for uniform pieces
+n^3 >= 3 M P / 4 K, M the largest second difference, P the control
+polygon's length).  Measured against the exact-area oracle (see
+docs/measurements.md): glyph vertices -34%, mean error halved.
+
+Vertices that stay put: a curve's ends at corners (moving them would move
+the corner, and the lines beside it), contour starts, and the ends of
+culled pieces (their chords are exact: see Culling; they add no shift).
+The pieces that end there are held to ``tol`` (and cut off as one Wang
+piece of it, so that the rest of the curve may be loose); at a smooth join
+of two curves (SMOOTH_SINE) the shared vertex moves like an inner one.
+Vertices are moved in place as the chord after them is emitted, so adjacent
+chords still share them and contours stay closed (kernels/exact.py relies
+on both).  Strokes, hairlines, dashes and flatten_curve keep vertices on
+the curve: the stroker needs on-curve points and true tangents.
+
 Depth is capped at MAX_DEPTH; at the cap the chord is emitted whatever its
 error (reached only by pathological input, e.g. 1e300 coordinates).
 """
@@ -123,6 +159,59 @@ def _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n):
 
 
 @kernel(inline=True)
+def _chord_shift(x0, y0, x1, y1, x2, y2, x3, y3, out, carry, row, tol, scale):
+    """A cubic piece's chord, row - 1 to row, is emitted: move vertex row -
+    1, if movable (carry[3]), by the sum of its two chords' area x outward
+    normal x length over the sum of their squared lengths (see "Fills"
+    above), and leave
+    this chord's share for vertex row in ``carry``, marked movable."""
+    ax, ay = x1 - x0, y1 - y0
+    bx, by = x2 - x0, y2 - y0
+    cx, cy = x3 - x0, y3 - y0
+    # Signed area between the piece and its chord, 1/2 int B x B' (Q0 = 0).
+    area = 0.15 * ((ax * by - ay * bx) + (ax * cy - ay * cx) + 2.0 * (bx * cy - by * cx))
+    # Weights L^2 (not L: no square root; a long chord beside a short one
+    # counts the more, as it should): sum of A c_perp over sum of L^2.
+    l2 = cx * cx + cy * cy
+    if area * area > tol * tol * l2:  # guards folded pieces: |A| <= tol L
+        area = math.copysign(tol * math.sqrt(l2), area)
+    sx, sy = area * cy, -area * cx
+    if carry[3] != 0.0 and carry[2] + l2 > 0.0:
+        w = scale / (carry[2] + l2)
+        out[row - 1, 0] += (carry[0] + sx) * w
+        out[row - 1, 1] += (carry[1] + sy) * w
+    carry[0], carry[1], carry[2], carry[3] = sx, sy, l2, 1.0
+
+
+@kernel
+def _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n, carry, tol, scale):
+    """_emit_uniform, each piece's chord compensated (_chord_shift; the
+    piece's controls from its ends' points and derivatives)."""
+    a1x, a1y = 3.0 * (bx - ax), 3.0 * (by - ay)
+    a2x, a2y = 3.0 * (cx - 2.0 * bx + ax), 3.0 * (cy - 2.0 * by + ay)
+    a3x, a3y = dx - ax + 3.0 * (bx - cx), dy - ay + 3.0 * (by - cy)
+    step = 1.0 / count
+    px, py = ax, ay
+    gx, gy = a1x * step / 3.0, a1y * step / 3.0  # B'(t) step / 3 at the piece's start
+    for i in range(1, count + 1):
+        t = i * step
+        if i == count:
+            qx, qy = dx, dy
+        else:
+            qx = ax + t * (a1x + t * (a2x + t * a3x))
+            qy = ay + t * (a1y + t * (a2y + t * a3y))
+        hx = (a1x + t * (2.0 * a2x + 3.0 * t * a3x)) * step / 3.0
+        hy = (a1y + t * (2.0 * a2y + 3.0 * t * a3y)) * step / 3.0
+        out[n, 0] = qx
+        out[n, 1] = qy
+        _chord_shift(px, py, px + gx, py + gy, qx - hx, qy - hy, qx, qy, out, carry, n, tol,
+                     scale)
+        n += 1
+        px, py, gx, gy = qx, qy, hx, hy
+    return n
+
+
+@kernel(inline=True)
 def _de_casteljau(x0, y0, x1, y1, x2, y2, x3, y3, t):
     """A cubic split at t: the left half's inner controls (ab, p), the point
     m, and the right half's inner controls (q, cd)."""
@@ -148,7 +237,7 @@ LENGTH_TOLERANCE = 0.01
 
 
 @kernel(inline=True)
-def _push(stack, sp, ax, ay, bx, by, cx, cy, dx, dy, depth):
+def _push(stack, sp, ax, ay, bx, by, cx, cy, dx, dy, depth, ends):
     """Put a cubic and its depth on flatten_cubic's stack at sp; sp + 1.
     Inlined: it runs per split."""
     stack[sp, 0], stack[sp, 1] = ax, ay
@@ -156,18 +245,55 @@ def _push(stack, sp, ax, ay, bx, by, cx, cy, dx, dy, depth):
     stack[sp, 4], stack[sp, 5] = cx, cy
     stack[sp, 6], stack[sp, 7] = dx, dy
     stack[sp, 8] = depth
+    stack[sp, 9] = ends
     return sp + 1
 
 
 @kernel
-def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths):
+def _loose_count(x0, y0, x1, y1, x2, y2, x3, y3, tol, loose):
+    """How many uniform pieces a compensated piece needs (1: it is flat):
+    each within loose[0] of the curve with sagitta x length at most
+    loose[1] ("Fills" above), or within tol, whichever needs fewer."""
+    ux = 3.0 * x1 - 2.0 * x0 - x3
+    uy = 3.0 * y1 - 2.0 * y0 - y3
+    vx = 3.0 * x2 - x0 - 2.0 * x3
+    vy = 3.0 * y2 - y0 - 2.0 * y3
+    d2 = (max(ux * ux, vx * vx) + max(uy * uy, vy * vy)) / 16.0
+    if d2 <= tol * tol:
+        return 1
+    l2 = (x3 - x0) ** 2 + (y3 - y0) ** 2
+    if d2 <= loose[0] * loose[0] and d2 * l2 <= loose[1] * loose[1]:
+        return 1
+    # Wang: uniform pieces within tol need n^2 >= 3 M / 4 tol (M the
+    # largest second difference); pieces of a uniform n have sagitta <=
+    # 3 M / 4 n^2 and length <= P / n (P the control polygon's length), so
+    # sagitta x length <= area needs n^3 >= 3 M P / 4 area.
+    ax, ay = x0 - 2.0 * x1 + x2, y0 - 2.0 * y1 + y2
+    bx, by = x1 - 2.0 * x2 + x3, y1 - 2.0 * y2 + y3
+    m = 0.75 * math.sqrt(max(ax * ax + ay * ay, bx * bx + by * by))
+    fine = math.sqrt(m / tol)
+    p = (math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2) + math.sqrt((x2 - x1) ** 2 + (y2 - y1) ** 2)
+         + math.sqrt((x3 - x2) ** 2 + (y3 - y2) ** 2))
+    c = min(fine, max(math.sqrt(m / loose[0]), (m * p / loose[1]) ** (1.0 / 3.0)))
+    return 1000000000 if c > 1e9 else max(1, int(math.ceil(c)))
+
+
+@kernel
+def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths, shift,
+                  loose):
     """Append a cubic's polyline (start point excluded) to ``out`` from row n.
 
-    ``stack``: scratch (MAX_DEPTH + 2, 9); ``lengths``: see the module
-    notes (empty: not measured).  Returns the new row count, or OVERFLOW
-    when ``out`` is full.
+    ``stack``: scratch (MAX_DEPTH + 2, 10); ``lengths``: see the module
+    notes (empty: not measured).  ``shift``: the (4,) carry of
+    _chord_shift, or (0,); when given, pieces that do
+    not end at the cubic's own ends (which stay put) may be held to
+    ``loose`` (see _loose_count) instead of ``tol`` ("Fills" above).
+    Returns the new row count, or OVERFLOW when ``out`` is full.
     """
-    sp = _push(stack, 0, x0, y0, x1, y1, x2, y2, x3, y3, 0.0)
+    # Column 9: bit 0, the piece starts at the cubic's start; bit 1, it
+    # ends at its end (kept only when compensating).
+    compensate = shift.shape[0] > 0
+    sp = _push(stack, 0, x0, y0, x1, y1, x2, y2, x3, y3, 0.0, loose[2] if compensate else 0.0)
     cap = out.shape[0]
     while sp > 0:
         sp -= 1
@@ -176,18 +302,38 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
         cx, cy = stack[sp, 4], stack[sp, 5]
         dx, dy = stack[sp, 6], stack[sp, 7]
         depth = stack[sp, 8]
+        ends = int(stack[sp, 9])
         count = 1
         culled = _box_outside(ax, ay, bx, by, cx, cy, dx, dy, clip)
-        if not (depth >= MAX_DEPTH or culled
-                or _cubic_is_flat(ax, ay, bx, by, cx, cy, dx, dy, tol)):
+        if depth >= MAX_DEPTH or culled:
+            pass
+        elif compensate and ends == 0:
+            count = _loose_count(ax, ay, bx, by, cx, cy, dx, dy, tol, loose)
+        elif not _cubic_is_flat(ax, ay, bx, by, cx, cy, dx, dy, tol):
             count = _cubic_wang_count(ax, ay, bx, by, cx, cy, dx, dy, tol)
+        if ends != 0 and count > (3 if ends == 3 else 2):
+            # (Fewer cut pieces could not beat count uniform ones.)
+            # Cut off the end piece, Wang-flat within tol; the rest may be
+            # held to loose.
+            t = 1.0 / count if ends & 1 else 1.0 - 1.0 / count
+            abx, aby, ux, uy, mx, my, vx, vy, cdx, cdy = _de_casteljau(ax, ay, bx, by, cx, cy,
+                                                                       dx, dy, t)
+            sp = _push(stack, sp, mx, my, vx, vy, cdx, cdy, dx, dy, depth + 1.0, ends & 2)
+            sp = _push(stack, sp, ax, ay, abx, aby, ux, uy, mx, my, depth + 1.0, ends & 1)
+            continue
         if count <= UNIFORM_MAX:
             # Wang's count is small: its uniform pieces are within tol, and
             # evaluating them directly is cheaper than splitting further.
             if n + count > cap:
                 return OVERFLOW
+            if compensate and not culled:
+                n = _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n, shift,
+                                      max(tol, loose[0]), loose[3])
+                continue
             if culled:
                 _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol)
+            if compensate:
+                shift[3] = 0.0  # a culled chord's ends stay put
             n = _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n)
             continue
         # de Casteljau at t = floor(count / 2) / count.
@@ -195,19 +341,19 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
         abx, aby, ux, uy, mx, my, vx, vy, cdx, cdy = _de_casteljau(ax, ay, bx, by, cx, cy, dx,
                                                                    dy, t)
         # Right piece below the left so that the left comes out first.
-        sp = _push(stack, sp, mx, my, vx, vy, cdx, cdy, dx, dy, depth + 1.0)
-        sp = _push(stack, sp, ax, ay, abx, aby, ux, uy, mx, my, depth + 1.0)
+        sp = _push(stack, sp, mx, my, vx, vy, cdx, cdy, dx, dy, depth + 1.0, 0.0)
+        sp = _push(stack, sp, ax, ay, abx, aby, ux, uy, mx, my, depth + 1.0, 0.0)
     return n
 
 
 @kernel
-def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n, lengths):
+def flatten_quad(x0, y0, x1, y1, x2, y2, tol, clip, stack, out, n, lengths, shift, loose):
     """A quadratic as its degree-elevated cubic: the same curve, and the same
     Wang count (the cubic's second differences are a third of the
     quadratic's, and d(d-1)/8 goes from 1/4 to 3/4)."""
     return flatten_cubic(x0, y0, (x0 + 2.0 * x1) / 3.0, (y0 + 2.0 * y1) / 3.0,
                          (2.0 * x1 + x2) / 3.0, (2.0 * y1 + y2) / 3.0, x2, y2,
-                         tol, clip, stack, out, n, lengths)
+                         tol, clip, stack, out, n, lengths, shift, loose)
 
 
 @kernel
@@ -282,13 +428,13 @@ def flatten_bezier(xs, ys, tol, clip, out, n, lengths):
         out[n, 0] = xs[1]
         out[n, 1] = ys[1]
         return n + 1
-    stack = np.empty((_STACK, 9))
+    stack = np.empty((_STACK, 10))
     if d == 2:
         return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n,
-                            lengths)
+                            lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
     if d == 3:
         return flatten_cubic(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], xs[3], ys[3],
-                             tol, clip, stack, out, n, lengths)
+                             tol, clip, stack, out, n, lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
     return flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
 
 
@@ -318,7 +464,7 @@ def _roots_in_unit(c0, c1, c2, cuts, k):
 
 @kernel
 def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, cuts,
-                lengths):
+                lengths, shift, loose):
     """flatten_cubic, after cutting the cubic where a . B'(t) = 0 for each row
     a of ``axes`` (B'(t) is a quadratic: at most two cuts per row)."""
     k = 0
@@ -327,7 +473,8 @@ def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, 
         k = _roots_in_unit(ax * (x1 - x0) + ay * (y1 - y0), ax * (x2 - x1) + ay * (y2 - y1),
                            ax * (x3 - x2) + ay * (y3 - y2), cuts, k)
     if k == 0:
-        return flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths)
+        return flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths,
+                             shift, loose)
     cuts[:k].sort()
     done = 0.0
     for i in range(k + 1):
@@ -340,7 +487,8 @@ def split_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, axes, 
                                                                    x3, y3, u)
         if i == k:
             mx, my = x3, y3
-        n = flatten_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, lengths)
+        n = flatten_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, lengths,
+                          shift, loose)
         if n < 0:
             return n
         x0, y0, x1, y1, x2, y2 = mx, my, qx, qy, cdx, cdy
@@ -404,23 +552,23 @@ def cusp_parameter(x0, y0, x1, y1, x2, y2, x3, y3):
 
 @kernel
 def _cusp_halves(x0, y0, x1, y1, x2, y2, x3, y3, t, tol, clip, stack, out, n, axes, cuts,
-                 corner, lengths):
+                 corner, lengths, shift, loose):
     """A cubic flattened in two halves split at its cusp t, the vertex at the
     cusp marked 2 in ``corner`` (kernels/stroke.py draws a dot there)."""
     abx, aby, px, py, mx, my, qx, qy, cdx, cdy = _de_casteljau(x0, y0, x1, y1, x2, y2, x3, y3,
                                                                t)
     n = split_cubic(x0, y0, abx, aby, px, py, mx, my, tol, clip, stack, out, n, axes, cuts,
-                    lengths)
+                    lengths, shift, loose)
     if n < 0:
         return n
     corner[n - 1] = 2
     return split_cubic(mx, my, qx, qy, cdx, cdy, x3, y3, tol, clip, stack, out, n, axes, cuts,
-                       lengths)
+                       lengths, shift, loose)
 
 
 @kernel
 def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent, axes,
-                 lengths):
+                 lengths, shift, loose):
     """Flatten a whole path (verb codes of bezraster.path) into ``out``.
 
     Writes vertices into ``out`` (cap, 2) and contour start rows into
@@ -448,8 +596,13 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
     degrees and the minor axis switches).
 
     ``lengths``: the arc lengths of culled pieces (module notes), or empty.
+
+    ``shift`` (4,), all zero on entry, or (0,): fills only; the vertices
+    inside curves and at smooth joins of two curves are moved, as their
+    second chord is emitted, so that each chord keeps its piece's area
+    ("Fills" in the module notes; _chord_shift's carry).
     """
-    stack = np.empty((_STACK, 9))
+    stack = np.empty((_STACK, 10))
     cuts = np.empty(2 * axes.shape[0] + 2)
     n_contours = 0
     n = 0
@@ -458,7 +611,10 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
     cy = 0.0
     cap = out.shape[0]
     want = tangent.shape[0] > 0
-    for verb in verbs:
+    compensate = shift.shape[0] > 0
+    joined = False  # (compensating) the segment before ends smoothly into this one
+    for iv in range(verbs.shape[0]):
+        verb = verbs[iv]
         if verb == 0:  # MOVE
             cx = points[p, 0]
             cy = points[p, 1]
@@ -472,12 +628,21 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             out[n, 1] = cy
             corner[n] = 1
             n += 1
+            if compensate:
+                shift[3] = 0.0
             continue
         if verb == 255:  # CLOSE: filling closes contours anyway
             closed[n_contours - 1] = 1
             continue
         p0 = p
         n0 = n
+        ends = 0.0
+        smooth = False
+        if compensate and (verb == 2 or verb == 3):
+            # Which ends stay put: any but a smooth join of two curves.
+            smooth = _smooth_join(verbs, points, iv, p)
+            ends = (0.0 if joined else 1.0) + (0.0 if smooth else 2.0)
+        joined = smooth
         if verb == 1:
             x, y = points[p, 0], points[p, 1]
             p += 1
@@ -492,17 +657,18 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             p += 2
             n = split_cubic(cx, cy, (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0,
                             (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0, x, y, tol, clip,
-                            stack, out, n, axes, cuts, lengths)
+                            stack, out, n, axes, cuts, lengths, shift,
+                            (loose[0], loose[1], ends, loose[3]))
         elif verb == 3:
             x, y = points[p + 2, 0], points[p + 2, 1]
             x1, y1, x2, y2 = points[p, 0], points[p, 1], points[p + 1, 0], points[p + 1, 1]
             t = cusp_parameter(cx, cy, x1, y1, x2, y2, x, y) if want else -1.0
             if t > 0.0:  # flatten the two halves; the cusp's vertex is marked 2
                 n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, clip, stack, out, n,
-                                 axes, cuts, corner, lengths)
+                                 axes, cuts, corner, lengths, shift, loose)
             else:
                 n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, clip, stack, out, n, axes,
-                                cuts, lengths)
+                                cuts, lengths, shift, (loose[0], loose[1], ends, loose[3]))
             p += 3
         else:  # a Bezier of degree `verb` >= 4
             k = int(verb) + 1
@@ -521,10 +687,33 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
         if want and verb >= 2:
             _end_tangents(cx, cy, points, p0, p - p0, tangent, n0, n)
         corner[n - 1] = 1
+        if compensate:
+            shift[3] = 1.0 if smooth else 0.0  # may the next chord move this vertex?
         cx = x
         cy = y
     starts[n_contours] = n
     return n, n_contours
+
+
+@kernel
+@kernel
+def _smooth_join(verbs, points, iv, p):
+    """Whether curve verbs[iv] (its points from p) ends where the next
+    segment, also a curve, starts in the same direction (within
+    SMOOTH_SINE)."""
+    if iv + 1 >= verbs.shape[0] or not (verbs[iv + 1] == 2 or verbs[iv + 1] == 3):
+        return False
+    k = 2 if verbs[iv] == 2 else 3
+    ex, ey = points[p + k - 1, 0], points[p + k - 1, 1]
+    ax, ay = ex - points[p + k - 2, 0], ey - points[p + k - 2, 1]
+    bx, by = points[p + k, 0] - ex, points[p + k, 1] - ey
+    cross = ax * by - ay * bx
+    return (ax * bx + ay * by > 0.0
+            and cross * cross <= SMOOTH_SINE ** 2 * (ax * ax + ay * ay) * (bx * bx + by * by))
+
+
+#: Joins turning by less than this (sine) count as smooth for compensation.
+SMOOTH_SINE = 0.02
 
 
 @kernel
@@ -632,9 +821,14 @@ def estimate_vertices(verbs, points, tol):
             total += min(4096, _cubic_wang_count(cx, cy, points[p, 0], points[p, 1],
                                                  points[p + 1, 0], points[p + 1, 1],
                                                  points[p + 2, 0], points[p + 2, 1], tol))
+        elif verb == 2:  # as its degree-elevated cubic (flatten_quad)
+            qx, qy = points[p, 0], points[p, 1]
+            ex, ey = points[p + 1, 0], points[p + 1, 1]
+            total += min(4096, _cubic_wang_count(cx, cy, (cx + 2.0 * qx) / 3.0,
+                                                 (cy + 2.0 * qy) / 3.0, (2.0 * qx + ex) / 3.0,
+                                                 (2.0 * qy + ey) / 3.0, ex, ey, tol))
         else:
-            k = 3 if verb == 2 else int(verb)
-            total += 64 * k
+            total += 64 * int(verb)
         k = 1 if verb <= 1 else int(verb)
         p += k
         cx = points[p - 1, 0]
@@ -665,7 +859,7 @@ def flatten_path_measured(verbs, points, tol, clip, want_tangents, axes, measure
         tangent = np.zeros((size if want_tangents else 0, 4))
         lengths = np.zeros(size if measure else 0)
         n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
-                                     tangent, axes, lengths)
+                                     tangent, axes, lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
         if n != OVERFLOW:
             return (out[:n], starts[:n_contours + 1], corner[:n], closed[:n_contours],
                     tangent[:n] if want_tangents else tangent, lengths[:n], True)
@@ -682,6 +876,52 @@ def flatten_path_sized(verbs, points, tol, clip):
     verts, starts, corner, closed, _, _, _ = flatten_path_measured(
         verbs, points, tol, clip, False, np.zeros((0, 2)), False, -1)
     return verts, starts, corner, closed
+
+
+@kernel
+def flatten_fill(verbs, points, tol, clip, compensate, loose):
+    """The polygons to fill a path with: (vertices, contour_starts).  With
+    ``compensate``, chords within ``tol`` of the curve moved to keep its
+    area ("Fills" in the module notes); without, flatten_path_sized's."""
+    starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
+    closed = np.zeros(verbs.shape[0] + 1, dtype=np.uint8)
+    size = estimate_vertices(verbs, points, tol)
+    while True:
+        out = np.empty((size, 2))
+        corner = np.zeros(size, dtype=np.uint8)
+        shift = np.zeros(4 if compensate else 0)
+        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
+                                     np.zeros((0, 4)), np.zeros((0, 2)), np.zeros(0), shift,
+                                     loose)
+        if n != OVERFLOW:
+            return out[:n], starts[:n_contours + 1]
+        size *= 4
+
+
+#: Fills: a compensated chord away from fixed vertices may also be within
+#: FILL_SAGITTA * tol of the curve with sagitta x length <= FILL_AREA * tol
+#: (px^2), instead of within tol ("Fills" in the module notes; measured in
+#: docs/measurements.md).
+FILL_SAGITTA = 20.0
+FILL_AREA = 4.0
+
+
+#: Fills cull only pieces this far (px) beyond ``clip``.  A vertex next to
+#: a culled piece stays put, where it moves when the piece is drawn, so a
+#: canvas drawn as tiles (bezraster.tools.tiles: other clips) would differ
+#: near the tiles' culls; a chord reaching FILL_CULL_MARGIN into the canvas
+#: has sagitta <= FILL_AREA tol / FILL_CULL_MARGIN, so its moved end shifts
+#: it by under 0.0002 px there at the default tolerance.
+FILL_CULL_MARGIN = 128.0
+
+
+@kernel
+def fill_flatten(verbs, points, tol, clip):
+    """flatten_fill as fills use it (kernels/fill.py): compensated, loosened."""
+    box = np.array([clip[0] - FILL_CULL_MARGIN, clip[1] - FILL_CULL_MARGIN,
+                    clip[2] + FILL_CULL_MARGIN, clip[3] + FILL_CULL_MARGIN])
+    return flatten_fill(verbs, points, tol, box, True,
+                        (FILL_SAGITTA * tol, FILL_AREA * tol, 0.0, 1.0))
 
 
 @kernel
