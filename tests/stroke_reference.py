@@ -311,7 +311,11 @@ def curve_region(verbs, points, width: float, join: str = "round", cap: str = "r
 
 def _parallelograms(a: np.ndarray, b: np.ndarray) -> list:
     d = b - a
-    x_major = np.abs(d[:, 0]) >= np.abs(d[:, 1])
+    # At 45 degrees either axis is Skia's look; ties are decided as exact ones so that the
+    # rounding of a finely sampled diagonal does not split it between the two (a cubic whose
+    # controls sit on its start, sampled, made 104 segments with dx and dy a rounding apart).
+    size = np.abs(d).sum(axis=1)
+    x_major = np.abs(d[:, 0]) >= np.abs(d[:, 1]) - 1e-9 * size
     across = np.where(x_major[:, None], [0.0, 0.5], [0.5, 0.0])
     return list(shapely.polygons(np.stack([a - across, b - across, b + across, a + across],
                                           axis=1)))

@@ -27,7 +27,7 @@ import math
 import numpy as np
 import pytest
 import shapely
-from hypothesis import HealthCheck, Phase, assume, given, settings
+from hypothesis import HealthCheck, Phase, assume, example, given, settings
 from hypothesis import strategies as st
 
 import bezraster as br
@@ -215,6 +215,7 @@ def test_thin_polylines_are_bands_never_regions(pts, closed, width, cap, dash):
 
 @SETTINGS
 @given(chain=cubic_chains(), width=st.floats(0.1, 1.0), cap=st.sampled_from(CAPS))
+@example(chain=((8, 16), [(8, 16), (8, 16), (9, 17)]), width=1.0, cap="butt")  # a 45° tie
 def test_thin_cubics_are_bands_never_regions(chain, width, cap):
     path = cubic_path(*chain)
     alpha, exact, bound = _thin_case(path, False, width, cap, None)
