@@ -386,10 +386,10 @@ BAD = {
 def test_bad_input_is_refused_quickly_with_a_clear_message(name):
     text, message = BAD[name]
     render_svg(svg(""))  # warm (imports) outside the timing
-    t0 = time.perf_counter()
+    t0 = time.process_time()  # the work done, which a loaded machine does not stretch
     with pytest.raises(ValueError, match=message):
         render_svg(text)
-    assert time.perf_counter() - t0 < 1.0
+    assert time.process_time() - t0 < 1.0
 
 
 def test_coordinates_the_canvas_refuses_skip_only_their_element():
