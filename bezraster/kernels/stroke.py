@@ -516,21 +516,21 @@ def _kite(k, m, px, py, seg, clips, dirs, kinds, j, q, backward, r, join, limit,
 
 
 @kernel(inline=True)
-def _unclipped(clips, j):
-    return clips[j, 0] == 0.0 and clips[j, 1] == 0.0 and clips[j, 2] == 0.0 and clips[j, 3] == 0.0
-
-
-@kernel(inline=True)
 def _closed_form_kite(vx, vy, ux, uy, lu, wx, wy, lw, unclipped, r):
-    """_interior_kite's first two verdicts from scalars (an inlined helper
-    with array arguments pays their reference counts at every vertex):
-    (side, x, y) as it returns them, or side 2 when its containment tests
-    must decide."""
+    """The kite cut at a vertex inside a curve, turning from chord u (length
+    lu) to chord w (length lw), where it is decided from scalars (an inlined
+    helper with array arguments pays their reference counts at every
+    vertex): (side, x, y) as _interior_kite returns them, or side 2 when its
+    containment tests must decide."""
     cross = ux * wy - uy * wx
     dot = ux * wx + uy * wy
     if cross == 0.0 or dot <= -1.0 + 1e-9 or _straight(ux, uy, wx, wy):
         return 0.0, 0.0, 0.0
     if dot > 0.0 and r * abs(cross) <= min(lu, lw) and unclipped:
+        # In closed form, for unclipped chords turning by phi < 90 degrees:
+        # A is r sin(phi) along chord w's piece and r cos(phi) from its
+        # line (B likewise in chord u's), and X is r tan(phi / 2) <=
+        # r sin(phi) back along both; so all three are in the pieces.
         side = 1.0 if cross > 0.0 else -1.0
         f = side * r / (1.0 + dot)
         return side, vx + (-uy - wy) * f, vy + (ux + wx) * f
@@ -539,28 +539,18 @@ def _closed_form_kite(vx, vy, ux, uy, lu, wx, wy, lw, unclipped, r):
 
 @kernel(inline=True)
 def _interior_kite(k, m, px, py, seg, clips, r):
-    """The kite cut at vertex k inside a curve: (side 1 left, -1 right or 0
-    for none, x, y).  A and B (the inner offset corners) are corners of their
+    """The kite cut at vertex k inside a curve where _closed_form_kite left
+    it to the containment tests (side 2): (side 1 left, -1 right or 0 for
+    none, x, y).  A and B (the inner offset corners) are corners of their
     own chords' pieces, so X in both pieces, A in the next and B in the
     previous decide it."""
     a = k - 1 if k > 0 else m - 1
     ux, uy = seg[a, 0], seg[a, 1]
     wx, wy = seg[k, 0], seg[k, 1]
-    cross = ux * wy - uy * wx
-    dot = ux * wx + uy * wy
-    if cross == 0.0 or dot <= -1.0 + 1e-9 or _straight(ux, uy, wx, wy):
-        return 0.0, 0.0, 0.0
-    side = 1.0 if cross > 0.0 else -1.0
-    f = side * r / (1.0 + dot)
+    side = 1.0 if ux * wy - uy * wx > 0.0 else -1.0
+    f = side * r / (1.0 + ux * wx + uy * wy)
     xx = px[k] + (-uy - wy) * f
     xy = py[k] + (ux + wx) * f
-    if (dot > 0.0 and r * abs(cross) <= min(seg[a, 2], seg[k, 2])
-            and _unclipped(clips, a) and _unclipped(clips, k)):
-        # In closed form, for unclipped chords turning by phi < 90 degrees:
-        # A is r sin(phi) along chord k's piece and r cos(phi) from its
-        # line (B likewise in chord a's), and X is r tan(phi / 2) <=
-        # r sin(phi) back along both; so all three are in the pieces.
-        return side, xx, xy
     if not (_in_both(xx, xy, a, k, m, px, py, seg, clips, r)
             and _in_piece(px[k] - side * r * uy, py[k] + side * r * ux, k, m, px, py, seg,
                           clips, r)
@@ -628,12 +618,11 @@ def _plan(px, py, pc, tg, m, closed, seg, r, join, limit, tol, q, dirs, kinds, c
             continue
         if q[k] == 0:
             a = k - 1 if k > 0 else m - 1
+            unclipped = (clips[a, 0] == 0.0 and clips[a, 1] == 0.0 and clips[a, 2] == 0.0
+                         and clips[a, 3] == 0.0 and clips[k, 0] == 0.0 and clips[k, 1] == 0.0
+                         and clips[k, 2] == 0.0 and clips[k, 3] == 0.0)
             side, x, y = _closed_form_kite(px[k], py[k], seg[a, 0], seg[a, 1], seg[a, 2],
-                                           seg[k, 0], seg[k, 1], seg[k, 2],
-                                           (clips[a, 0] == 0.0 and clips[a, 1] == 0.0 and clips[a, 2] == 0.0
-                                            and clips[a, 3] == 0.0 and clips[k, 0] == 0.0
-                                            and clips[k, 1] == 0.0 and clips[k, 2] == 0.0
-                                            and clips[k, 3] == 0.0), r)
+                                           seg[k, 0], seg[k, 1], seg[k, 2], unclipped, r)
             if side == 2.0:  # not decided in closed form
                 side, x, y = _interior_kite(k, m, px, py, seg, clips, r)
             if side != 0.0:
