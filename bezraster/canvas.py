@@ -17,7 +17,8 @@ from .atomic import write_atomically
 from . import stroke_defaults as pen
 from .checks import check_numbers
 from .color import parse_color
-from .flatten import check_tolerance
+from .flatten import DEFAULT_TOLERANCE, check_tolerance
+from .path import Path
 from .kernels.composite import premultiplied_color
 from .kernels.fill import fill_checked, stroke_path
 from . import fills as _fills
@@ -25,7 +26,7 @@ from . import layers as _layers
 from .paint import Gradient
 from .png import encode_png
 from .raster import (MAX_COORDINATE, bad_point_error, check_device_reach, check_fill_rule,
-                     checked_arrays, outside_box, path_arrays)
+                     checked_arrays, path_arrays)
 from .scratch import grow_scratch as _grow_scratch
 from .scratch import keep_scratch as _keep_scratch
 from .scratch import scratch as _scratch
@@ -82,23 +83,30 @@ class Canvas:
         also be a gradient (bezraster.paint, mapped by ``transform`` too);
         ``blend`` is a W3C blend mode (bezraster.paint.BLEND_MODES).
         """
-        if blend != "normal" or self._clip is not None or self._layers \
-                or isinstance(color, Gradient):
+        if (blend != "normal" or self._clip is not None or self._layers
+                or isinstance(color, Gradient)):
             _layers.fill(self, path, color, fill_rule, antialias, tolerance, transform, blend)
             return self
+        # The common case (a Path drawn before, no transform) costs about
+        # 1.5 us of Python here, before the kernel: a page of glyphs is
+        # thousands of calls, and each line below was measured.
         premul = _premultiplied(color)
         evenodd = check_fill_rule(fill_rule)
-        tol = check_tolerance(tolerance)
+        tol = DEFAULT_TOLERANCE if tolerance is None else check_tolerance(tolerance)
         if transform is not None:
             path_arrays(path, "Canvas.fill")  # a TypeError naming us for a non-path
             path = path.transformed(check_matrix("Canvas.fill: transform", transform))
-        verbs, points, bad, box = checked_arrays(path, "Canvas.fill")  # cached on the Path
+        checked = path._checked if type(path) is Path else None
+        if checked is None:
+            checked = checked_arrays(path, "Canvas.fill")  # then kept on the Path
+        verbs, points, bad, box = checked
         if bad >= 0:
             raise bad_point_error(points, bad, "Canvas.fill")
-        if verbs.size == 0 or outside_box(box, self.width, self.height):
+        if (verbs.shape[0] == 0 or box[0] >= self.width or box[1] >= self.height
+                or box[2] <= 0.0 or box[3] <= 0.0):  # raster.outside_box, inline
             return self
-        wanted = fill_checked(self._pixels, verbs, points, tol, evenodd, bool(antialias), premul,
-                              _scratch())
+        wanted = fill_checked(self._pixels, verbs, points, tol, evenodd, antialias is True or
+                              bool(antialias), premul, _scratch())
         if wanted:
             _grow_scratch(wanted)
         return self
@@ -310,26 +318,44 @@ def _pen_of(style, keywords: tuple) -> tuple:
 
 
 @lru_cache(maxsize=1024)
-def _premultiplied_cached(color) -> int:
+def _premultiplied_of_string(color: str) -> int:
     return premultiplied_color(*parse_color(color))
 
 
 #: Exact types that check_numbers passes as they are (bool is not int here).
 _PLAIN = (float, int)
 
+#: The last colour object quantised, and its value.  Drawing many shapes in
+#: one colour passes the same object each time; an identity test (30 ns) is
+#: exact for a string or a tuple of floats, both immutable, and the memo
+#: keeps the object alive, so its id cannot be reused.  (A cache by value
+#: cannot be exact for tuples: (True, 0, 0) == (1, 0, 0), and only the
+#: second is a colour.)
+_last_color: tuple = (None, 0)
+
 
 def _premultiplied(color) -> int:
-    """Skia-quantised premultiplied uint32 of a color, cached by value.
+    """Skia-quantised premultiplied uint32 of a color (parse_color's rules).
 
     A tuple of four floats in 0..1 is quantised directly: parse_color would
     return it unchanged, and scenes of random colours (5000 strokes, each
-    its own) miss the cache every time, which cost some 6 us a call."""
-    if type(color) is tuple and len(color) == 4:
-        r, g, b, a = color
-        if (type(r) is float and type(g) is float and type(b) is float and type(a) is float
-                and 0.0 <= r <= 1.0 and 0.0 <= g <= 1.0 and 0.0 <= b <= 1.0 and 0.0 <= a <= 1.0):
-            return premultiplied_color(r, g, b, a)
-    try:
-        return _premultiplied_cached(color)
-    except TypeError:  # unhashable (a list or an array): parse each time
+    its own) would otherwise parse every time, some 6 us a call."""
+    global _last_color
+    last = _last_color
+    if color is last[0]:
+        return last[1]
+    if type(color) is str:
+        premul = _premultiplied_of_string(color)
+    elif type(color) is tuple and len(color) == 4 and _unit_floats(*color):
+        premul = premultiplied_color(*color)
+    elif type(color) is tuple and len(color) == 3 and _unit_floats(*color, 1.0):
+        premul = premultiplied_color(*color, 1.0)
+    else:  # other numbers, other lengths, lists, arrays: parse each time
         return premultiplied_color(*parse_color(color))
+    _last_color = (color, premul)
+    return premul
+
+
+def _unit_floats(r, g, b, a) -> bool:
+    return (type(r) is float and type(g) is float and type(b) is float and type(a) is float
+            and 0.0 <= r <= 1.0 and 0.0 <= g <= 1.0 and 0.0 <= b <= 1.0 and 0.0 <= a <= 1.0)

@@ -26,7 +26,7 @@ import time
 import numba
 import numpy as np
 
-from bezraster.tools import bench
+from bezraster.tools import bench_scenes as bench
 from bezraster.canvas import Canvas, _premultiplied
 from bezraster.flatten import check_tolerance
 from bezraster.kernels import composite as C

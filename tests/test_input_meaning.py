@@ -131,6 +131,27 @@ def test_hsl_out_of_range_is_the_clamped_colour_everywhere(h, s, lightness):
     assert _by_svg(text) == _by_canvas_fill(text) == tuple(round(g * 255) for g in got[:3])
 
 
+def test_a_colour_equal_to_one_drawn_before_is_still_checked():
+    """The colour memo is exact: (True, 0, 0) == (1, 0, 0) and hashes alike,
+    but only the second is a colour (a cache by value once let the first
+    through after the second had been drawn)."""
+    canvas = br.Canvas(8, 8)
+    square = br.Path().move_to(0, 0).line_to(8, 0).line_to(8, 8).line_to(0, 8).close()
+    canvas.fill(square, (1, 0, 0))
+    with pytest.raises(TypeError, match="not a color"):
+        canvas.fill(square, (True, 0, 0))
+    colour = (0.25, 0.5, 1.0, 0.5)
+    canvas.fill(square, colour)
+    memo = canvas.to_array()[0, 0].tolist()
+    fresh = br.Canvas(8, 8)
+    fresh.fill(square, (1, 0, 0)).fill(square, tuple(list(colour)))  # equal, not the same object
+    assert memo == fresh.to_array()[0, 0].tolist()
+    canvas.fill(square, "red").fill(square, (1.0, 0.0, 0.0))  # a 3-tuple of floats
+    assert canvas.to_array()[0, 0].tolist() == [255, 0, 0, 255]
+    with pytest.raises(ValueError, match="0..1"):
+        canvas.fill(square, (1.5, 0.0, 0.0, 1.0))
+
+
 # ------------------------------------------------------- one policy for numbers
 LINE = br.Path().move_to(2, 2).line_to(10, 6)
 SCENE = {"width": 8, "height": 8, "shapes": [{"path": "M 1 1 L 6 6", "stroke": "black"}]}

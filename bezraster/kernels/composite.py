@@ -34,8 +34,12 @@ _UPPER = np.uint64(0xFF00FF00)
 
 def premultiplied_color(r: float, g: float, b: float, a: float) -> int:
     """uint32 of a straight color (floats 0..1), quantised as Skia does."""
-    r8, g8, b8, a8 = (int(c * 255.0 + 0.5) for c in (r, g, b, a))
-    r8, g8, b8 = ((c * a8 + 127) // 255 for c in (r8, g8, b8))
+    # Written out, without generators: this runs once per fill of a colour
+    # not cached (random colours), and generators cost 2 us of it.
+    a8 = int(a * 255.0 + 0.5)
+    r8 = (int(r * 255.0 + 0.5) * a8 + 127) // 255
+    g8 = (int(g * 255.0 + 0.5) * a8 + 127) // 255
+    b8 = (int(b * 255.0 + 0.5) * a8 + 127) // 255
     return r8 | (g8 << 8) | (b8 << 16) | (a8 << 24)
 
 
