@@ -50,9 +50,8 @@ either in the row (x1 - x2 takes both signs); coincident or touching chains
 do not count.  Cases 1-4 cost a few comparisons per entry; only resolved
 groups cost more, so the work grows with the path's crossings and
 near-overlaps, not with its size (case 5 costs the square of its chains,
-which are few).  The one limit: a group of over
-MAX_GROUP_PIECES pieces in a row (thousands of edges crossing in a few
-pixels) keeps plain accumulation, since its cut would cost their square.
+which are few).  Every group is resolved, whatever its size (a resolved
+pixel costs its pieces times its starts and ends, plus its crossings).
 
 Resolving a group: kernels/resolve.py.
 """
@@ -64,7 +63,7 @@ import math
 import numpy as np
 
 from ._jit import kernel
-from .resolve import MAX_GROUP_PIECES, _resolve_group, _row_pieces, _work
+from .resolve import _resolve_group, _row_pieces, _work
 
 #: Most chains of a group that case 5 of the module notes may clear: it
 #: checks every pair for a crossing.
@@ -616,13 +615,14 @@ def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
     if groups.shape[0] == 0:
         return fixes
     pieces = np.empty((64, 5))
-    events = np.empty(256)
     cut = np.empty((256, 5))
     colp = np.empty((256, 5))
     col = np.empty(256, dtype=np.int64)
     count = np.empty(64, dtype=np.int64)
-    fw = np.empty((6, 512))
-    iw = np.empty((2, 512), dtype=np.int64)
+    fw = np.empty((9, 512))
+    iw = np.empty((5, 256), dtype=np.int64)
+    pc = np.empty((256, 5))
+    heap = np.empty((4 * 256 + 4, 3))
     n = 0
     for t in range(groups.shape[0]):
         row = groups[t, 0]
@@ -634,11 +634,8 @@ def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
             col1 = max(col1, int(_column(entries[order[i], _XMAX], width)))
         pieces, k = _group_pieces(verts, chains, entries, order, first, last, row, width,
                                   pieces)
-        if k > MAX_GROUP_PIECES:
-            continue
-        cut, col, colp, count, fw, iw = _work(pieces, k, col0, col1, cut, col, colp, count,
-                                              fw, iw)
-        fixes, n, events = _resolve_group(pieces, k, int(groups[t, 3]), int(groups[t, 4]), row, col0,
-                                          col1, width, evenodd, fixes, n, events, cut, col,
-                                          colp, count, fw, iw)
+        cut, col, colp, count, fw, iw, pc, heap = _work(pieces, k, col0, col1, cut, col, colp,
+                                                        count, fw, iw, pc, heap)
+        fixes, n = _resolve_group(pieces, k, int(groups[t, 3]), row, col0, col1, width, evenodd,
+                                  fixes, n, cut, col, colp, count, fw, iw, pc, heap)
     return fixes[:n]

@@ -4,17 +4,31 @@ of the filled region in each of the group's pixels, as correction cells.
 Resolving a group
 -----------------
 The group's pieces (its chains' edges clipped to the row, as scan.py clips
-them) are cut into sub-strips at every piece end and every crossing of two
-pieces.  Inside a sub-strip no two pieces cross, so sorted by x they split
-it into trapezoids of constant winding, starting from W on the left.  A
-piece is a boundary of the filled region where the fill rule's verdict
-changes across it; those parts are emitted as cells of unit weight (+1 into
-the region, -1 out of it), whose accumulation is the exact area of the
-region in each pixel.  The group's own accumulated cells are cancelled by
-the same pieces emitted with the opposite sign, and two shift cells move
-the running value from W to verdict(W) at the group's first column and back
-to the true winding after its last: pixels right of the group see exactly
-what accumulation gave them.
+them) are cut at every integer x into pieces within one pixel column.  The
+winding entering column c from the left is the group's W plus the steps the
+pieces of columns left of c make (a short profile in y), so each pixel is
+resolved from its own pieces alone.
+
+In a pixel, a sweep from the row's top to its bottom keeps the pieces that
+reach the current height in x order.  Between two events (a piece starting
+or ending, a step of the entering winding, two neighbouring pieces
+crossing) the order is fixed, so the filled length of the horizontal line,
+sum(verdict left - verdict right) x over the pieces plus the verdict at the
+pixel's right side, is linear in y (x is linear along a piece) and is
+integrated exactly.  A crossing swaps two neighbours: only the winding
+between them changes, so its cost is constant (Bentley-Ottmann: crossings
+of neighbours only, from a heap); a start or end rebuilds the order, which
+is almost sorted already.  A pixel of k pieces with X crossings costs
+about k times its starts and ends plus X log k, not the k^2 pair tests and
+k (k + X) re-sorts of cutting it into sub-strips.  No group is too big: the
+buffers hold the group's pieces once (a few per piece), and big batches of
+starts are sorted by np.argsort.
+
+Each pixel whose accumulated value (the group's W, the entering profile and
+its pieces' cells, recomputed here from the same pieces) does not already
+give its exact area gets one cell of no cover whose area is the difference:
+the running value right of the pixel is untouched, so pixels right of the
+group see exactly what accumulation gave them.
 """
 
 from __future__ import annotations
@@ -24,14 +38,15 @@ import math
 import numpy as np
 
 from ._jit import kernel
-from .scan import _row_piece, _x_at, downward
+from .scan import _row_piece, _x_at, apply_fill_rule, downward
 
-#: Most pieces of one resolved group (module notes): the cut checks every
-#: pair of pieces in a pixel column for a crossing, so a group of k pieces
-#: costs up to k^2 / 2 in time and memory (60,000 segments of a zigzag in a
-#: 32 x 8 canvas made groups of some 20,000: gigabytes).  Bigger groups keep
-#: the accumulated cells.
-MAX_GROUP_PIECES = 2048
+#: A pixel whose accumulated coverage is within this of its exact area gets
+#: no correction: the two differ by the rounding of their sums only.
+ROUNDING = 1e-12
+
+#: A start of more pieces than this at one height sorts them by np.argsort
+#: rather than by insertion (a group of thousands of pieces through a row).
+INSERTION_MAX = 32
 
 
 @kernel
@@ -73,15 +88,6 @@ def _row_pieces(x0, y0, x1, y1, row, width, pieces, n):
             n += 1
         ya = yb
     return n
-
-
-@kernel(inline=True)
-def _piece_x(pieces, p, y):
-    """x of piece p at row-local height y."""
-    ya, yb = pieces[p, 1], pieces[p, 3]
-    if yb <= ya:
-        return pieces[p, 0]
-    return pieces[p, 0] + (pieces[p, 2] - pieces[p, 0]) * ((y - ya) / (yb - ya))
 
 
 @kernel(inline=True)
@@ -162,57 +168,6 @@ def _by_column(pieces, k, col0, col1, cut, col, out, count):
 
 
 @kernel
-def _events(pieces, a, b, profile_y, pb, events):
-    """Sub-strip boundaries of pieces[a:b] in one pixel column: 0, 1, every
-    piece end, every step of the winding entering from the left, and every
-    crossing of two pieces.  Returns (events, count), sorted, grown as needed."""
-    k = b - a
-    need = 2 * k + pb + 2 + k * (k - 1) // 2
-    if need > events.shape[0]:
-        events = np.empty(2 * need)
-    e = 0
-    events[e] = 0.0
-    events[e + 1] = 1.0
-    e += 2
-    for i in range(pb):
-        events[e] = profile_y[i]
-        e += 1
-    for p in range(a, b):
-        events[e] = pieces[p, 1]
-        events[e + 1] = pieces[p, 3]
-        e += 2
-        for q in range(p + 1, b):
-            lo = max(pieces[p, 1], pieces[q, 1])
-            hi = min(pieces[p, 3], pieces[q, 3])
-            if hi <= lo:
-                continue
-            da = _piece_x(pieces, p, lo) - _piece_x(pieces, q, lo)
-            db = _piece_x(pieces, p, hi) - _piece_x(pieces, q, hi)
-            if da * db < 0.0:  # they swap order: a crossing
-                events[e] = lo + (hi - lo) * (da / (da - db))
-                e += 1
-    for i in range(1, e):  # insertion sort: columns hold few events, mostly in order
-        v = events[i]
-        j = i - 1
-        while j >= 0 and events[j] > v:
-            events[j + 1] = events[j]
-            j -= 1
-        events[j + 1] = v
-    return events, e
-
-
-@kernel(inline=True)
-def _put_shift(cells, n, col, row, delta):
-    """A cell that shifts the running value of the row by delta from column col
-    on (a vertical piece on the column's left edge: area = cover)."""
-    cells[n, 0] = col
-    cells[n, 1] = row
-    cells[n, 2] = delta
-    cells[n, 3] = delta
-    return n + 1
-
-
-@kernel
 def _profile_add(fw, pb, pieces, a, b):
     """The winding steps entering the next column: the current ones (fw[2]
     the heights, fw[3] the value from each on, 0 before the first) plus the
@@ -258,97 +213,265 @@ def _profile_add(fw, pb, pieces, a, b):
     return out
 
 
-@kernel(inline=True)
-def _profile_at(fw, pb, y):
-    value = 0.0
-    for i in range(pb):
-        if fw[2, i] > y:
-            break
-        value = fw[3, i]
-    return value
+@kernel
+def _cross_y(pc, p, q, y):
+    """The height in [y, hi) where piece p, left of piece q at y, and q swap
+    (hi the first of their ends), y when they are out of order already
+    (rounding), inf when they do not swap.  pc rows: x = pc[0] + pc[1] y."""
+    hi = min(pc[p, 3], pc[q, 3])
+    db = (pc[p, 0] + pc[p, 1] * hi) - (pc[q, 0] + pc[q, 1] * hi)
+    if not db > 0.0:
+        return math.inf
+    da = (pc[p, 0] + pc[p, 1] * y) - (pc[q, 0] + pc[q, 1] * y)
+    if da >= 0.0:
+        return y
+    return y + (hi - y) * (-da / (db - da))
 
 
 @kernel
-def _resolve_group(pieces, k, wind, wind_out, row, col0, col1, width, evenodd, cells, n,
-                   events, cut, col, colp, count, fw, iw):
-    """Correction cells for one group (module notes), one pixel column at a
-    time: the winding entering a column from the left is the group's plus
-    the steps the pieces to its left make (a short profile in y), so each
-    column's sub-strips involve only its own pieces.  Emits unit cells of the
-    filled region's boundary, cancels the group's accumulated cells, and
-    shifts from the winding ``wind`` on its left to its verdict and, after
-    col1, from the verdict of ``wind_out`` back to it.  ``events`` to
-    ``iw`` are work buffers, big enough (see _work).  Returns (cells, n,
-    events)."""
-    m = _by_column(pieces, k, col0, col1, cut, col, colp, count)
-    pb = 0
-    xs, starts_y = fw[0], fw[1]
-    ids, by_start = iw[0], iw[1]
-    if n + 4 + 2 * k + 2 * m > cells.shape[0]:
-        grown = np.empty((2 * (n + 4 + 2 * k + 2 * m) + 64, 4))
+def _push(heap, hn, y, p, q):
+    """Add (y, p, q) to the binary min-heap heap[:hn] (rows y, p, q)."""
+    i = hn
+    while i > 0:
+        up = (i - 1) >> 1
+        if heap[up, 0] <= y:
+            break
+        heap[i, 0], heap[i, 1], heap[i, 2] = heap[up, 0], heap[up, 1], heap[up, 2]
+        i = up
+    heap[i, 0], heap[i, 1], heap[i, 2] = y, p, q
+    return hn + 1
+
+
+@kernel
+def _pop(heap, hn):
+    """Remove the least row of heap[:hn]; returns the new count."""
+    n = hn - 1
+    y, p, q = heap[n, 0], heap[n, 1], heap[n, 2]
+    i = 0
+    while True:
+        c = 2 * i + 1
+        if c >= n:
+            break
+        if c + 1 < n and heap[c + 1, 0] < heap[c, 0]:
+            c += 1
+        if heap[c, 0] >= y:
+            break
+        heap[i, 0], heap[i, 1], heap[i, 2] = heap[c, 0], heap[c, 1], heap[c, 2]
+        i = c
+    heap[i, 0], heap[i, 1], heap[i, 2] = y, p, q
+    return n
+
+
+@kernel
+def _refill(pc, act, na, y, heap):
+    """The heap of the crossings of the pieces now neighbours only (its
+    stale rows dropped when it is full)."""
+    hn = 0
+    for t in range(na - 1):
+        yc = _cross_y(pc, act[t], act[t + 1], y)
+        if yc < 2.0:
+            hn = _push(heap, hn, yc, act[t], act[t + 1])
+    return hn
+
+
+@kernel
+def _column_area(colp, a, b, c, wind, prof_y, prof_v, pb, evenodd, pc, iw, fw, heap):
+    """(exact filled area, accumulated value) of the pixel of column c whose
+    pieces are colp[a:b], the winding entering it wind plus the profile
+    prof_y[:pb], prof_v[:pb] (module notes).  pc (k, 5), iw (5, k), fw (3, k)
+    and heap (> 4 k, 3) are work buffers."""
+    k = b - a
+    acc = wind
+    sy = fw[0]
+    starts = iw[0]
+    for j in range(k):
+        p = a + j
+        xa = colp[p, 0] - c
+        xb = colp[p, 2] - c
+        ya = colp[p, 1]
+        yb = colp[p, 3]
+        dy = yb - ya
+        m = (xb - xa) / dy if dy > 0.0 else 0.0
+        pc[j, 0] = xa - m * ya
+        pc[j, 1] = m
+        pc[j, 2] = ya
+        pc[j, 3] = yb
+        pc[j, 4] = colp[p, 4]
+        acc += colp[p, 4] * dy * (1.0 - 0.5 * (xa + xb))  # its cell's area, as scan.py's
+        sy[j] = ya
+        starts[j] = j
+    y0 = 0.0
+    v0 = 0.0
+    for i in range(pb):
+        acc += v0 * (prof_y[i] - y0)
+        y0 = prof_y[i]
+        v0 = prof_v[i]
+    acc += v0 * (1.0 - y0)
+    if k > INSERTION_MAX:
+        by = np.argsort(sy[:k], kind="mergesort")
+        for j in range(k):
+            starts[j] = by[j]
+            sy[j] = pc[by[j], 2]
+    else:
+        _sort_by(sy, starts, k)
+    act, pos, right = iw[1], iw[2], iw[3]  # x order, place in it, right neighbour
+    turn = iw[4]  # verdict left of act[t] minus right of it
+    wr, key = fw[1], fw[2]  # winding right of act[t], sort keys
+    na = 0
+    nxt = 0
+    ip = 0
+    wl = wind
+    y = 0.0
+    area = 0.0
+    al = 0.0  # filled length = al + be y
+    be = 0.0
+    hn = 0
+    while True:
+        # Rebuild at y: ended pieces out, starting ones in, by x at y.
+        for t in range(na - 1):
+            right[act[t]] = act[t + 1]
+        if na > 0:
+            right[act[na - 1]] = -1
+        kept = 0
+        for t in range(na):
+            if pc[act[t], 3] > y:
+                act[kept] = act[t]
+                kept += 1
+        na = kept
+        first_new = na
+        while nxt < k and sy[nxt] <= y:
+            j = starts[nxt]
+            nxt += 1
+            if pc[j, 3] > y and pc[j, 3] > pc[j, 2]:
+                act[na] = j
+                right[j] = -2
+                na += 1
+        while ip < pb and prof_y[ip] <= y:
+            wl = wind + prof_v[ip]
+            ip += 1
+        for t in range(na):
+            key[t] = pc[act[t], 0] + pc[act[t], 1] * y
+        if na - first_new > INSERTION_MAX:
+            by = np.argsort(key[:na], kind="mergesort")
+            moved = act[by]
+            for t in range(na):
+                act[t] = moved[t]
+        else:
+            for i in range(first_new, na):  # insertion: the kept ones are in order
+                kx = key[i]
+                v = act[i]
+                j = i - 1
+                while j >= 0 and (key[j] > kx or (key[j] == kx and pc[act[j], 1] > pc[v, 1])):
+                    key[j + 1] = key[j]
+                    act[j + 1] = act[j]
+                    j -= 1
+                key[j + 1] = kx
+                act[j + 1] = v
+        w = wl
+        vin = 1.0 if _verdict(w, evenodd) else 0.0
+        al = 0.0
+        be = 0.0
+        ny = 1.0
+        for t in range(na):
+            j = act[t]
+            pos[j] = t
+            w += pc[j, 4]
+            wr[t] = w
+            vout = 1.0 if _verdict(w, evenodd) else 0.0
+            turn[t] = int(vin - vout)
+            al += (vin - vout) * pc[j, 0]
+            be += (vin - vout) * pc[j, 1]
+            vin = vout
+            ny = min(ny, pc[j, 3])
+        al += vin
+        if nxt < k:
+            ny = min(ny, sy[nxt])
+        if ip < pb:
+            ny = min(ny, prof_y[ip])
+        if hn + na > heap.shape[0]:
+            hn = 0
+            for t in range(na):
+                right[act[t]] = -2
+        for t in range(na - 1):  # pairs that were not neighbours before
+            if right[act[t]] != act[t + 1]:
+                yc = _cross_y(pc, act[t], act[t + 1], y)
+                if yc < 2.0:
+                    hn = _push(heap, hn, yc, act[t], act[t + 1])
+        # Crossings of neighbours before the next start or end.
+        while hn > 0 and heap[0, 0] < ny:
+            yc = heap[0, 0]
+            p = int(heap[0, 1])
+            q = int(heap[0, 2])
+            hn = _pop(heap, hn)
+            i = pos[p]
+            if i + 1 >= na or act[i] != p or act[i + 1] != q:
+                continue  # stale: no longer neighbours
+            yc = max(yc, y)
+            area += (yc - y) * (al + be * 0.5 * (y + yc))
+            y = yc
+            w = wr[i - 1] if i > 0 else wl
+            vl = 1.0 if _verdict(w, evenodd) else 0.0
+            vr = 1.0 if _verdict(wr[i + 1], evenodd) else 0.0
+            al -= turn[i] * pc[p, 0] + turn[i + 1] * pc[q, 0]
+            be -= turn[i] * pc[p, 1] + turn[i + 1] * pc[q, 1]
+            w += pc[q, 4]
+            vm = 1.0 if _verdict(w, evenodd) else 0.0
+            wr[i] = w
+            turn[i] = int(vl - vm)
+            turn[i + 1] = int(vm - vr)
+            act[i] = q
+            act[i + 1] = p
+            pos[q] = i
+            pos[p] = i + 1
+            al += turn[i] * pc[q, 0] + turn[i + 1] * pc[p, 0]
+            be += turn[i] * pc[q, 1] + turn[i + 1] * pc[p, 1]
+            if hn + 2 > heap.shape[0]:
+                hn = _refill(pc, act, na, y, heap)
+                continue
+            if i > 0:
+                yc = _cross_y(pc, act[i - 1], q, y)
+                if yc < 2.0:
+                    hn = _push(heap, hn, yc, act[i - 1], q)
+            if i + 2 < na:
+                yc = _cross_y(pc, p, act[i + 2], y)
+                if yc < 2.0:
+                    hn = _push(heap, hn, yc, p, act[i + 2])
+        area += (ny - y) * (al + be * 0.5 * (y + ny))
+        y = ny
+        if y >= 1.0:
+            return area, acc
+
+
+@kernel
+def _resolve_group(pieces, k, wind, row, col0, col1, width, evenodd, cells, n, cut, col, colp,
+                   count, fw, iw, pc, heap):
+    """Correction cells (module notes) of one group: pieces[:k] its pieces,
+    ``wind`` the winding on its left, columns col0 to col1; ``cut`` to
+    ``heap`` are work buffers, big enough (see _work).  Returns (cells, n)."""
+    _by_column(pieces, k, col0, col1, cut, col, colp, count)
+    if n + col1 - col0 + 1 > cells.shape[0]:
+        grown = np.empty((2 * (n + col1 - col0 + 1) + 64, 4))
         grown[:n] = cells[:n]
         cells = grown
-    n = _put_shift(cells, n, col0, row, (1.0 if _verdict(wind, evenodd) else 0.0) - wind)
+    pb = 0
     for c in range(col1 - col0 + 1):
         a, b = count[c], count[c + 1]
-        if a == b and pb == 0:
-            continue
-        events, e = _events(colp, a, b, fw[2], pb, events)
-        if n + (b - a) * e + 4 > cells.shape[0]:
-            grown = np.empty((2 * (n + (b - a) * e) + 64, 4))
-            grown[:n] = cells[:n]
-            cells = grown
-        # The column's pieces by start; the active ones kept in x order from
-        # one sub-strip to the next (an order changes only where pieces cross).
-        for p in range(a, b):
-            starts_y[p - a] = colp[p, 1]
-            by_start[p - a] = p
-        _sort_by(starts_y, by_start, b - a)
-        nxt = 0
-        active = 0
-        for s in range(e - 1):
-            y0 = events[s]
-            y1 = events[s + 1]
-            if y1 - y0 <= 1e-12:
-                continue
-            ym = 0.5 * (y0 + y1)
-            kept = 0
-            for t in range(active):
-                if colp[ids[t], 3] >= ym:
-                    ids[kept] = ids[t]
-                    kept += 1
-            active = kept
-            while nxt < b - a and starts_y[nxt] <= ym:
-                p = by_start[nxt]
-                nxt += 1
-                if colp[p, 3] >= ym and colp[p, 3] > colp[p, 1]:
-                    ids[active] = p
-                    active += 1
-            for t in range(active):
-                xs[t] = _piece_x(colp, ids[t], ym)
-            _sort_by(xs, ids, active)
-            w = wind + _profile_at(fw, pb, ym)
-            inside = _verdict(w, evenodd)
-            for t in range(active):
-                p = ids[t]
-                w += colp[p, 4]
-                now = _verdict(w, evenodd)
-                if now != inside:
-                    n = _row_piece(_piece_x(colp, p, y0), y0, _piece_x(colp, p, y1), y1, row,
-                                   1.0 if now else -1.0, width, cells, n)
-                inside = now
+        x = float(col0 + c)
+        if (a < b or pb > 0) and x < width:
+            area, acc = _column_area(colp, a, b, x, float(wind), fw[2], fw[3], pb, evenodd, pc,
+                                     iw, fw[6:], heap)
+            if abs(apply_fill_rule(acc, evenodd) - area) > ROUNDING:
+                cells[n, 0] = x
+                cells[n, 1] = row
+                cells[n, 2] = 0.0
+                cells[n, 3] = area - acc
+                n += 1
         pb = _profile_add(fw, pb, colp, a, b)
-    for p in range(k):
-        n = _row_piece(pieces[p, 0], pieces[p, 1], pieces[p, 2], pieces[p, 3], row,
-                       -pieces[p, 4], width, cells, n)
-    if col1 + 1.0 < width:
-        out = 1.0 if _verdict(wind_out, evenodd) else 0.0
-        n = _put_shift(cells, n, col1 + 1.0, row, wind_out - out)
-    return cells, n, events
+    return cells, n
 
 
 @kernel
-def _work(pieces, k, col0, col1, cut, col, colp, count, fw, iw):
+def _work(pieces, k, col0, col1, cut, col, colp, count, fw, iw, pc, heap):
     """The work buffers of _resolve_group, grown to fit this group."""
     rows = 4
     for p in range(k):
@@ -358,10 +481,11 @@ def _work(pieces, k, col0, col1, cut, col, colp, count, fw, iw):
         cut = np.empty((size, 5))
         colp = np.empty((size, 5))
         col = np.empty(size, dtype=np.int64)
+        pc = np.empty((size, 5))
+        iw = np.empty((5, size), dtype=np.int64)
+        heap = np.empty((4 * size + 4, 3))
     if col1 - col0 + 2 > count.shape[0]:
         count = np.empty(max(col1 - col0 + 2, 2 * count.shape[0]), dtype=np.int64)
     if 2 * rows + 4 > fw.shape[1]:
-        size = max(2 * rows + 4, 2 * fw.shape[1])
-        fw = np.empty((6, size))
-        iw = np.empty((2, size), dtype=np.int64)
-    return cut, col, colp, count, fw, iw
+        fw = np.empty((9, max(2 * rows + 4, 2 * fw.shape[1])))
+    return cut, col, colp, count, fw, iw, pc, heap
