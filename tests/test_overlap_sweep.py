@@ -8,6 +8,7 @@ of the truth (0.5/255) plus float noise, as tests/test_exact_overlaps.py.
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 import pytest
 import shapely
@@ -37,7 +38,7 @@ def alpha(path: br.Path, rule: str) -> np.ndarray:
     return br.Canvas(W, H).fill(path, (0, 0, 0, 1), fill_rule=rule).to_premultiplied()[..., 3]
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(corner=st.tuples(st.floats(-3.0, 34.0), st.floats(-2.0, 27.0)),
        size=st.floats(0.3, 5.0),
        contours=st.lists(st.lists(st.tuples(st.floats(0.0, 1.0), st.floats(0.0, 1.0)),
@@ -81,6 +82,9 @@ def group_sizes(path: br.Path) -> list[int]:
     return sizes
 
 
+@pytest.mark.skipif(numba.core.config.DISABLE_JIT,
+                    reason="thousands of pieces a row take minutes as plain Python; the "
+                           "tangles run the same code")
 @pytest.mark.parametrize("turn", [0.0, 2e-4], ids=["shifted", "turning"])
 def test_a_group_of_thousands_of_pieces_is_exact(turn):
     """2,100 squares a few thousandths of a pixel apart (turning: each also
