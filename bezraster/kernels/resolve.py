@@ -1,0 +1,491 @@
+"""The resolution of a group of exact.py (its module notes): the exact area
+of the filled region in each of the group's pixels, as correction cells.
+
+Resolving a group
+-----------------
+The group's pieces (its chains' edges clipped to the row, as scan.py clips
+them) are cut at every integer x into pieces within one pixel column.  The
+winding entering column c from the left is the group's W plus the steps the
+pieces of columns left of c make (a short profile in y), so each pixel is
+resolved from its own pieces alone.
+
+In a pixel, a sweep from the row's top to its bottom keeps the pieces that
+reach the current height in x order.  Between two events (a piece starting
+or ending, a step of the entering winding, two neighbouring pieces
+crossing) the order is fixed, so the filled length of the horizontal line,
+sum(verdict left - verdict right) x over the pieces plus the verdict at the
+pixel's right side, is linear in y (x is linear along a piece) and is
+integrated exactly.  A crossing swaps two neighbours: only the winding
+between them changes, so its cost is constant (Bentley-Ottmann: crossings
+of neighbours only, from a heap); a start or end rebuilds the order, which
+is almost sorted already.  A pixel of k pieces with X crossings costs
+about k times its starts and ends plus X log k, not the k^2 pair tests and
+k (k + X) re-sorts of cutting it into sub-strips.  No group is too big: the
+buffers hold the group's pieces once (a few per piece), and big batches of
+starts are sorted by np.argsort.
+
+Each pixel whose accumulated value (the group's W, the entering profile and
+its pieces' cells, recomputed here from the same pieces) does not already
+give its exact area gets one cell of no cover whose area is the difference:
+the running value right of the pixel is untouched, so pixels right of the
+group see exactly what accumulation gave them.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._jit import kernel
+from .scan import _row_piece, _x_at, apply_fill_rule, downward
+
+#: A pixel whose accumulated coverage is within this of its exact area gets
+#: no correction: the two differ by the rounding of their sums only.
+ROUNDING = 1e-12
+
+#: A start of more pieces than this at one height sorts them by np.argsort
+#: rather than by insertion (a group of thousands of pieces through a row).
+INSERTION_MAX = 32
+
+
+@kernel
+def _row_pieces(x0, y0, x1, y1, row, width, pieces, n):
+    """The part of an edge in pixel row ``row``, clipped as scan.add_edge clips
+    (cut at x = 0 and x = width; left of 0 moved onto it, right of width
+    dropped), as pieces (xa, ya, xb, yb, sign) with row-local ya < yb."""
+    if y0 == y1:
+        return n
+    x0, y0, x1, y1, sign = downward(x0, y0, x1, y1)
+    lo = max(y0, row)
+    hi = min(y1, row + 1.0)
+    if hi <= lo:
+        return n
+    ca = hi
+    cb = hi
+    if x0 * x1 < 0.0:
+        ca = min(max(y0 + (y1 - y0) * ((0.0 - x0) / (x1 - x0)), lo), hi)
+    if (x0 - width) * (x1 - width) < 0.0:
+        cb = min(max(y0 + (y1 - y0) * ((width - x0) / (x1 - x0)), lo), hi)
+    if cb < ca:
+        ca, cb = cb, ca
+    ya = lo
+    for yb in (ca, cb, hi):
+        if yb <= ya:
+            continue
+        xa = _x_at(x0, y0, x1, y1, ya)
+        xb = _x_at(x0, y0, x1, y1, yb)
+        xm = 0.5 * (xa + xb)
+        if xm < width:
+            if xm <= 0.0:
+                xa = xb = 0.0
+            if n < pieces.shape[0]:
+                pieces[n, 0] = min(max(xa, 0.0), width)
+                pieces[n, 1] = ya - row
+                pieces[n, 2] = min(max(xb, 0.0), width)
+                pieces[n, 3] = yb - row
+                pieces[n, 4] = sign
+            n += 1
+        ya = yb
+    return n
+
+
+@kernel(inline=True)
+def _verdict(w, evenodd):
+    """The fill rule on a winding number (a whole number: sums of +-1)."""
+    if evenodd:
+        return (int(w) & 1) == 1
+    return w != 0.0
+
+
+@kernel(inline=True)
+def _sort_by(keys, values, m):
+    """Sort keys[:m] ascending, carrying values[:m]; insertion sort, as the
+    orders change little from one sub-strip to the next."""
+    for i in range(1, m):
+        k = keys[i]
+        v = values[i]
+        j = i - 1
+        while j >= 0 and keys[j] > k:
+            keys[j + 1] = keys[j]
+            values[j + 1] = values[j]
+            j -= 1
+        keys[j + 1] = k
+        values[j + 1] = v
+
+
+@kernel(inline=True)
+def _put_cut(cut, col, m, xa, ya, xb, yb, sign):
+    if yb > ya:
+        cut[m, 0], cut[m, 1], cut[m, 2], cut[m, 3], cut[m, 4] = xa, ya, xb, yb, sign
+        col[m] = int(math.floor(0.5 * (xa + xb)))
+        m += 1
+    return m
+
+
+@kernel
+def _by_column(pieces, k, col0, col1, cut, col, out, count):
+    """The pieces cut at every integer x into pieces within one pixel column,
+    into out[:m], column c's being out[count[c - col0]:count[c - col0 + 1]]
+    (a piece's column is that of its middle, as scan._row_piece assigns it);
+    ``cut`` and ``col`` are scratch.  The buffers must hold sum(|dx| + 2)
+    rows and col1 - col0 + 2 columns.  Returns m."""
+    m = 0
+    for p in range(k):
+        xa, ya, xb, yb, sign = pieces[p, 0], pieces[p, 1], pieces[p, 2], pieces[p, 3], pieces[p, 4]
+        x0, y0 = xa, ya
+        if xb > xa:
+            x = math.floor(xa) + 1.0
+            while x < xb:
+                y = min(max(ya + (yb - ya) * ((x - xa) / (xb - xa)), y0), yb)
+                m = _put_cut(cut, col, m, x0, y0, x, y, sign)
+                x0, y0 = x, y
+                x += 1.0
+        elif xb < xa:
+            x = math.ceil(xa) - 1.0
+            while x > xb:
+                y = min(max(ya + (yb - ya) * ((x - xa) / (xb - xa)), y0), yb)
+                m = _put_cut(cut, col, m, x0, y0, x, y, sign)
+                x0, y0 = x, y
+                x -= 1.0
+        m = _put_cut(cut, col, m, x0, y0, xb, yb, sign)
+    columns = col1 - col0 + 1
+    count[:columns + 1] = 0
+    for i in range(m):
+        count[min(max(col[i], col0), col1) - col0 + 1] += 1
+    for c in range(columns):
+        count[c + 1] += count[c]
+    for i in range(m):  # a counting sort by column, using col as the fill pointers
+        col[i] = min(max(col[i], col0), col1) - col0
+    for i in range(m):
+        c = col[i]
+        out[count[c]] = cut[i]
+        count[c] += 1
+    for c in range(columns, 0, -1):  # count[c] now ends column c: shift back to starts
+        count[c] = count[c - 1]
+    count[0] = 0
+    return m
+
+
+@kernel
+def _profile_add(fw, pb, pieces, a, b):
+    """The winding steps entering the next column: the current ones (fw[2]
+    the heights, fw[3] the value from each on, 0 before the first) plus the
+    pieces pieces[a:b] (their sign over their height), merged, in place;
+    fw[4] and fw[5] are scratch.  Returns the new count."""
+    ys, dv = fw[4], fw[5]
+    m = 0
+    for p in range(a, b):
+        ys[m], dv[m] = pieces[p, 1], pieces[p, 4]
+        ys[m + 1], dv[m + 1] = pieces[p, 3], -pieces[p, 4]
+        m += 2
+    _sort_by(ys, dv, m)
+    prof_y, prof_v = fw[2], fw[3]
+    # Merge the old steps (deltas from prof_v) and the new ones, from the end
+    # of the buffers (they hold 2 (b - a) + pb more) so nothing is overwritten.
+    total = pb + m
+    i = pb - 1
+    j = m - 1
+    t = total - 1
+    while t >= 0:
+        if j < 0 or (i >= 0 and prof_y[i] >= ys[j]):
+            prof_y[t] = prof_y[i]
+            prof_v[t] = prof_v[i] - (prof_v[i - 1] if i > 0 else 0.0)
+            i -= 1
+        else:
+            prof_y[t] = ys[j]
+            prof_v[t] = dv[j]
+            j -= 1
+        t -= 1
+    # Deltas to values, equal heights merged, steps of no change dropped.
+    out = 0
+    value = 0.0
+    t = 0
+    while t < total:
+        y = prof_y[t]
+        while t < total and prof_y[t] == y:
+            value += prof_v[t]
+            t += 1
+        if value != (prof_v[out - 1] if out > 0 else 0.0):
+            prof_y[out] = y
+            prof_v[out] = value
+            out += 1
+    return out
+
+
+@kernel
+def _cross_y(pc, p, q, y):
+    """The height in [y, hi) where piece p, left of piece q at y, and q swap
+    (hi the first of their ends), y when they are out of order already
+    (rounding), inf when they do not swap.  pc rows: x = pc[0] + pc[1] y."""
+    hi = min(pc[p, 3], pc[q, 3])
+    db = (pc[p, 0] + pc[p, 1] * hi) - (pc[q, 0] + pc[q, 1] * hi)
+    if not db > 0.0:
+        return math.inf
+    da = (pc[p, 0] + pc[p, 1] * y) - (pc[q, 0] + pc[q, 1] * y)
+    if da >= 0.0:
+        return y
+    return y + (hi - y) * (-da / (db - da))
+
+
+@kernel
+def _push(heap, hn, y, p, q):
+    """Add (y, p, q) to the binary min-heap heap[:hn] (rows y, p, q)."""
+    i = hn
+    while i > 0:
+        up = (i - 1) >> 1
+        if heap[up, 0] <= y:
+            break
+        heap[i, 0], heap[i, 1], heap[i, 2] = heap[up, 0], heap[up, 1], heap[up, 2]
+        i = up
+    heap[i, 0], heap[i, 1], heap[i, 2] = y, p, q
+    return hn + 1
+
+
+@kernel
+def _pop(heap, hn):
+    """Remove the least row of heap[:hn]; returns the new count."""
+    n = hn - 1
+    y, p, q = heap[n, 0], heap[n, 1], heap[n, 2]
+    i = 0
+    while True:
+        c = 2 * i + 1
+        if c >= n:
+            break
+        if c + 1 < n and heap[c + 1, 0] < heap[c, 0]:
+            c += 1
+        if heap[c, 0] >= y:
+            break
+        heap[i, 0], heap[i, 1], heap[i, 2] = heap[c, 0], heap[c, 1], heap[c, 2]
+        i = c
+    heap[i, 0], heap[i, 1], heap[i, 2] = y, p, q
+    return n
+
+
+@kernel
+def _refill(pc, act, na, y, heap):
+    """The heap of the crossings of the pieces now neighbours only (its
+    stale rows dropped when it is full)."""
+    hn = 0
+    for t in range(na - 1):
+        yc = _cross_y(pc, act[t], act[t + 1], y)
+        if yc < 2.0:
+            hn = _push(heap, hn, yc, act[t], act[t + 1])
+    return hn
+
+
+@kernel
+def _column_area(colp, a, b, c, wind, prof_y, prof_v, pb, evenodd, pc, iw, fw, heap):
+    """(exact filled area, accumulated value) of the pixel of column c whose
+    pieces are colp[a:b], the winding entering it wind plus the profile
+    prof_y[:pb], prof_v[:pb] (module notes).  pc (k, 5), iw (5, k), fw (3, k)
+    and heap (> 4 k, 3) are work buffers."""
+    k = b - a
+    acc = wind
+    sy = fw[0]
+    starts = iw[0]
+    for j in range(k):
+        p = a + j
+        xa = colp[p, 0] - c
+        xb = colp[p, 2] - c
+        ya = colp[p, 1]
+        yb = colp[p, 3]
+        dy = yb - ya
+        m = (xb - xa) / dy if dy > 0.0 else 0.0
+        pc[j, 0] = xa - m * ya
+        pc[j, 1] = m
+        pc[j, 2] = ya
+        pc[j, 3] = yb
+        pc[j, 4] = colp[p, 4]
+        acc += colp[p, 4] * dy * (1.0 - 0.5 * (xa + xb))  # its cell's area, as scan.py's
+        sy[j] = ya
+        starts[j] = j
+    y0 = 0.0
+    v0 = 0.0
+    for i in range(pb):
+        acc += v0 * (prof_y[i] - y0)
+        y0 = prof_y[i]
+        v0 = prof_v[i]
+    acc += v0 * (1.0 - y0)
+    if k > INSERTION_MAX:
+        by = np.argsort(sy[:k], kind="mergesort")
+        for j in range(k):
+            starts[j] = by[j]
+            sy[j] = pc[by[j], 2]
+    else:
+        _sort_by(sy, starts, k)
+    act, pos, right = iw[1], iw[2], iw[3]  # x order, place in it, right neighbour
+    turn = iw[4]  # verdict left of act[t] minus right of it
+    wr, key = fw[1], fw[2]  # winding right of act[t], sort keys
+    na = 0
+    nxt = 0
+    ip = 0
+    wl = wind
+    y = 0.0
+    area = 0.0
+    al = 0.0  # filled length = al + be y
+    be = 0.0
+    hn = 0
+    while True:
+        # Rebuild at y: ended pieces out, starting ones in, by x at y.
+        for t in range(na - 1):
+            right[act[t]] = act[t + 1]
+        if na > 0:
+            right[act[na - 1]] = -1
+        kept = 0
+        for t in range(na):
+            if pc[act[t], 3] > y:
+                act[kept] = act[t]
+                kept += 1
+        na = kept
+        first_new = na
+        while nxt < k and sy[nxt] <= y:
+            j = starts[nxt]
+            nxt += 1
+            if pc[j, 3] > y and pc[j, 3] > pc[j, 2]:
+                act[na] = j
+                right[j] = -2
+                na += 1
+        while ip < pb and prof_y[ip] <= y:
+            wl = wind + prof_v[ip]
+            ip += 1
+        for t in range(na):
+            key[t] = pc[act[t], 0] + pc[act[t], 1] * y
+        if na - first_new > INSERTION_MAX:
+            by = np.argsort(key[:na], kind="mergesort")
+            moved = act[by]
+            for t in range(na):
+                act[t] = moved[t]
+        else:
+            for i in range(first_new, na):  # insertion: the kept ones are in order
+                kx = key[i]
+                v = act[i]
+                j = i - 1
+                while j >= 0 and (key[j] > kx or (key[j] == kx and pc[act[j], 1] > pc[v, 1])):
+                    key[j + 1] = key[j]
+                    act[j + 1] = act[j]
+                    j -= 1
+                key[j + 1] = kx
+                act[j + 1] = v
+        w = wl
+        vin = 1.0 if _verdict(w, evenodd) else 0.0
+        al = 0.0
+        be = 0.0
+        ny = 1.0
+        for t in range(na):
+            j = act[t]
+            pos[j] = t
+            w += pc[j, 4]
+            wr[t] = w
+            vout = 1.0 if _verdict(w, evenodd) else 0.0
+            turn[t] = int(vin - vout)
+            al += (vin - vout) * pc[j, 0]
+            be += (vin - vout) * pc[j, 1]
+            vin = vout
+            ny = min(ny, pc[j, 3])
+        al += vin
+        if nxt < k:
+            ny = min(ny, sy[nxt])
+        if ip < pb:
+            ny = min(ny, prof_y[ip])
+        if hn + na > heap.shape[0]:
+            hn = 0
+            for t in range(na):
+                right[act[t]] = -2
+        for t in range(na - 1):  # pairs that were not neighbours before
+            if right[act[t]] != act[t + 1]:
+                yc = _cross_y(pc, act[t], act[t + 1], y)
+                if yc < 2.0:
+                    hn = _push(heap, hn, yc, act[t], act[t + 1])
+        # Crossings of neighbours before the next start or end.
+        while hn > 0 and heap[0, 0] < ny:
+            yc = heap[0, 0]
+            p = int(heap[0, 1])
+            q = int(heap[0, 2])
+            hn = _pop(heap, hn)
+            i = pos[p]
+            if i + 1 >= na or act[i] != p or act[i + 1] != q:
+                continue  # stale: no longer neighbours
+            yc = max(yc, y)
+            area += (yc - y) * (al + be * 0.5 * (y + yc))
+            y = yc
+            w = wr[i - 1] if i > 0 else wl
+            vl = 1.0 if _verdict(w, evenodd) else 0.0
+            vr = 1.0 if _verdict(wr[i + 1], evenodd) else 0.0
+            al -= turn[i] * pc[p, 0] + turn[i + 1] * pc[q, 0]
+            be -= turn[i] * pc[p, 1] + turn[i + 1] * pc[q, 1]
+            w += pc[q, 4]
+            vm = 1.0 if _verdict(w, evenodd) else 0.0
+            wr[i] = w
+            turn[i] = int(vl - vm)
+            turn[i + 1] = int(vm - vr)
+            act[i] = q
+            act[i + 1] = p
+            pos[q] = i
+            pos[p] = i + 1
+            al += turn[i] * pc[q, 0] + turn[i + 1] * pc[p, 0]
+            be += turn[i] * pc[q, 1] + turn[i + 1] * pc[p, 1]
+            if hn + 2 > heap.shape[0]:
+                hn = _refill(pc, act, na, y, heap)
+                continue
+            if i > 0:
+                yc = _cross_y(pc, act[i - 1], q, y)
+                if yc < 2.0:
+                    hn = _push(heap, hn, yc, act[i - 1], q)
+            if i + 2 < na:
+                yc = _cross_y(pc, p, act[i + 2], y)
+                if yc < 2.0:
+                    hn = _push(heap, hn, yc, p, act[i + 2])
+        area += (ny - y) * (al + be * 0.5 * (y + ny))
+        y = ny
+        if y >= 1.0:
+            return area, acc
+
+
+@kernel
+def _resolve_group(pieces, k, wind, row, col0, col1, width, evenodd, cells, n, cut, col, colp,
+                   count, fw, iw, pc, heap):
+    """Correction cells (module notes) of one group: pieces[:k] its pieces,
+    ``wind`` the winding on its left, columns col0 to col1; ``cut`` to
+    ``heap`` are work buffers, big enough (see _work).  Returns (cells, n)."""
+    _by_column(pieces, k, col0, col1, cut, col, colp, count)
+    if n + col1 - col0 + 1 > cells.shape[0]:
+        grown = np.empty((2 * (n + col1 - col0 + 1) + 64, 4))
+        grown[:n] = cells[:n]
+        cells = grown
+    pb = 0
+    for c in range(col1 - col0 + 1):
+        a, b = count[c], count[c + 1]
+        x = float(col0 + c)
+        if (a < b or pb > 0) and x < width:
+            area, acc = _column_area(colp, a, b, x, float(wind), fw[2], fw[3], pb, evenodd, pc,
+                                     iw, fw[6:], heap)
+            if abs(apply_fill_rule(acc, evenodd) - area) > ROUNDING:
+                cells[n, 0] = x
+                cells[n, 1] = row
+                cells[n, 2] = 0.0
+                cells[n, 3] = area - acc
+                n += 1
+        pb = _profile_add(fw, pb, colp, a, b)
+    return cells, n
+
+
+@kernel
+def _work(pieces, k, col0, col1, cut, col, colp, count, fw, iw, pc, heap):
+    """The work buffers of _resolve_group, grown to fit this group."""
+    rows = 4
+    for p in range(k):
+        rows += int(abs(pieces[p, 2] - pieces[p, 0])) + 2
+    if rows > cut.shape[0]:
+        size = max(rows, 2 * cut.shape[0])
+        cut = np.empty((size, 5))
+        colp = np.empty((size, 5))
+        col = np.empty(size, dtype=np.int64)
+        pc = np.empty((size, 5))
+        iw = np.empty((5, size), dtype=np.int64)
+        heap = np.empty((4 * size + 4, 3))
+    if col1 - col0 + 2 > count.shape[0]:
+        count = np.empty(max(col1 - col0 + 2, 2 * count.shape[0]), dtype=np.int64)
+    if 2 * rows + 4 > fw.shape[1]:
+        fw = np.empty((9, max(2 * rows + 4, 2 * fw.shape[1])))
+    return cut, col, colp, count, fw, iw, pc, heap
