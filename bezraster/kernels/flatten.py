@@ -651,25 +651,30 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             out[n, 0] = x
             out[n, 1] = y
             n += 1
-        elif verb == 2:
-            qx, qy = points[p, 0], points[p, 1]
-            x, y = points[p + 1, 0], points[p + 1, 1]
-            p += 2
-            n = split_cubic(cx, cy, (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0,
-                            (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0, x, y, tol, clip,
-                            stack, out, n, axes, cuts, lengths, shift,
-                            (loose[0], loose[1], ends, loose[3]))
-        elif verb == 3:
-            x, y = points[p + 2, 0], points[p + 2, 1]
-            x1, y1, x2, y2 = points[p, 0], points[p, 1], points[p + 1, 0], points[p + 1, 1]
-            t = cusp_parameter(cx, cy, x1, y1, x2, y2, x, y) if want else -1.0
+        elif verb == 2 or verb == 3:
+            if verb == 2:  # as its degree-elevated cubic (flatten_quad)
+                qx, qy = points[p, 0], points[p, 1]
+                x, y = points[p + 1, 0], points[p + 1, 1]
+                x1, y1 = (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0
+                x2, y2 = (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0
+                p += 2
+            else:
+                x, y = points[p + 2, 0], points[p + 2, 1]
+                x1, y1, x2, y2 = points[p, 0], points[p, 1], points[p + 1, 0], points[p + 1, 1]
+                p += 3
+            t = cusp_parameter(cx, cy, x1, y1, x2, y2, x, y) if want and verb == 3 else -1.0
             if t > 0.0:  # flatten the two halves; the cusp's vertex is marked 2
                 n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, clip, stack, out, n,
                                  axes, cuts, corner, lengths, shift, loose)
+            elif axes.shape[0] == 0:
+                # split_cubic would cut nowhere: calling flatten_cubic directly
+                # saves a call that increments and decrements the reference
+                # counts of its eight arrays (a quarter of a glyph's flattening).
+                n = flatten_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, clip, stack, out, n,
+                                  lengths, shift, (loose[0], loose[1], ends, loose[3]))
             else:
                 n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, clip, stack, out, n, axes,
                                 cuts, lengths, shift, (loose[0], loose[1], ends, loose[3]))
-            p += 3
         else:  # a Bezier of degree `verb` >= 4
             k = int(verb) + 1
             xs = np.empty(k)
