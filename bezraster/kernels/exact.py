@@ -130,18 +130,20 @@ def monotone_chains(verts, starts):
         if m < 2:
             continue
         # The first edge whose direction differs from the last nonzero one
-        # before it (cyclically).
+        # before it (cyclically).  (Indices wrap by a test, not by % m: a
+        # division per edge was most of this pass.)
         last = 0
-        for j in range(m):
-            d = _direction(verts[a + (j + 1) % m, 1] - verts[a + j, 1])
+        for j in range(m - 1, -1, -1):
+            d = _direction(verts[a + (j + 1 if j + 1 < m else 0), 1] - verts[a + j, 1])
             if d != 0:
                 last = d
+                break
         if last == 0:
             continue
         first = -1
         prev = last
         for j in range(m):
-            d = _direction(verts[a + (j + 1) % m, 1] - verts[a + j, 1])
+            d = _direction(verts[a + (j + 1 if j + 1 < m else 0), 1] - verts[a + j, 1])
             if d != 0 and d != prev:
                 first = j
                 break
@@ -153,8 +155,8 @@ def monotone_chains(verts, starts):
         count = 0
         start = first
         for t in range(m):
-            j = (first + t) % m
-            d = _direction(verts[a + (j + 1) % m, 1] - verts[a + j, 1])
+            j = first + t if first + t < m else first + t - m
+            d = _direction(verts[a + (j + 1 if j + 1 < m else 0), 1] - verts[a + j, 1])
             if d != 0 and d != sign and count > 0:
                 chains[k, 0], chains[k, 1], chains[k, 2] = a, m, start
                 chains[k, 3], chains[k, 4] = count, sign
@@ -217,8 +219,12 @@ def chain_entries(verts, chains, row_lo, row_hi):
     n = 0
     for c in range(chains.shape[0]):
         sign = float(chains[c, _SIGN])
-        for j in range(chains[c, _EDGES]):
-            p, q = _edge_ends(verts, chains, c, j)
+        a = chains[c, _CONTOUR]
+        end = a + chains[c, _LENGTH]
+        q = a + chains[c, _FIRST]
+        for j in range(chains[c, _EDGES]):  # edge j runs from vertex p to q
+            p = q
+            q = p + 1 if p + 1 < end else a
             x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
             if y0 == y1:  # horizontal: its row, unless on a row boundary (then in neither)
                 if row_lo <= y0 < row_hi and y0 != math.floor(y0):
@@ -259,9 +265,11 @@ def _rows_order(entries, width):
     the entries plus the rows and columns spanned (np.argsort per row cost
     more than making the entries, on a page of text)."""
     n = entries.shape[0]
-    keep = np.empty(n, dtype=np.int64)
-    ck = np.empty(n, dtype=np.int32)
-    rk = np.empty(n, dtype=np.int32)
+    # Two allocations, carved into the work arrays (each allocation costs
+    # about as much as sorting a glyph's 30 entries).
+    buf = np.empty(5 * n, dtype=np.int64)
+    keep, ck, rk = buf[:n], buf[n:2 * n], buf[2 * n:3 * n]
+    by_col, order = buf[3 * n:4 * n], buf[4 * n:]  # positions in keep
     m = 0
     r0 = 1 << 62
     r1 = -1
@@ -282,23 +290,23 @@ def _rows_order(entries, width):
             c1 = max(c1, c)
     if m == 0:
         return keep[:0], np.zeros(1, dtype=np.int64), 0
-    col_start = np.zeros(c1 - c0 + 2, dtype=np.int64)
+    counts = np.zeros((c1 - c0 + 2) + 2 * (r1 - r0 + 2), dtype=np.int64)
+    col_start = counts[:c1 - c0 + 2]
+    row_start = counts[c1 - c0 + 2:c1 - c0 + r1 - r0 + 4]
+    fill = counts[c1 - c0 + r1 - r0 + 4:]
     for t in range(m):
         col_start[ck[t] - c0 + 1] += 1
     for c in range(c1 - c0 + 1):
         col_start[c + 1] += col_start[c]
-    by_col = np.empty(m, dtype=np.int64)  # positions in keep
     for t in range(m):
         c = ck[t] - c0
         by_col[col_start[c]] = t
         col_start[c] += 1
-    row_start = np.zeros(r1 - r0 + 2, dtype=np.int64)
     for t in range(m):
         row_start[rk[t] - r0 + 1] += 1
     for r in range(r1 - r0 + 1):
         row_start[r + 1] += row_start[r]
-    fill = row_start[:-1].copy()
-    order = np.empty(m, dtype=np.int64)
+    fill[:] = row_start
     for t in range(m):
         u = by_col[t]
         r = rk[u] - r0
@@ -317,7 +325,7 @@ def _rows_order(entries, width):
         order[k + 1] = u
     for i in range(m):
         order[i] = keep[order[i]]
-    return order, row_start, r0
+    return order[:m], row_start, r0
 
 
 @kernel
@@ -326,8 +334,13 @@ def _breakpoints(verts, chains, entries, e, row, out):
     the row's top and bottom, in the chain's order; returns the count."""
     c = int(entries[e, _CHAIN])
     n = 0
-    for j in range(int(entries[e, _E0]), int(entries[e, _E1]) + 1):
-        p, q = _edge_ends(verts, chains, c, j)
+    j0 = int(entries[e, _E0])
+    q, _ = _edge_ends(verts, chains, c, j0)
+    a = chains[c, _CONTOUR]
+    end = a + chains[c, _LENGTH]
+    for j in range(j0, int(entries[e, _E1]) + 1):  # edge j from vertex p to q
+        p = q
+        q = p + 1 if p + 1 < end else a
         x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
         if y0 == y1 or (row <= min(y0, y1) and max(y0, y1) <= row + 1.0):
             ya, yb = y0, y1  # wholly in the row: no clamping
@@ -915,9 +928,9 @@ def _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd)
     longest = 1
     for i in range(entries.shape[0]):
         longest = max(longest, int(entries[i, _E1] - entries[i, _E0]) + 1)
-    work_a = np.empty((2 * longest + 2, 2))
-    work_b = np.empty((2 * longest + 2, 2))
-    bp = np.empty((ORDERED_MAX_CHAINS, 2 * longest + 2, 2))
+    bp = np.empty((ORDERED_MAX_CHAINS + 2, 2 * longest + 2, 2))  # one allocation for three
+    work_a = bp[ORDERED_MAX_CHAINS]
+    work_b = bp[ORDERED_MAX_CHAINS + 1]
     nb = np.empty(ORDERED_MAX_CHAINS, dtype=np.int64)
     ws = np.empty((5, 2 * ORDERED_MAX_CHAINS + 2))
     groups = np.empty((order.shape[0], 5))  # only the rows written are touched
