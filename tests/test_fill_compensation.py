@@ -122,3 +122,45 @@ def test_corners_stay_put_and_smooth_joins_move_out():
     assert abs(join[1] - 16.0) < TOL and 30.0 < join[0] < 30.0 + TOL * K.FILL_SAGITTA
     plain, _ = K.flatten_fill(verbs, points, TOL, clip, True, (TOL, 1e-9, 0.0, 0.0))
     assert [30.0, 16.0] in plain.tolist()  # the same vertex, unmoved
+
+
+def _loose_count_by_pow(x0, y0, x1, y1, x2, y2, x3, y3, tol, loose):
+    """_loose_count as first written: the cube root by pow."""
+    ux, uy = 3.0 * x1 - 2.0 * x0 - x3, 3.0 * y1 - 2.0 * y0 - y3
+    vx, vy = 3.0 * x2 - x0 - 2.0 * x3, 3.0 * y2 - y0 - 2.0 * y3
+    d2 = (max(ux * ux, vx * vx) + max(uy * uy, vy * vy)) / 16.0
+    if d2 <= tol * tol:
+        return 1
+    l2 = (x3 - x0) ** 2 + (y3 - y0) ** 2
+    if d2 <= loose[0] * loose[0] and d2 * l2 <= loose[1] * loose[1]:
+        return 1
+    ax, ay = x0 - 2.0 * x1 + x2, y0 - 2.0 * y1 + y2
+    bx, by = x1 - 2.0 * x2 + x3, y1 - 2.0 * y2 + y3
+    m = 0.75 * math.sqrt(max(ax * ax + ay * ay, bx * bx + by * by))
+    fine = math.sqrt(m / tol)
+    p = (math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2) + math.sqrt((x2 - x1) ** 2 + (y2 - y1) ** 2)
+         + math.sqrt((x3 - x2) ** 2 + (y3 - y2) ** 2))
+    c = min(fine, max(math.sqrt(m / loose[0]), (m * p / loose[1]) ** (1.0 / 3.0)))
+    return 1000000000 if c > 1e9 else max(1, int(math.ceil(c)))
+
+
+def test_loose_counts_are_the_cube_roots_pow_gives():
+    """_loose_count finds ceil of the cube root by comparing with cubes; the
+    counts (and so the vertices) are those of pow, at every scale."""
+    rng = np.random.default_rng(5)
+    loose = (K.FILL_SAGITTA * TOL, K.FILL_AREA * TOL, 0.0, 1.0)
+    for scale in (0.05, 1.0, 13.0, 300.0, 1e5, 1e9):
+        for pts in rng.uniform(0.0, scale, (4000, 8)):
+            assert (K._loose_count(*pts, TOL, loose)
+                    == _loose_count_by_pow(*pts, TOL, loose)), (scale, pts)
+
+
+def test_cube_comparisons_defer_to_pow_at_a_cube():
+    """Where x is a cube within the margin, _ceil_cbrt_between says 0 (ask
+    pow); just beyond the margin it decides."""
+    assert K._ceil_cbrt_between(27.0, 1.0, 9.0) == 0.0
+    assert K._ceil_cbrt_between(27.0 * (1 + 1e-9), 1.0, 9.0) == 4.0
+    assert K._ceil_cbrt_between(27.0 * (1 - 1e-9), 1.0, 9.0) == 3.0
+    assert K._ceil_cbrt_between(1e6, 1.0, 9.0) == 9.0  # capped by hi
+    assert K._ceil_cbrt_between(2.0, 5.0, 9.0) == 5.0  # raised to lo
+    assert K._ceil_cbrt_between(1e12, 1.0, 1e6) == 0.0  # too many cubes: pow

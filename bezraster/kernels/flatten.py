@@ -128,6 +128,14 @@ def _cubic_is_flat(x0, y0, x1, y1, x2, y2, x3, y3, tol):
 
 
 @kernel
+def _box(clip):
+    """The clip box (xmin, ymin, xmax, ymax) as a tuple: the per-curve kernels
+    take it by value, as an array argument costs each call an atomic
+    increment and decrement of its reference count."""
+    return clip[0], clip[1], clip[2], clip[3]
+
+
+@kernel
 def _box_outside(x0, y0, x1, y1, x2, y2, x3, y3, clip):
     """True when the control points lie wholly beyond one clip edge."""
     return (max(max(x0, x1), max(x2, x3)) < clip[0]
@@ -274,8 +282,37 @@ def _loose_count(x0, y0, x1, y1, x2, y2, x3, y3, tol, loose):
     fine = math.sqrt(m / tol)
     p = (math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2) + math.sqrt((x2 - x1) ** 2 + (y2 - y1) ** 2)
          + math.sqrt((x3 - x2) ** 2 + (y3 - y2) ** 2))
-    c = min(fine, max(math.sqrt(m / loose[0]), (m * p / loose[1]) ** (1.0 / 3.0)))
+    a = math.sqrt(m / loose[0])
+    x = m * p / loose[1]
+    if fine <= 1e6:
+        k = _ceil_cbrt_between(x, math.ceil(a), math.ceil(fine))
+        if k > 0.0:
+            return max(1, int(k))
+    c = min(fine, max(a, x ** (1.0 / 3.0)))
     return 1000000000 if c > 1e9 else max(1, int(math.ceil(c)))
+
+
+@kernel
+def _ceil_cbrt_between(x, lo, hi):
+    """ceil(min(hi, max(lo, b))) for b = x ** (1/3) as pow computes it, lo
+    and hi whole numbers, by comparing x with cubes (pow was a tenth of a
+    glyph's flattening); 0 when a cube is too close to x to tell, or more
+    than a few would be needed (the caller then calls pow).  pow's result
+    is within 1e-13 of the true cube root, far inside the 1e-10 margin."""
+    if lo >= hi:
+        return hi
+    k = lo
+    while k < hi:  # is b > k?
+        if k > lo + 8.0:
+            return 0.0
+        cube = k * k * k
+        if x > cube * (1.0 + 1e-10):
+            k += 1.0
+        elif x < cube * (1.0 - 1e-10):
+            return k
+        else:
+            return 0.0
+    return k
 
 
 @kernel
@@ -429,13 +466,14 @@ def flatten_bezier(xs, ys, tol, clip, out, n, lengths):
         out[n, 1] = ys[1]
         return n + 1
     stack = np.empty((_STACK, 10))
+    box = _box(clip)
     if d == 2:
-        return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n,
+        return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, box, stack, out, n,
                             lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
     if d == 3:
         return flatten_cubic(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], xs[3], ys[3],
-                             tol, clip, stack, out, n, lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
-    return flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
+                             tol, box, stack, out, n, lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
+    return flatten_high_degree(xs, ys, tol, box, out, n, lengths)
 
 
 @kernel
@@ -604,6 +642,7 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
     """
     stack = np.empty((_STACK, 10))
     cuts = np.empty(2 * axes.shape[0] + 2)
+    box = _box(clip)
     n_contours = 0
     n = 0
     p = 0
@@ -664,16 +703,16 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
                 p += 3
             t = cusp_parameter(cx, cy, x1, y1, x2, y2, x, y) if want and verb == 3 else -1.0
             if t > 0.0:  # flatten the two halves; the cusp's vertex is marked 2
-                n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, clip, stack, out, n,
+                n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, box, stack, out, n,
                                  axes, cuts, corner, lengths, shift, loose)
             elif axes.shape[0] == 0:
                 # split_cubic would cut nowhere: calling flatten_cubic directly
                 # saves a call that increments and decrements the reference
                 # counts of its eight arrays (a quarter of a glyph's flattening).
-                n = flatten_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, clip, stack, out, n,
+                n = flatten_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, box, stack, out, n,
                                   lengths, shift, (loose[0], loose[1], ends, loose[3]))
             else:
-                n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, clip, stack, out, n, axes,
+                n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, box, stack, out, n, axes,
                                 cuts, lengths, shift, (loose[0], loose[1], ends, loose[3]))
         else:  # a Bezier of degree `verb` >= 4
             k = int(verb) + 1
@@ -686,7 +725,7 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
                 ys[i] = points[p, 1]
                 p += 1
             x, y = xs[k - 1], ys[k - 1]
-            n = flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
+            n = flatten_high_degree(xs, ys, tol, box, out, n, lengths)
         if n < 0:
             return OVERFLOW, 0
         if want and verb >= 2:
@@ -889,14 +928,16 @@ def flatten_fill(verbs, points, tol, clip, compensate, loose):
     ``compensate``, chords within ``tol`` of the curve moved to keep its
     area ("Fills" in the module notes); without, flatten_path_sized's."""
     starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
-    closed = np.zeros(verbs.shape[0] + 1, dtype=np.uint8)
+    # The arrays a fill does not use, and the shift carry, are views of one
+    # allocation (a glyph's flattening made a dozen allocations).
+    work = np.zeros((2, 4))
+    shift = work[0] if compensate else work[1, :0]
     size = estimate_vertices(verbs, points, tol)
     while True:
         out = np.empty((size, 2))
-        corner = np.zeros(size, dtype=np.uint8)
-        shift = np.zeros(4 if compensate else 0)
-        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
-                                     np.zeros((0, 4)), np.zeros((0, 2)), np.zeros(0), shift,
+        flags = np.zeros(size + verbs.shape[0] + 1, dtype=np.uint8)  # corner, closed
+        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, flags[:size],
+                                     flags[size:], work[:0], out[:0], work[1, :0], shift,
                                      loose)
         if n != OVERFLOW:
             return out[:n], starts[:n_contours + 1]
