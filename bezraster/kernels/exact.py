@@ -918,7 +918,8 @@ def _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd)
     """The groups of every row that cases 1-4 of the module notes do not
     clear, as rows (row, first, last, winding on the left, winding on the
     right) of positions in ``order``; a group of two chains is tried by
-    case 3 before case 5 (cheaper), any other by case 4 first.
+    case 3 before case 5 (cheaper), any other by case 5 first (it clears
+    text's groups; case 4, hatching's).
 
     This is the loop over every entry of the path, so it holds no array that
     it reassigns: numba counts references of such loop-carried arrays at
@@ -950,13 +951,25 @@ def _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd)
                 height_sum += entries[order[i], _HEIGHT]
                 i += 1
             count_in = i - first
-            safe = count_in == 1 or (count_in == 2 and _safe_pair(
-                verts, chains, entries, order[first], order[first + 1], row, work_a, work_b))
-            if not safe and count_in > 2:
-                safe = _safe_strips(verts, chains, entries, order, first, i, row, round(wind))
+            safe = count_in == 1
+            if count_in == 2:
+                # _safe_pair's first verdicts, here: most pairs (a stem's two
+                # sides) are settled by them, and a call with arrays costs
+                # atomic reference counting of each.
+                e, f = order[first], order[first + 1]
+                opposite = (chains[int(entries[e, _CHAIN]), _SIGN]
+                            != chains[int(entries[f, _CHAIN]), _SIGN])
+                safe = opposite and (entries[e, _XMAX] <= entries[f, _XMIN]
+                                     or entries[f, _XMAX] <= entries[e, _XMIN])
+                if opposite and not safe:
+                    safe = _safe_pair(verts, chains, entries, e, f, row, work_a, work_b)
+            # Case 5 before case 4 (either clears a group): it is the one
+            # that clears the groups of text.
             if not safe:
                 safe = _safe_ordered(verts, chains, entries, order, first, i, row,
                                      float(round(wind)), evenodd, bp, nb, ws)
+            if not safe and count_in > 2:
+                safe = _safe_strips(verts, chains, entries, order, first, i, row, round(wind))
             if not safe:
                 groups[g, 0] = row
                 groups[g, 1] = first
