@@ -171,8 +171,8 @@ def _chord_shift(x0, y0, x1, y1, x2, y2, x3, y3, out, carry, row, tol, scale):
     """A cubic piece's chord, row - 1 to row, is emitted: move vertex row -
     1, if movable (carry[3]), by the sum of its two chords' area x outward
     normal x length over the sum of their squared lengths (see "Fills"
-    above), and leave
-    this chord's share for vertex row in ``carry``, marked movable."""
+    above).  Returns the new carry (a 4-tuple): this chord's share for
+    vertex row, marked movable."""
     ax, ay = x1 - x0, y1 - y0
     bx, by = x2 - x0, y2 - y0
     cx, cy = x3 - x0, y3 - y0
@@ -188,13 +188,15 @@ def _chord_shift(x0, y0, x1, y1, x2, y2, x3, y3, out, carry, row, tol, scale):
         w = scale / (carry[2] + l2)
         out[row - 1, 0] += (carry[0] + sx) * w
         out[row - 1, 1] += (carry[1] + sy) * w
-    carry[0], carry[1], carry[2], carry[3] = sx, sy, l2, 1.0
+    return sx, sy, l2, 1.0
 
 
 @kernel
 def _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n, carry, tol, scale):
     """_emit_uniform, each piece's chord compensated (_chord_shift; the
-    piece's controls from its ends' points and derivatives)."""
+    piece's controls from its ends' points and derivatives).  ``carry``:
+    _chord_shift's, a tuple (an array would cost the call reference
+    counting); returns (n, the new carry)."""
     a1x, a1y = 3.0 * (bx - ax), 3.0 * (by - ay)
     a2x, a2y = 3.0 * (cx - 2.0 * bx + ax), 3.0 * (cy - 2.0 * by + ay)
     a3x, a3y = dx - ax + 3.0 * (bx - cx), dy - ay + 3.0 * (by - cy)
@@ -212,11 +214,11 @@ def _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n, carry, tol,
         hy = (a1y + t * (2.0 * a2y + 3.0 * t * a3y)) * step / 3.0
         out[n, 0] = qx
         out[n, 1] = qy
-        _chord_shift(px, py, px + gx, py + gy, qx - hx, qy - hy, qx, qy, out, carry, n, tol,
-                     scale)
+        carry = _chord_shift(px, py, px + gx, py + gy, qx - hx, qy - hy, qx, qy, out, carry, n,
+                             tol, scale)
         n += 1
         px, py, gx, gy = qx, qy, hx, hy
-    return n
+    return n, carry
 
 
 @kernel(inline=True)
@@ -330,6 +332,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
     # Column 9: bit 0, the piece starts at the cubic's start; bit 1, it
     # ends at its end (kept only when compensating).
     compensate = shift.shape[0] > 0
+    # The carry as a tuple while the cubic is flattened (_emit_compensated).
+    carry = (shift[0], shift[1], shift[2], shift[3]) if compensate else (0.0, 0.0, 0.0, 0.0)
     sp = _push(stack, 0, x0, y0, x1, y1, x2, y2, x3, y3, 0.0, loose[2] if compensate else 0.0)
     cap = out.shape[0]
     while sp > 0:
@@ -364,13 +368,12 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
             if n + count > cap:
                 return OVERFLOW
             if compensate and not culled:
-                n = _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n, shift,
-                                      max(tol, loose[0]), loose[3])
+                n, carry = _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n,
+                                             carry, max(tol, loose[0]), loose[3])
                 continue
             if culled:
                 _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol)
-            if compensate:
-                shift[3] = 0.0  # a culled chord's ends stay put
+            carry = (carry[0], carry[1], carry[2], 0.0)  # a culled chord's ends stay put
             n = _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n)
             continue
         # de Casteljau at t = floor(count / 2) / count.
@@ -380,6 +383,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
         # Right piece below the left so that the left comes out first.
         sp = _push(stack, sp, mx, my, vx, vy, cdx, cdy, dx, dy, depth + 1.0, 0.0)
         sp = _push(stack, sp, ax, ay, abx, aby, ux, uy, mx, my, depth + 1.0, 0.0)
+    if compensate:
+        shift[0], shift[1], shift[2], shift[3] = carry
     return n
 
 
@@ -679,7 +684,11 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
         smooth = False
         if compensate and (verb == 2 or verb == 3):
             # Which ends stay put: any but a smooth join of two curves.
-            smooth = _smooth_join(verbs, points, iv, p)
+            k = int(verb)
+            after = verbs[iv + 1] if iv + 1 < verbs.shape[0] else 0
+            smooth = (after == 2 or after == 3) and _same_direction(
+                points[p + k - 2, 0], points[p + k - 2, 1], points[p + k - 1, 0],
+                points[p + k - 1, 1], points[p + k, 0], points[p + k, 1])
             ends = (0.0 if joined else 1.0) + (0.0 if smooth else 2.0)
         joined = smooth
         if verb == 1:
@@ -740,17 +749,13 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
 
 
 @kernel
-@kernel
-def _smooth_join(verbs, points, iv, p):
-    """Whether curve verbs[iv] (its points from p) ends where the next
-    segment, also a curve, starts in the same direction (within
-    SMOOTH_SINE)."""
-    if iv + 1 >= verbs.shape[0] or not (verbs[iv + 1] == 2 or verbs[iv + 1] == 3):
-        return False
-    k = 2 if verbs[iv] == 2 else 3
-    ex, ey = points[p + k - 1, 0], points[p + k - 1, 1]
-    ax, ay = ex - points[p + k - 2, 0], ey - points[p + k - 2, 1]
-    bx, by = points[p + k, 0] - ex, points[p + k, 1] - ey
+def _same_direction(px, py, ex, ey, nx, ny):
+    """Whether P -> E and E -> N point the same way within SMOOTH_SINE: at
+    a join of two curves, P the first's last control point, E its end, N
+    the second's first control point.  (Numbers, not the point array: an
+    array argument costs each call reference counting.)"""
+    ax, ay = ex - px, ey - py
+    bx, by = nx - ex, ny - ey
     cross = ax * by - ay * bx
     return (ax * bx + ay * by > 0.0
             and cross * cross <= SMOOTH_SINE ** 2 * (ax * ax + ay * ay) * (bx * bx + by * by))
@@ -934,6 +939,7 @@ def flatten_fill(verbs, points, tol, clip, compensate, loose):
     shift = work[0] if compensate else work[1, :0]
     size = estimate_vertices(verbs, points, tol)
     while True:
+        work[:] = 0.0
         out = np.empty((size, 2))
         flags = np.zeros(size + verbs.shape[0] + 1, dtype=np.uint8)  # corner, closed
         n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, flags[:size],
