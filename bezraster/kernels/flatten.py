@@ -128,6 +128,14 @@ def _cubic_is_flat(x0, y0, x1, y1, x2, y2, x3, y3, tol):
 
 
 @kernel
+def _box(clip):
+    """The clip box (xmin, ymin, xmax, ymax) as a tuple: the per-curve kernels
+    take it by value, as an array argument costs each call an atomic
+    increment and decrement of its reference count."""
+    return clip[0], clip[1], clip[2], clip[3]
+
+
+@kernel
 def _box_outside(x0, y0, x1, y1, x2, y2, x3, y3, clip):
     """True when the control points lie wholly beyond one clip edge."""
     return (max(max(x0, x1), max(x2, x3)) < clip[0]
@@ -163,8 +171,8 @@ def _chord_shift(x0, y0, x1, y1, x2, y2, x3, y3, out, carry, row, tol, scale):
     """A cubic piece's chord, row - 1 to row, is emitted: move vertex row -
     1, if movable (carry[3]), by the sum of its two chords' area x outward
     normal x length over the sum of their squared lengths (see "Fills"
-    above), and leave
-    this chord's share for vertex row in ``carry``, marked movable."""
+    above).  Returns the new carry (a 4-tuple): this chord's share for
+    vertex row, marked movable."""
     ax, ay = x1 - x0, y1 - y0
     bx, by = x2 - x0, y2 - y0
     cx, cy = x3 - x0, y3 - y0
@@ -180,13 +188,15 @@ def _chord_shift(x0, y0, x1, y1, x2, y2, x3, y3, out, carry, row, tol, scale):
         w = scale / (carry[2] + l2)
         out[row - 1, 0] += (carry[0] + sx) * w
         out[row - 1, 1] += (carry[1] + sy) * w
-    carry[0], carry[1], carry[2], carry[3] = sx, sy, l2, 1.0
+    return sx, sy, l2, 1.0
 
 
 @kernel
 def _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n, carry, tol, scale):
     """_emit_uniform, each piece's chord compensated (_chord_shift; the
-    piece's controls from its ends' points and derivatives)."""
+    piece's controls from its ends' points and derivatives).  ``carry``:
+    _chord_shift's, a tuple (an array would cost the call reference
+    counting); returns (n, the new carry)."""
     a1x, a1y = 3.0 * (bx - ax), 3.0 * (by - ay)
     a2x, a2y = 3.0 * (cx - 2.0 * bx + ax), 3.0 * (cy - 2.0 * by + ay)
     a3x, a3y = dx - ax + 3.0 * (bx - cx), dy - ay + 3.0 * (by - cy)
@@ -204,11 +214,11 @@ def _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n, carry, tol,
         hy = (a1y + t * (2.0 * a2y + 3.0 * t * a3y)) * step / 3.0
         out[n, 0] = qx
         out[n, 1] = qy
-        _chord_shift(px, py, px + gx, py + gy, qx - hx, qy - hy, qx, qy, out, carry, n, tol,
-                     scale)
+        carry = _chord_shift(px, py, px + gx, py + gy, qx - hx, qy - hy, qx, qy, out, carry, n,
+                             tol, scale)
         n += 1
         px, py, gx, gy = qx, qy, hx, hy
-    return n
+    return n, carry
 
 
 @kernel(inline=True)
@@ -274,8 +284,37 @@ def _loose_count(x0, y0, x1, y1, x2, y2, x3, y3, tol, loose):
     fine = math.sqrt(m / tol)
     p = (math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2) + math.sqrt((x2 - x1) ** 2 + (y2 - y1) ** 2)
          + math.sqrt((x3 - x2) ** 2 + (y3 - y2) ** 2))
-    c = min(fine, max(math.sqrt(m / loose[0]), (m * p / loose[1]) ** (1.0 / 3.0)))
+    a = math.sqrt(m / loose[0])
+    x = m * p / loose[1]
+    if fine <= 1e6:
+        k = _ceil_cbrt_between(x, math.ceil(a), math.ceil(fine))
+        if k > 0.0:
+            return max(1, int(k))
+    c = min(fine, max(a, x ** (1.0 / 3.0)))
     return 1000000000 if c > 1e9 else max(1, int(math.ceil(c)))
+
+
+@kernel
+def _ceil_cbrt_between(x, lo, hi):
+    """ceil(min(hi, max(lo, b))) for b = x ** (1/3) as pow computes it, lo
+    and hi whole numbers, by comparing x with cubes (pow was a tenth of a
+    glyph's flattening); 0 when a cube is too close to x to tell, or more
+    than a few would be needed (the caller then calls pow).  pow's result
+    is within 1e-13 of the true cube root, far inside the 1e-10 margin."""
+    if lo >= hi:
+        return hi
+    k = lo
+    while k < hi:  # is b > k?
+        if k > lo + 8.0:
+            return 0.0
+        cube = k * k * k
+        if x > cube * (1.0 + 1e-10):
+            k += 1.0
+        elif x < cube * (1.0 - 1e-10):
+            return k
+        else:
+            return 0.0
+    return k
 
 
 @kernel
@@ -293,6 +332,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
     # Column 9: bit 0, the piece starts at the cubic's start; bit 1, it
     # ends at its end (kept only when compensating).
     compensate = shift.shape[0] > 0
+    # The carry as a tuple while the cubic is flattened (_emit_compensated).
+    carry = (shift[0], shift[1], shift[2], shift[3]) if compensate else (0.0, 0.0, 0.0, 0.0)
     sp = _push(stack, 0, x0, y0, x1, y1, x2, y2, x3, y3, 0.0, loose[2] if compensate else 0.0)
     cap = out.shape[0]
     while sp > 0:
@@ -327,13 +368,12 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
             if n + count > cap:
                 return OVERFLOW
             if compensate and not culled:
-                n = _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n, shift,
-                                      max(tol, loose[0]), loose[3])
+                n, carry = _emit_compensated(ax, ay, bx, by, cx, cy, dx, dy, count, out, n,
+                                             carry, max(tol, loose[0]), loose[3])
                 continue
             if culled:
                 _culled_length(lengths, n, ax, ay, bx, by, cx, cy, dx, dy, tol)
-            if compensate:
-                shift[3] = 0.0  # a culled chord's ends stay put
+            carry = (carry[0], carry[1], carry[2], 0.0)  # a culled chord's ends stay put
             n = _emit_uniform(ax, ay, bx, by, cx, cy, dx, dy, count, out, n)
             continue
         # de Casteljau at t = floor(count / 2) / count.
@@ -343,6 +383,8 @@ def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, leng
         # Right piece below the left so that the left comes out first.
         sp = _push(stack, sp, mx, my, vx, vy, cdx, cdy, dx, dy, depth + 1.0, 0.0)
         sp = _push(stack, sp, ax, ay, abx, aby, ux, uy, mx, my, depth + 1.0, 0.0)
+    if compensate:
+        shift[0], shift[1], shift[2], shift[3] = carry
     return n
 
 
@@ -429,13 +471,14 @@ def flatten_bezier(xs, ys, tol, clip, out, n, lengths):
         out[n, 1] = ys[1]
         return n + 1
     stack = np.empty((_STACK, 10))
+    box = _box(clip)
     if d == 2:
-        return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, clip, stack, out, n,
+        return flatten_quad(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], tol, box, stack, out, n,
                             lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
     if d == 3:
         return flatten_cubic(xs[0], ys[0], xs[1], ys[1], xs[2], ys[2], xs[3], ys[3],
-                             tol, clip, stack, out, n, lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
-    return flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
+                             tol, box, stack, out, n, lengths, np.zeros(0), (tol, 0.0, 0.0, 0.0))
+    return flatten_high_degree(xs, ys, tol, box, out, n, lengths)
 
 
 @kernel
@@ -604,6 +647,7 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
     """
     stack = np.empty((_STACK, 10))
     cuts = np.empty(2 * axes.shape[0] + 2)
+    box = _box(clip)
     n_contours = 0
     n = 0
     p = 0
@@ -640,7 +684,11 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
         smooth = False
         if compensate and (verb == 2 or verb == 3):
             # Which ends stay put: any but a smooth join of two curves.
-            smooth = _smooth_join(verbs, points, iv, p)
+            k = int(verb)
+            after = verbs[iv + 1] if iv + 1 < verbs.shape[0] else 0
+            smooth = (after == 2 or after == 3) and _same_direction(
+                points[p + k - 2, 0], points[p + k - 2, 1], points[p + k - 1, 0],
+                points[p + k - 1, 1], points[p + k, 0], points[p + k, 1])
             ends = (0.0 if joined else 1.0) + (0.0 if smooth else 2.0)
         joined = smooth
         if verb == 1:
@@ -651,25 +699,30 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
             out[n, 0] = x
             out[n, 1] = y
             n += 1
-        elif verb == 2:
-            qx, qy = points[p, 0], points[p, 1]
-            x, y = points[p + 1, 0], points[p + 1, 1]
-            p += 2
-            n = split_cubic(cx, cy, (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0,
-                            (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0, x, y, tol, clip,
-                            stack, out, n, axes, cuts, lengths, shift,
-                            (loose[0], loose[1], ends, loose[3]))
-        elif verb == 3:
-            x, y = points[p + 2, 0], points[p + 2, 1]
-            x1, y1, x2, y2 = points[p, 0], points[p, 1], points[p + 1, 0], points[p + 1, 1]
-            t = cusp_parameter(cx, cy, x1, y1, x2, y2, x, y) if want else -1.0
-            if t > 0.0:  # flatten the two halves; the cusp's vertex is marked 2
-                n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, clip, stack, out, n,
-                                 axes, cuts, corner, lengths, shift, loose)
+        elif verb == 2 or verb == 3:
+            if verb == 2:  # as its degree-elevated cubic (flatten_quad)
+                qx, qy = points[p, 0], points[p, 1]
+                x, y = points[p + 1, 0], points[p + 1, 1]
+                x1, y1 = (cx + 2.0 * qx) / 3.0, (cy + 2.0 * qy) / 3.0
+                x2, y2 = (2.0 * qx + x) / 3.0, (2.0 * qy + y) / 3.0
+                p += 2
             else:
-                n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, clip, stack, out, n, axes,
+                x, y = points[p + 2, 0], points[p + 2, 1]
+                x1, y1, x2, y2 = points[p, 0], points[p, 1], points[p + 1, 0], points[p + 1, 1]
+                p += 3
+            t = cusp_parameter(cx, cy, x1, y1, x2, y2, x, y) if want and verb == 3 else -1.0
+            if t > 0.0:  # flatten the two halves; the cusp's vertex is marked 2
+                n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, box, stack, out, n,
+                                 axes, cuts, corner, lengths, shift, loose)
+            elif axes.shape[0] == 0:
+                # split_cubic would cut nowhere: calling flatten_cubic directly
+                # saves a call that increments and decrements the reference
+                # counts of its eight arrays (a quarter of a glyph's flattening).
+                n = flatten_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, box, stack, out, n,
+                                  lengths, shift, (loose[0], loose[1], ends, loose[3]))
+            else:
+                n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, box, stack, out, n, axes,
                                 cuts, lengths, shift, (loose[0], loose[1], ends, loose[3]))
-            p += 3
         else:  # a Bezier of degree `verb` >= 4
             k = int(verb) + 1
             xs = np.empty(k)
@@ -681,7 +734,7 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
                 ys[i] = points[p, 1]
                 p += 1
             x, y = xs[k - 1], ys[k - 1]
-            n = flatten_high_degree(xs, ys, tol, clip, out, n, lengths)
+            n = flatten_high_degree(xs, ys, tol, box, out, n, lengths)
         if n < 0:
             return OVERFLOW, 0
         if want and verb >= 2:
@@ -696,17 +749,13 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
 
 
 @kernel
-@kernel
-def _smooth_join(verbs, points, iv, p):
-    """Whether curve verbs[iv] (its points from p) ends where the next
-    segment, also a curve, starts in the same direction (within
-    SMOOTH_SINE)."""
-    if iv + 1 >= verbs.shape[0] or not (verbs[iv + 1] == 2 or verbs[iv + 1] == 3):
-        return False
-    k = 2 if verbs[iv] == 2 else 3
-    ex, ey = points[p + k - 1, 0], points[p + k - 1, 1]
-    ax, ay = ex - points[p + k - 2, 0], ey - points[p + k - 2, 1]
-    bx, by = points[p + k, 0] - ex, points[p + k, 1] - ey
+def _same_direction(px, py, ex, ey, nx, ny):
+    """Whether P -> E and E -> N point the same way within SMOOTH_SINE: at
+    a join of two curves, P the first's last control point, E its end, N
+    the second's first control point.  (Numbers, not the point array: an
+    array argument costs each call reference counting.)"""
+    ax, ay = ex - px, ey - py
+    bx, by = nx - ex, ny - ey
     cross = ax * by - ay * bx
     return (ax * bx + ay * by > 0.0
             and cross * cross <= SMOOTH_SINE ** 2 * (ax * ax + ay * ay) * (bx * bx + by * by))
@@ -884,14 +933,17 @@ def flatten_fill(verbs, points, tol, clip, compensate, loose):
     ``compensate``, chords within ``tol`` of the curve moved to keep its
     area ("Fills" in the module notes); without, flatten_path_sized's."""
     starts = np.empty(verbs.shape[0] + 1, dtype=np.int64)
-    closed = np.zeros(verbs.shape[0] + 1, dtype=np.uint8)
+    # The arrays a fill does not use, and the shift carry, are views of one
+    # allocation (a glyph's flattening made a dozen allocations).
+    work = np.zeros((2, 4))
+    shift = work[0] if compensate else work[1, :0]
     size = estimate_vertices(verbs, points, tol)
     while True:
+        work[:] = 0.0
         out = np.empty((size, 2))
-        corner = np.zeros(size, dtype=np.uint8)
-        shift = np.zeros(4 if compensate else 0)
-        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, corner, closed,
-                                     np.zeros((0, 4)), np.zeros((0, 2)), np.zeros(0), shift,
+        flags = np.zeros(size + verbs.shape[0] + 1, dtype=np.uint8)  # corner, closed
+        n, n_contours = flatten_path(verbs, points, tol, clip, out, starts, flags[:size],
+                                     flags[size:], work[:0], out[:0], work[1, :0], shift,
                                      loose)
         if n != OVERFLOW:
             return out[:n], starts[:n_contours + 1]
