@@ -24,7 +24,7 @@ import os
 import time
 
 import numpy as np
-from hypothesis import HealthCheck, assume, event, given, settings
+from hypothesis import HealthCheck, assume, event, example, given, settings
 from hypothesis import strategies as st
 
 import bezraster as br
@@ -253,6 +253,14 @@ segment = st.tuples(st.integers(1, 3), st.lists(near, min_size=3, max_size=3),
        join=st.sampled_from(["miter", "round", "bevel"]),
        cap=st.sampled_from(["butt", "round", "square"]),
        turn=st.one_of(st.none(), st.tuples(st.floats(0, 6.3), st.floats(-2, 2))))
+# 3131 dashes 100 px wide, all left of the canvas: clipped onto column 0 they
+# made one overlap group of 6262 pieces a row, 8 s of CPU, until polylines
+# wholly left of the raster were dropped (scan.without_left_polylines).
+@example(subpaths=[((0.0, 0.0), [(1, [(0.0, 0.0)] * 3, [(-0.5, 0.0, True)] + [(0, 0, False)] * 2),
+                                 (1, [(0.0, 0.0)] * 3, [(0.0, 0.0, False)] * 3)], False),
+                   ((0.0, 0.0), [(1, [(0.0, 0.0)] * 3, [(0.0, 0.0, False)] * 3)], False)],
+         scale=5.5, log_width=2.0, dash=(2.0, 0.0, 0.0), join="miter", cap="butt",
+         turn=None)
 def huge_strokes(subpaths, scale, log_width, dash, join, cap, turn):
     """Lines, quadratics and cubics whose points are pushed out by up to
     10^scale px (14: 1e14), pens from 0.1 to 1e13, patterns from 1e-4 to

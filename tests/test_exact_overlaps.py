@@ -120,3 +120,26 @@ def test_plain_accumulation_would_fail_these(contours, least):
     truth = exact_coverage(path.verbs, path.points, W, H, "nonzero")
     assert np.abs(mask - truth).max() * 255 > least
     assert error(path, "nonzero") <= POLYGON_MAX
+
+
+def test_polylines_wholly_left_of_the_canvas_change_nothing():
+    """A closed polyline wholly left of the raster winds nothing on it: the
+    pixels are those of the path without it, and the 3000 of them below are
+    dropped before the exact pass (scan.without_left_polylines), which would
+    otherwise see them as one group of 6000 pieces stacked on column 0."""
+    import time
+    from bezraster.kernels.scan import without_left_polylines
+    shape = br.Path().move_to(2, 3).cubic_to(30, -5, 40, 40, 4, 30).close()
+    crowd = br.Path.from_svg(shape.to_svg() + " M -60 2 L -1 2 L -1 38 L -60 38 Z" * 3000)
+    alone, crowded = br.Canvas(48, 40), br.Canvas(48, 40)
+    alone.fill(shape, "black")
+    crowded.fill(crowd, "black")
+    start = time.process_time()
+    crowded.fill(crowd, "black")
+    spent = time.process_time() - start
+    alone.fill(shape, "black")
+    assert np.array_equal(alone.to_array(), crowded.to_array())
+    verts = np.array([[0.0, 0.0], [-1.0, 0.0], [-1.0, 1.0], [0.5, 0.0], [0.5, 1.0], [2.0, 1.0]])
+    kept, starts = without_left_polylines(verts, np.array([0, 3, 6]))
+    assert kept.tolist() == verts[3:].tolist() and starts.tolist() == [0, 3]
+    assert spent < 1.0, f"{spent:.2f} s of CPU for 3000 squares off the canvas"

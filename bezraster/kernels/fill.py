@@ -19,7 +19,7 @@ from .exact import resolve_overlaps
 from .flatten import fill_flatten, flatten_path_measured, hairline_axes
 from .outline import (REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_outline,
                       bounded_pen, shed_outside)
-from .scan import cell_bound, cells_of, cells_to_spans
+from .scan import cell_bound, cells_of, cells_to_spans, without_left_polylines
 
 #: Banded paths (kernels/bands.py) keep their cells for the exact overlap
 #: cut while they have made at most this many.
@@ -69,6 +69,7 @@ def draw_polygons(verts, starts, width, height, evenodd, antialias, pixels, colo
     ``pixels`` (collect False: returns no spans) or return them (collect
     True): (positions, coverage, scratch).  Paths of more than BAND_CELLS
     cells are converted in bands (kernels/bands.py)."""
+    verts, starts = without_left_polylines(verts, starts)
     bound = cell_bound(verts, starts, width, height)
     if bound <= BAND_CELLS:
         cells = cells_of(verts, starts, width, height, antialias, bound)

@@ -261,6 +261,49 @@ def add_edge_aliased(x0, y0, x1, y1, width, height, cells, n, band_lo, band_hi):
 
 
 @kernel
+def without_left_polylines(verts, starts):
+    """The closed polylines less those wholly left of the raster (no x > 0).
+
+    Clipping moves such a polyline onto x = 0 (module notes), where its
+    edges still make cells; but the winding right of a closed polyline
+    that lies wholly left is 0, so its cells cancel in every row (to
+    rounding) and it can go.  It must: the exact overlap pass would see
+    every such polyline as pieces stacked on column 0, one group of
+    thousands of pieces (a fuzzed stroke's 3131 dashes far left of the
+    canvas: 7.4 s).  Returns the inputs themselves when none is dropped."""
+    kept_verts = 0
+    kept = 0
+    for c in range(starts.shape[0] - 1):
+        if _reaches_right_of_zero(verts, starts[c], starts[c + 1]):
+            kept_verts += starts[c + 1] - starts[c]
+            kept += 1
+    if kept == starts.shape[0] - 1:
+        return verts, starts
+    out = np.empty((kept_verts, 2))
+    out_starts = np.empty(kept + 1, dtype=np.int64)
+    m = 0
+    k = 0
+    for c in range(starts.shape[0] - 1):
+        a = starts[c]
+        b = starts[c + 1]
+        if _reaches_right_of_zero(verts, a, b):
+            out_starts[k] = m
+            out[m:m + b - a] = verts[a:b]
+            m += b - a
+            k += 1
+    out_starts[kept] = m
+    return out, out_starts
+
+
+@kernel
+def _reaches_right_of_zero(verts, a, b):
+    for i in range(a, b):
+        if verts[i, 0] > 0.0:
+            return True
+    return False
+
+
+@kernel
 def cell_bound(verts, starts, width, height):
     """At most how many cells the closed polylines make (edge_cell_bound)."""
     total = 0
