@@ -234,76 +234,67 @@ def chain_entries(verts, chains, row_lo, row_hi):
     return entries[:n]
 
 
+#: Longest row that _rows_order sorts by insertion (a glyph's rows hold a
+#: few entries); longer ones are merge sorted.
+_INSERTION_MAX = 32
+
+
 @kernel
 def _rows_order(entries, width):
-    """Order of the entries that can touch a pixel, by row then by clamped
-    xmin: (order, row_start, first_row).
+    """Order of the entries that can touch a pixel, by row then by xmin
+    (ties in entry order): (order, row_start, first_row).
 
-    Two stable counting sorts of compact keys, by pixel column and then by
-    row, and an insertion pass for entries that share a column: linear in
-    the entries plus the rows and columns spanned (np.argsort per row cost
-    more than making the entries, on a page of text)."""
+    A stable counting sort by row, then each row sorted by xmin: by
+    insertion when it is short (a glyph's rows hold three or four entries),
+    else by a stable merge sort.  (A second counting sort by pixel column
+    first cost more than this on a page of text, measured; np.argsort of
+    every row, more than making the entries.)  Entries whose clamped xmin is
+    not left of the canvas's right edge cannot touch a pixel and are left
+    out."""
     n = entries.shape[0]
-    # Two allocations, carved into the work arrays (each allocation costs
-    # about as much as sorting a glyph's 30 entries).
-    buf = np.empty(5 * n, dtype=np.int64)
-    keep, ck, rk = buf[:n], buf[n:2 * n], buf[2 * n:3 * n]
-    by_col, order = buf[3 * n:4 * n], buf[4 * n:]  # positions in keep
+    buf = np.empty(3 * n, dtype=np.int64)  # one allocation, carved in three
+    keep, rk, order = buf[:n], buf[n:2 * n], buf[2 * n:]
     m = 0
     r0 = 1 << 62
     r1 = -1
-    c0 = 1 << 62
-    c1 = -1
     for i in range(n):
-        x = min(max(entries[i, _XMIN], 0.0), width)
-        if x < width:
+        if min(max(entries[i, _XMIN], 0.0), width) < width:
             keep[m] = i
             r = int(entries[i, _ROW])
-            c = int(x)
-            ck[m] = c
             rk[m] = r
             m += 1
             r0 = min(r0, r)
             r1 = max(r1, r)
-            c0 = min(c0, c)
-            c1 = max(c1, c)
     if m == 0:
         return keep[:0], np.zeros(1, dtype=np.int64), 0
-    counts = np.zeros((c1 - c0 + 2) + 2 * (r1 - r0 + 2), dtype=np.int64)
-    col_start = counts[:c1 - c0 + 2]
-    row_start = counts[c1 - c0 + 2:c1 - c0 + r1 - r0 + 4]
-    fill = counts[c1 - c0 + r1 - r0 + 4:]
-    for t in range(m):
-        col_start[ck[t] - c0 + 1] += 1
-    for c in range(c1 - c0 + 1):
-        col_start[c + 1] += col_start[c]
-    for t in range(m):
-        c = ck[t] - c0
-        by_col[col_start[c]] = t
-        col_start[c] += 1
+    counts = np.zeros(2 * (r1 - r0 + 2), dtype=np.int64)
+    row_start = counts[:r1 - r0 + 2]
+    fill = counts[r1 - r0 + 2:]
     for t in range(m):
         row_start[rk[t] - r0 + 1] += 1
     for r in range(r1 - r0 + 1):
         row_start[r + 1] += row_start[r]
     fill[:] = row_start
     for t in range(m):
-        u = by_col[t]
-        r = rk[u] - r0
-        order[fill[r]] = u
+        r = rk[t] - r0
+        order[fill[r]] = keep[t]
         fill[r] += 1
-    for i in range(m):  # positions in keep -> entries; by xmin within a column
-        u = order[i]
-        e = keep[u]
-        k = i - 1
-        if k >= 0 and ck[order[k]] == ck[u] and rk[order[k]] == rk[u]:
-            key = entries[e, _XMIN]
-            while (k >= 0 and ck[order[k]] == ck[u] and rk[order[k]] == rk[u]
-                   and entries[keep[order[k]], _XMIN] > key):
-                order[k + 1] = order[k]
-                k -= 1
-        order[k + 1] = u
-    for i in range(m):
-        order[i] = keep[order[i]]
+    for r in range(r1 - r0 + 1):
+        s, e = row_start[r], row_start[r + 1]
+        if e - s <= _INSERTION_MAX:
+            for i in range(s + 1, e):
+                u = order[i]
+                key = entries[u, _XMIN]
+                k = i - 1
+                while k >= s and entries[order[k], _XMIN] > key:
+                    order[k + 1] = order[k]
+                    k -= 1
+                order[k + 1] = u
+        else:
+            part = order[s:e].copy()
+            by_x = np.argsort(entries[part, _XMIN], kind="mergesort")
+            for i in range(e - s):
+                order[s + i] = part[by_x[i]]
     return order[:m], row_start, r0
 
 
