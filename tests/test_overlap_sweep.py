@@ -17,21 +17,12 @@ from hypothesis import strategies as st
 
 import bezraster as br
 from oracle import exact_coverage
+from test_exact_overlaps import polygon_path
 
 pytestmark = pytest.mark.kernels
 
 W, H = 40, 32
 POLYGON_MAX = 0.5 + 1e-6   # 1/255: 8-bit rounding
-
-
-def polygon_path(contours) -> br.Path:
-    path = br.Path()
-    for pts in contours:
-        path.move_to(*pts[0])
-        for p in pts[1:]:
-            path.line_to(*p)
-        path.close()
-    return path
 
 
 def alpha(path: br.Path, rule: str) -> np.ndarray:
