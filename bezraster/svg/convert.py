@@ -101,14 +101,22 @@ class Converter:
         return self._tree_styles[key]
 
     def transform_of(self, el: ET.Element, style: Style):
+        """The element's transform, about its transform-origin (CSS Transforms:
+        translate(origin) . transform . translate(-origin))."""
         css = style.declared.get("transform")
         if isinstance(css, str) and css not in ("inherit", "initial", "unset"):
-            return parse_transform(css if css != "none" else "", style.font_px) or IDENTITY
-        matrix = parse_transform(el.get("transform"), style.font_px)
-        if matrix is None:
-            self.report.add(f"invalid transform on {describe(el)} (ignored)")
-            return IDENTITY
-        return matrix
+            matrix = parse_transform(css if css != "none" else "", style.font_px) or IDENTITY
+        else:
+            matrix = parse_transform(el.get("transform"), style.font_px)
+            if matrix is None:
+                self.report.add(f"invalid transform on {describe(el)} (ignored)")
+                return IDENTITY
+        origin = style["transform-origin"] if matrix != IDENTITY else None
+        if origin is None:
+            return matrix
+        ox = to_px(origin[0], style.font_px, style.viewport, "x")
+        oy = to_px(origin[1], style.font_px, style.viewport, "y")
+        return compose(compose(translate(ox, oy), matrix), translate(-ox, -oy))
 
     # ------------------------------------------------------------ elements
 

@@ -249,6 +249,48 @@ def transform(text: str):
 
 
 PROPERTIES["transform"] = Property(False, None, transform)
+
+#: transform-origin keywords, as fractions of the reference box.
+_ORIGIN_X = {"left": 0.0, "center": 50.0, "right": 100.0}
+_ORIGIN_Y = {"top": 0.0, "center": 50.0, "bottom": 100.0}
+
+
+def transform_origin(text: str):
+    """CSS Transforms' transform-origin as (x, y) Lengths (percentages of the
+    reference box, SVG's nearest viewport); one value sets x, or y for
+    ``top``/``bottom``, the other being ``center``; a third (z) value is
+    read and dropped, as a 2D renderer may."""
+    items = _tokens(text)
+    if not 1 <= len(items) <= 3:
+        return INVALID
+    values = []
+    for t in items:
+        if t.type == "ident" and (t.lower_value in _ORIGIN_X or t.lower_value in _ORIGIN_Y):
+            values.append(t.lower_value)
+        else:
+            value = parse_length(t.serialize())
+            if value is None:
+                return INVALID
+            values.append(value)
+    if len(values) == 3:
+        if not isinstance(values[2], Length) or values[2].unit == "%":
+            return INVALID
+        values.pop()
+    if len(values) == 1:
+        values.append("center")
+        if values[0] in ("top", "bottom"):
+            values.reverse()
+    x, y = values
+    if x in ("top", "bottom") or y in ("left", "right"):
+        x, y = y, x  # "top left" is "left top"
+    if (isinstance(x, str) and x not in _ORIGIN_X) or (isinstance(y, str) and y not in _ORIGIN_Y):
+        return INVALID
+    x = Length(_ORIGIN_X[x], "%") if isinstance(x, str) else x
+    y = Length(_ORIGIN_Y[y], "%") if isinstance(y, str) else y
+    return (x, y)
+
+
+PROPERTIES["transform-origin"] = Property(False, None, transform_origin)
 #: Properties that are not read from presentation attributes here (marker:
 #: CSS only; transform: the attribute is read, and reported when invalid,
 #: by the converter, and a style sheet's transform wins over it).

@@ -254,6 +254,17 @@ case("css_transform_property_wins_over_attribute", structure,
      doc('<style>#r { transform: translate(10px, 10px) scale(10) }</style>'
          '<rect id="r" width="4" height="4" fill="#008000" transform="translate(30 30)"/>'),
      PLAIN)
+_HALF = '<rect x="20" y="20" width="20" height="20" fill="#008000" transform="scale(2)" '
+case("transform_origin_attribute", structure,
+     doc(_HALF + 'transform-origin="30 30"/>'), PLAIN, note="CSS Transforms 1")
+case("transform_origin_keywords_of_the_viewport", structure,
+     doc(_HALF + 'transform-origin="center"/>'), PLAIN, note="CSS Transforms 1")
+case("transform_origin_in_a_style_sheet", structure,
+     doc('<style>rect { transform-origin: 50% 3em }</style>' + _HALF + 'font-size="10"/>'),
+     PLAIN, note="CSS Transforms 1")
+case("transform_origin_without_a_transform_moves_nothing", structure,
+     doc('<rect x="10" y="10" width="40" height="40" fill="#008000" '
+         'transform-origin="100 100"/>'), PLAIN)
 case("transform_on_the_root_svg", structure,
      doc('<rect width="4" height="4" fill="#008000"/>', 60, 60,
          'transform="translate(10 10) scale(10)"'), PLAIN, note="SVG 2")
