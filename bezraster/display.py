@@ -240,8 +240,10 @@ def _play_layer(canvas, layer: Layer, tolerance, refuse) -> None:
                 canvas.clip(clip.path, fill_rule=clip.fill_rule, antialias=clip.antialias,
                             tolerance=tolerance, **extra)
             except ValueError as exc:
-                error = None if refuse is None else refuse(f"{layer.where}.clip", exc)
-                if error is None:
-                    raise  # a clip is never skipped: what it hides would show
-                raise error from exc
+                if refuse is None:
+                    raise
+                error = refuse(f"{layer.where}.clip", exc)
+                if error is not None:
+                    raise error from exc
+                return  # a clip is never dropped alone (what it hides would show): skip it all
         play(canvas, layer.ops, tolerance, refuse)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import warnings
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from bezraster.svg import UnsupportedSVGWarning, render_svg
@@ -75,6 +75,10 @@ def element(draw, depth=0):
 
 @settings(deadline=None, max_examples=300, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(element(), min_size=1, max_size=5))
+# A random run found it: a nested viewport's clip beyond the Canvas's range
+# raised the Canvas's own error instead of skipping the viewport.
+@example(['<svg clip-path="url(#a)" clipPathUnits="objectBoundingBox" viewBox="0 0 10 10" '
+          'cx="0" transform="skewX(90)"><rect width="10" height="10"></rect></svg>'])
 def test_any_document_draws_or_is_refused_cleanly(body):
     doc = f'<svg {NS} width="24" height="24">{"".join(body)}</svg>'
     with warnings.catch_warnings(record=True) as caught:

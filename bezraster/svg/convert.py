@@ -216,7 +216,7 @@ class Converter:
         items = self.children(el, style, compose(matrix, inner), viewport)
         overflow = style["overflow"] if "overflow" in style.declared else "hidden"
         if items and overflow in ("hidden", "scroll", "clip"):
-            clip = self.masking.rect_clip(x, y, w, h, matrix, items)
+            clip = self.masking.rect_clip(x, y, w, h, matrix, items, describe(el))
             if clip is not None:
                 items = [SVGGroup(1.0, tuple(items), clip=clip, element=describe(el))]
         return items

@@ -140,15 +140,17 @@ class Masking:
         path, rule = basic_shapes.outline(function, box, style.font_px)
         return ClipPath((ClipShape(path, matrix, rule),), element=f"clip-path: {text}"), True
 
-    def rect_clip(self, x, y, w, h, matrix, items) -> ClipPath | None:
-        """A viewport's clip, None when the content lies inside it anyway."""
+    def rect_clip(self, x, y, w, h, matrix, items, element: str = "") -> ClipPath | None:
+        """A viewport's clip, None when the content lies inside it anyway
+        (``element``: whose viewport, for reports)."""
         device = Path.rect(x, y, w, h).transformed(matrix).bounds()
         content = device_bounds(items)
         if content is not None and matrix[1] == matrix[2] == 0 and \
                 device[0] <= content[0] and device[1] <= content[1] and \
                 content[2] <= device[2] and content[3] <= device[3]:
             return None
-        return ClipPath((ClipShape(Path.rect(x, y, w, h), matrix, "nonzero"),))
+        return ClipPath((ClipShape(Path.rect(x, y, w, h), matrix, "nonzero"),),
+                        element=f"the viewport of {element}" if element else "")
 
     # ------------------------------------------------------------ mask
 

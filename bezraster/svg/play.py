@@ -90,7 +90,8 @@ class Lowering:
         if chain is not None:
             for shape in reversed(chain):  # the outermost clip first, as intersections
                 ops = [d.Layer(tuple(ops), clip=d.Clip(shape.path, shape.fill_rule,
-                                                       shape.antialias, shape.transform))]
+                                                       shape.antialias, shape.transform),
+                               where=clip.element)]
             return ops
         return [d.Layer(tuple(ops), mask=d.Mask(tuple(self.clip_ops(clip)), "alpha"),
                         where=clip.element)]
