@@ -53,8 +53,10 @@ class Masking:
             self.report.add(f"{name} reference to no <{tag}> (#{ref.ref}, ignored)")
             return None, True
         if id(target) in self.active:
-            self.report.add(f"<{tag} id={ref.ref!r}> used inside itself (not drawn)")
-            return None, False
+            # A reference that closes a cycle is dropped, as browsers break
+            # resource cycles: the element draws as if it had none.
+            self.report.add(f"{name}: <{tag} id={ref.ref!r}> used inside itself (ignored)")
+            return None, True
         return target, True
 
     # ------------------------------------------------------------ clip-path

@@ -566,10 +566,19 @@ case("clip_path_hidden_child_contributes_nothing", masking,
 case("empty_clip_path_clips_everything", masking,
      square('fill="#008000"', '<clipPath id="c"/><rect width="60" height="60" fill="red" '
                               'clip-path="url(#c)"/>'), PLAIN)
-case("self_recursive_clip_path_not_drawn", masking,
-     square('fill="#008000"', '<clipPath id="c" clip-path="url(#c)"><rect width="60" '
-                              'height="60"/></clipPath><rect width="60" height="60" '
-                              'fill="red" clip-path="url(#c)"/>'), PLAIN)
+# A reference that closes a cycle is dropped (browsers break resource cycles
+# so): the element inside draws as if it had no such reference.
+case("self_recursive_clip_path_reference_ignored", masking,
+     doc('<clipPath id="c" clip-path="url(#c)"><rect x="10" y="10" width="40" height="40"/>'
+         '</clipPath><rect width="60" height="60" fill="#008000" clip-path="url(#c)"/>'), PLAIN)
+case("mutually_recursive_clip_paths_intersect_once", masking,
+     doc('<clipPath id="a" clip-path="url(#b)"><rect x="10" width="40" height="60"/></clipPath>'
+         '<clipPath id="b" clip-path="url(#a)"><rect y="10" width="60" height="40"/></clipPath>'
+         '<rect width="60" height="60" fill="#008000" clip-path="url(#a)"/>'), PLAIN)
+case("mask_child_referencing_its_mask_draws_unmasked", masking,
+     doc('<mask id="m"><rect x="10" y="10" width="40" height="40" fill="white" '
+         'mask="url(#m)"/></mask><rect width="60" height="60" fill="#008000" mask="url(#m)"/>'),
+     PLAIN)
 case("clip_path_css_circle", masking,
      doc('<rect x="10" y="10" width="40" height="40" fill="#008000" '
          'style="clip-path: circle(40%)"/>'),
