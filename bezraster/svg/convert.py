@@ -30,7 +30,7 @@ from .markers import Markers
 from .masking import Masking
 from .patterns import Patterns
 from .report import Report
-from .servers import PaintServers, PatternRef, faded
+from .servers import INVALID_SERVER, PaintServers, PatternRef, faded
 from .style import Style
 from .units import Viewport, to_px
 from .viewport import IDENTITY, compose, fit, parse_transform, parse_view_box, translate
@@ -271,8 +271,14 @@ class Converter:
             tolerance = min(max(0.1 / max(math.sqrt(abs(a * d - b * c)), 1e-12), 1e-4), 10.0)
             outline = path.stroked(**self._stroke_style(style), tolerance=tolerance)
             area = ClipShape(outline, matrix, "nonzero", antialias)
-        return self.patterns.group(paint, path, matrix, area,
-                                   f"<pattern id={paint.element.get('id')!r}>")
+        group = self.patterns.group(paint, path, matrix, area,
+                                    f"<pattern id={paint.element.get('id')!r}>")
+        if group is not INVALID_SERVER:
+            return group
+        if paint.fallback is None:
+            return None
+        return self._part(path, matrix, style, paint.fallback if fill is not None else None,
+                          paint.fallback if fill is None else None, element)
 
     def _stroke_style(self, style: Style) -> dict:
         dash = self._dashes(style)

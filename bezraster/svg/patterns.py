@@ -25,6 +25,7 @@ from dataclasses import replace
 
 from .display import ClipPath, ClipShape, Mask, SVGGroup, SVGShape
 from .guard import local
+from .servers import INVALID_SERVER
 from .units import Viewport, parse_length, to_px
 from .viewport import compose, fit, inverse, parse_transform, parse_view_box, scale, translate
 
@@ -40,7 +41,8 @@ class Patterns:
 
     def group(self, ref, path, matrix, area: ClipShape, element: str) -> SVGGroup | None:
         """The tiles of pattern ``ref`` painting ``path`` (drawn through
-        ``matrix``), clipped to ``area``; None when it paints nothing."""
+        ``matrix``), clipped to ``area``; None when it paints nothing,
+        INVALID_SERVER when it cannot paint this shape (servers.py)."""
         chain = self.conv.servers.chain(ref.element, ("pattern",))
         if any(id(p) in self.active for p in chain):
             self.report.add(f"pattern #{ref.element.get('id')} inside itself (not painted)")
@@ -50,13 +52,13 @@ class Patterns:
             return next((p.get(key) for p in chain if p.get(key) is not None), None)
         content = next((p for p in chain if any(local(c.tag) for c in p)), None)
         if content is None:
-            return None
+            return INVALID_SERVER
         style = ref.style
         box = path.tight_bounds()
         box_units = (attribute("patternUnits") or "").strip() != "userSpaceOnUse"
         if box_units or (attribute("patternContentUnits") or "").strip() == "objectBoundingBox":
             if box is None or box[2] <= box[0] or box[3] <= box[1]:
-                return None
+                return INVALID_SERVER
         viewport = Viewport(1.0, 1.0) if box_units else style.viewport
         x, y, w, h = (to_px(parse_length(attribute(k)) or parse_length("0"), style.font_px,
                             viewport, axis) for k, axis in (("x", "x"), ("y", "y"),
@@ -65,7 +67,7 @@ class Patterns:
             bw, bh = box[2] - box[0], box[3] - box[1]
             x, y, w, h = box[0] + x * bw, box[1] + y * bh, w * bw, h * bh
         if not (w > 0 and h > 0):
-            return None
+            return INVALID_SERVER
         to_device = compose(matrix, parse_transform(attribute("patternTransform"),
                                                     style.font_px) or (1.0, 0, 0, 1.0, 0, 0))
         tiles = self._tile_range(box, to_device, matrix, x, y, w, h)

@@ -16,7 +16,12 @@ back to itself stops there and is reported.  Then (SVG 1.1, 13.2; SVG 2,
 - fill-opacity (and an element opacity folded in) scales every stop.
 
 A reference to nothing, or to what is not a paint server, uses the
-fallback colour if there is one, else paints nothing (and is reported).
+fallback colour if there is one, else paints nothing (and is reported).  So
+does a paint server that cannot paint this shape (INVALID_SERVER: an
+objectBoundingBox gradient or pattern on a box without width or height, a
+pattern tile of zero size or a pattern without content), as browsers treat
+such a server as invalid; a gradient without stops is a valid server that
+paints nothing (SVG: "as if none were specified").
 A pattern becomes a PatternRef here, and a group of tiles in patterns.py.
 """
 
@@ -44,12 +49,18 @@ AXES = {"x1": "x", "x2": "x", "cx": "x", "fx": "x", "y1": "y", "y2": "y", "cy": 
 UNIT_BOX = Viewport(1.0, 1.0)
 
 
+#: What gradient() and patterns.group() return for a paint server that
+#: cannot paint the shape (module notes): the fallback colour applies.
+INVALID_SERVER = object()
+
+
 class PatternRef(NamedTuple):
     """A pattern paint before it meets its shape (patterns.py makes it a
     group of tiles clipped to the shape); ``opacity`` is the paint's."""
     element: ET.Element
     style: object
     opacity: float = 1.0
+    fallback: object = None  # (r, g, b, a) faded by opacity, or None
 
 
 def faded(paint, opacity: float):
@@ -82,17 +93,17 @@ class PaintServers:
             return _visible(faded(paint.color, opacity))
         target = self.conv.ids.get(paint.ref or "")
         tag = local(target.tag) if target is not None else None
-        if tag in GRADIENT_TAGS:
-            return _visible(faded(self.gradient(target, style, path), opacity))
-        if tag == "pattern":
-            return PatternRef(target, style, opacity)
-        else:
-            self.report.add(f"{name} reference to a missing paint server "
-                            f"{('#' + paint.ref) if paint.ref else 'outside the document'}")
         fallback = paint.fallback
-        if fallback is None or fallback.kind == "none":
-            return None
-        return _visible(faded(fallback.color, opacity))
+        fallback = (None if fallback is None or fallback.kind == "none"
+                    else _visible(faded(fallback.color, opacity)))
+        if tag in GRADIENT_TAGS:
+            gradient = self.gradient(target, style, path)
+            return fallback if gradient is INVALID_SERVER else _visible(faded(gradient, opacity))
+        if tag == "pattern":
+            return PatternRef(target, style, opacity, fallback)
+        self.report.add(f"{name} reference to a missing paint server "
+                        f"{('#' + paint.ref) if paint.ref else 'outside the document'}")
+        return fallback
 
     # ------------------------------------------------------------ gradients
 
@@ -129,7 +140,7 @@ class PaintServers:
         if bbox_units:
             box = path.tight_bounds()
             if box is None or box[2] - box[0] <= 0 or box[3] - box[1] <= 0:
-                return None  # SVG: no width or height, no gradient
+                return INVALID_SERVER  # SVG: no width or height, no gradient
             x0, y0, x1, y1 = box
             matrix = compose((x1 - x0, 0.0, 0.0, y1 - y0, x0, y0), matrix)
         spread = (attribute("spreadMethod") or "pad").strip()

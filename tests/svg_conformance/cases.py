@@ -463,8 +463,21 @@ case("radial_zero_radius_is_last_stop", servers,
      square('fill="#ff0000"'))
 case("gradient_on_zero_height_box_paints_nothing", servers,
      doc(f'<linearGradient id="g">{STOPS}</linearGradient>'
-         '<line x1="10" y1="30" x2="50" y2="30" stroke="url(#g) red" stroke-width="20"/>'),
-     doc(''), note="objectBoundingBox of a horizontal line has no height: no paint, not the fallback")
+         '<line x1="10" y1="30" x2="50" y2="30" stroke="url(#g)" stroke-width="20"/>'),
+     doc(''), note="objectBoundingBox of a horizontal line has no height: no gradient")
+# Browsers take a server that cannot paint the shape for an invalid one: the
+# fallback colour applies (a gradient without stops is valid: see above).
+case("gradient_on_zero_height_box_uses_the_fallback", servers,
+     doc(f'<linearGradient id="g">{STOPS}</linearGradient>'
+         '<line x1="10" y1="30" x2="50" y2="30" stroke="url(#g) #008000" stroke-width="40"/>'),
+     PLAIN)
+case("zero_size_pattern_uses_the_fallback", servers,
+     square('fill="url(#p) #008000"', body_before='<pattern id="p" width="0" height="10" '
+            'patternUnits="userSpaceOnUse"><rect width="10" height="10" fill="red"/></pattern>'),
+     PLAIN)
+case("pattern_without_content_uses_the_fallback", servers,
+     square('fill="url(#p) #008000"', body_before='<pattern id="p" width="10" height="10" '
+            'patternUnits="userSpaceOnUse"/>'), PLAIN)
 case("spread_reflect", servers,
      doc(f'<linearGradient id="g" x2="0.5" spreadMethod="reflect">{STOPS}</linearGradient>'
          '<rect x="10" y="10" width="40" height="40" fill="url(#g)"/>'),
