@@ -32,10 +32,13 @@ def one_shape(**shape) -> dict:
 
 def refusal(scene, timed: bool = True) -> str:
     """The message of a refused scene, refused within a second (when no
-    kernel runs: a first call may compile for longer)."""
+    kernel runs: a first call may compile for longer).  The clock starts
+    after bezraster.render is imported (its first use in a process imports
+    the drawing pipeline: about 1 s on a busy machine, not the refusal's)."""
+    render = br.render
     start = time.perf_counter()
     with pytest.raises(SceneError) as info:
-        br.render(scene)
+        render(scene)
     assert not timed or time.perf_counter() - start < 1.0
     return str(info.value)
 
