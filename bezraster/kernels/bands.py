@@ -38,7 +38,10 @@ import numpy as np
 
 from ._jit import kernel
 from .composite import composite_spans
-from .scan import accumulate, bounds, cells_from, cells_to_spans, sweep_row
+from .exact import (_column, _edge_ends, _group_pieces, _linear_between, _rows_order,
+                    _unsafe_groups, _x_at, chain_entries, monotone_chains)
+from .resolve import _resolve_group, _work
+from .scan import accumulate, bounds, cells_from, sweep_row
 
 #: Paths whose cell bound is at most this (32 MiB of cells) are converted in
 #: one pass; larger ones in bands.
@@ -107,18 +110,16 @@ def band_rows(rows, w, bound, edges):
 
 
 @kernel
-def banded_spans(verts, starts, width, height, evenodd, antialias, keep, bound, band, pixels,
-                 color, collect, scratch):
+def banded_spans(verts, starts, width, height, evenodd, antialias, bound, band, slice_entries,
+                 pixels, color, collect, scratch):
     """Scan-convert closed polylines band by band (see the module notes).
 
     ``bound``: the path's cell bound; ``band``: rows per band, or 0 for
-    band_rows' choice.  Returns (kept cells, done,
-    positions, coverage, scratch).  When the
-    path made at most ``keep`` cells, done is False, the cells are handed
-    back and nothing was drawn.  Otherwise done is True and the spans were
-    composited into ``pixels`` (collect False) or are returned (collect
-    True).  ``scratch``: an all-zero float64 buffer, used when big enough
-    and left all zero (see scan.sweep_dense).
+    band_rows' choice; ``slice_entries``: most entries of the overlap pass
+    at once, or 0 for EXACT_ENTRIES.  Returns (positions, coverage, scratch): the spans
+    were composited into ``pixels`` (collect False; none are returned) or
+    are returned (collect True).  ``scratch``: an all-zero float64 buffer,
+    used when big enough and left all zero (see scan.sweep_dense).
     """
     c0, c1, first, end = cell_window(verts, width, height)
     w = c1 - c0 + 2
@@ -126,11 +127,12 @@ def banded_spans(verts, starts, width, height, evenodd, antialias, keep, bound, 
         band = band_rows(end - first, w, bound, verts.shape[0])
     if scratch.shape[0] < band * w:
         scratch = np.zeros(band * w)
+    chains = monotone_chains(verts, starts) if antialias else np.empty((0, 5), dtype=np.int64)
+    extent = chain_extents(verts, chains)
+    if slice_entries <= 0:
+        slice_entries = EXACT_ENTRIES
     slack = int(width) + 2 * band + 8  # the most cells one edge makes in a band
     chunk = np.empty((CHUNK_CELLS + slack, 4))
-    kept = np.empty((keep, 4))
-    n_kept = 0
-    streaming = False
     out_pos = np.empty((0, 3), dtype=np.int64)
     out_cov = np.empty(0)
     m = 0
@@ -139,45 +141,274 @@ def banded_spans(verts, starts, width, height, evenodd, antialias, keep, bound, 
     right = int(width)
     for lo in range(first, end, band):
         hi = min(lo + band, end)
-        band_start = n_kept  # kept cells before this are of earlier bands
         n, c, i = cells_from(verts, starts, 0, 0, width, height, antialias, chunk, 0,
                              CHUNK_CELLS, float(lo), float(hi))
-        while c < starts.shape[0] - 1:  # a full chunk: flush it and go on
-            n_kept, streaming, out_pos, out_cov, m = _flush(
-                chunk, n, kept, n_kept, band_start, streaming, scratch, lo, c0, w, width,
-                evenodd, pixels, color, collect, out_pos, out_cov, m)
+        while c < starts.shape[0] - 1:  # a full chunk: add it in and go on
+            accumulate(chunk, n, scratch, lo, c0, w)
             n, c, i = cells_from(verts, starts, c, i, width, height, antialias, chunk, 0,
                                  CHUNK_CELLS, float(lo), float(hi))
-        n_kept, streaming, out_pos, out_cov, m = _flush(
-            chunk, n, kept, n_kept, band_start, streaming, scratch, lo, c0, w, width, evenodd,
-            pixels, color, collect, out_pos, out_cov, m)
-        if not streaming:
-            continue
+        accumulate(chunk, n, scratch, lo, c0, w)
+        if chains.shape[0] >= 2:
+            add_band_fixes(verts, chains, extent, width, lo, hi, evenodd, slice_entries, scratch,
+                           c0, w)
         for r in range(lo, hi):
             k, _ = sweep_row(scratch[(r - lo) * w:(r - lo + 1) * w], r, c0, right, evenodd,
                              row_pos, row_cov, 0)
             out_pos, out_cov, m = emit_spans(row_pos[:k], row_cov[:k], pixels, color, collect,
                                              out_pos, out_cov, m)
-    return kept[:n_kept], streaming, out_pos[:m], out_cov[:m], scratch
+    return out_pos[:m], out_cov[:m], scratch
+
+
+# --- the exact overlap pass, a band at a time ---------------------------
+
+#: Most entries (one chain's part in one row, see exact.py) that the overlap
+#: pass of a band holds at once: rows are taken in slices of at most this
+#: many (a row with more is taken alone).  About 150 bytes an entry with
+#: exact.py's tables of the rows it resolves: 40 MiB.
+EXACT_ENTRIES = 1 << 18
+
+#: Rows to resolve (_row_clear fails) closer than this are resolved in one
+#: call of exact.py's pass, which walks the edges of every chain it is given.
+RUN_GAP = 8
 
 
 @kernel
-def _flush(chunk, n, kept, n_kept, band_start, streaming, scratch, lo, c0, w, width, evenodd,
-           pixels, color, collect, out_pos, out_cov, m):
-    """Keep chunk[:n] while the path has made at most len(kept) cells, else
-    add it into the band's buffer; on the first chunk that does not fit,
-    draw the kept cells of earlier bands and move this band's kept cells
-    into the buffer.  Returns (n_kept, streaming, out_pos, out_cov, m)."""
-    if not streaming:
-        if n_kept + n <= kept.shape[0]:
-            kept[n_kept:n_kept + n] = chunk[:n]
-            return n_kept + n, False, out_pos, out_cov, m
-        if band_start > 0:
-            pos, cov, _, _ = cells_to_spans(kept[:band_start], width, evenodd, scratch)
-            out_pos, out_cov, m = emit_spans(pos, cov, pixels, color, collect, out_pos,
-                                             out_cov, m)
-        accumulate(kept[band_start:n_kept], n_kept - band_start, scratch, lo, c0, w)
-        n_kept = 0
-        streaming = True
-    accumulate(chunk, n, scratch, lo, c0, w)
-    return n_kept, streaming, out_pos, out_cov, m
+def chain_extents(verts, chains):
+    """(k, 2): the y extent (low, high) of each chain, from its end vertices
+    (a chain is monotone in y)."""
+    ext = np.empty((chains.shape[0], 2))
+    for c in range(chains.shape[0]):
+        p, _ = _edge_ends(verts, chains, c, 0)
+        _, q = _edge_ends(verts, chains, c, chains[c, 3] - 1)
+        ext[c, 0] = min(verts[p, 1], verts[q, 1])
+        ext[c, 1] = max(verts[p, 1], verts[q, 1])
+    return ext
+
+
+@kernel(inline=True)
+def _chain_rows(extent, c, lo, hi):
+    """The rows [a, b] of [lo, hi) where chain c has an entry (one each)."""
+    a = max(math.floor(extent[c, 0]), lo)
+    b = min(math.ceil(extent[c, 1]) - 1, hi - 1)
+    return int(a), int(b)
+
+
+@kernel
+def add_band_fixes(verts, chains, extent, width, lo, hi, evenodd, slice_entries, scratch, c0,
+                   w):
+    """Add the correction cells of exact.py for rows [lo, hi) into the band's
+    buffer (rows from lo, columns from c0, w a row), in slices of rows of at
+    most ``slice_entries`` entries."""
+    rows = hi - lo
+    count = np.zeros(rows + 1, dtype=np.int64)
+    for c in range(chains.shape[0]):
+        a, b = _chain_rows(extent, c, lo, hi)
+        if a <= b:
+            count[a - lo] += 1
+            count[b - lo + 1] -= 1
+    for r in range(rows):
+        count[r + 1] += count[r]
+    s = 0
+    while s < rows:
+        t = s + 1
+        total = count[s]
+        while t < rows and total + count[t] <= slice_entries:
+            total += count[t]
+            t += 1
+        fixes = slice_fixes(verts, chains, extent, width, lo + s, lo + t, evenodd)
+        accumulate(fixes, fixes.shape[0], scratch, lo, c0, w)
+        s = t
+
+
+@kernel
+def slice_fixes(verts, chains, extent, width, s, t, evenodd):
+    """The correction cells of exact.overlap_fixes in rows [s, t).
+
+    Each row is first screened (_row_clear), which costs a few comparisons
+    per entry; only the rows it cannot clear go through exact.py's pass,
+    which costs several times more per entry and would have made a banded
+    zigzag's fill six times slower."""
+    act = np.empty(chains.shape[0], dtype=np.int64)
+    k = 0
+    row_start = np.zeros(t - s + 1, dtype=np.int64)
+    for c in range(chains.shape[0]):
+        a, b = _chain_rows(extent, c, s, t)
+        if a <= b:
+            act[k] = c
+            k += 1
+            for r in range(a, b + 1):
+                row_start[r - s + 1] += 1
+    for r in range(t - s):
+        row_start[r + 1] += row_start[r]
+    n = row_start[t - s]
+    xr = np.empty((n, 2))
+    ids = np.empty(n, dtype=np.int64)
+    fill = row_start[:-1].copy()
+    for u in range(k):
+        c = act[u]
+        a, b = _chain_rows(extent, c, s, t)
+        for r in range(a, b + 1):
+            xr[fill[r - s], 0] = math.inf
+            xr[fill[r - s], 1] = -math.inf
+            ids[fill[r - s]] = c
+        _chain_ranges(verts, chains, c, s, t, fill, xr)
+        for r in range(a, b + 1):
+            fill[r - s] += 1
+    order = np.empty(n, dtype=np.int64)
+    fixes = np.empty((0, 4))
+    m = 0
+    r = 0
+    while r < t - s:
+        if _row_clear(xr, ids, extent, chains, row_start[r], row_start[r + 1], s + r, width,
+                      evenodd, order):
+            r += 1
+            continue
+        run_end = r + 1  # rows [r, run_end) are resolved; clear rows in gaps cost little
+        e = r + 1
+        while e < t - s and e < run_end + RUN_GAP:
+            if not _row_clear(xr, ids, extent, chains, row_start[e], row_start[e + 1], s + e,
+                              width, evenodd, order):
+                run_end = e + 1
+            e += 1
+        fixes, m = _run_fixes(verts, chains, extent, act[:k], width, s + r, s + run_end,
+                              evenodd, fixes, m)
+        r = run_end
+    return fixes[:m]
+
+
+@kernel
+def _chain_ranges(verts, chains, c, s, t, fill, xr):
+    """Widen xr[fill[row - s]] to chain c's x range in each row of [s, t),
+    row by row as exact.chain_entries cuts its edges."""
+    a = chains[c, 0]
+    end = a + chains[c, 1]
+    q = a + chains[c, 2]
+    for _ in range(chains[c, 3]):  # edge from vertex p to q
+        p = q
+        q = p + 1 if p + 1 < end else a
+        x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
+        if y0 == y1:  # horizontal: its row, unless on a row boundary (then in neither)
+            if s <= y0 < t and y0 != math.floor(y0):
+                i = fill[int(math.floor(y0)) - s]
+                xr[i, 0] = min(xr[i, 0], min(x0, x1))
+                xr[i, 1] = max(xr[i, 1], max(x0, x1))
+            continue
+        ylo = max(min(y0, y1), s)
+        yhi = min(max(y0, y1), t)
+        if yhi <= ylo:
+            continue
+        for row in range(int(math.floor(ylo)), int(math.ceil(yhi))):
+            xa = _x_at(x0, y0, x1, y1, max(ylo, row))
+            xb = _x_at(x0, y0, x1, y1, min(yhi, row + 1.0))
+            i = fill[row - s]
+            xr[i, 0] = min(xr[i, 0], min(xa, xb))
+            xr[i, 1] = max(xr[i, 1], max(xa, xb))
+
+
+@kernel
+def _row_clear(xr, ids, extent, chains, a, b, row, width, evenodd, order):
+    """Whether accumulation is exact in the whole row, by case 5 of exact.py's
+    notes restricted to what needs no vertex: entries xr[a:b] sorted by x
+    (by insertion, from chain order, which is nearly x order for most big
+    paths: given up past a few moves an entry), each of a chain through
+    the whole row, their x ranges meeting at most in points, and in each
+    group (entries sharing pixel columns, as exact.py groups them) the
+    windings take values where the fill rule is linear.  Then every
+    horizontal line of the row meets the chains in that one order, so each
+    pixel holds only its group's windings.  False is no verdict: the row is
+    resolved."""
+    budget = 4 * (b - a) + 16
+    for i in range(a, b):
+        u = i
+        key = xr[i, 0]
+        k = i - 1
+        while k >= a and xr[order[k], 0] > key:
+            order[k + 1] = order[k]
+            k -= 1
+            budget -= 1
+        order[k + 1] = u
+        if budget < 0:
+            return False
+    wind = 0.0
+    i = a
+    while i < b:
+        low = wind
+        high = wind
+        col1 = -1.0
+        prev = -1
+        while i < b and (prev < 0 or _column(xr[order[i], 0], width) <= col1):
+            e = order[i]
+            c = ids[e]
+            if not (extent[c, 0] <= row and extent[c, 1] >= row + 1.0):
+                return False  # ends inside the row
+            if prev >= 0 and xr[e, 0] < xr[prev, 1]:
+                return False  # x ranges overlap: they may cross
+            col1 = max(col1, _column(xr[e, 1], width))
+            wind += chains[c, 4]
+            low = min(low, wind)
+            high = max(high, wind)
+            prev = e
+            i += 1
+        if not _linear_between(low, high, evenodd):
+            return False
+    return True
+
+
+@kernel
+def _run_fixes(verts, chains, extent, act, width, s, t, evenodd, fixes, m):
+    """Append exact.overlap_fixes' cells of rows [s, t) to fixes[:m]: its
+    pass over the chains of ``act`` that reach those rows (the others have
+    no entry there).  Returns (fixes, m)."""
+    keep = np.empty(act.shape[0], dtype=np.int64)
+    k = 0
+    for u in range(act.shape[0]):
+        a, b = _chain_rows(extent, act[u], s, t)
+        if a <= b:
+            keep[k] = act[u]
+            k += 1
+    got = chain_fixes(verts, chains[keep[:k]], width, float(s), float(t), evenodd)
+    if m + got.shape[0] > fixes.shape[0]:
+        grown = np.empty((2 * (m + got.shape[0]), 4))
+        grown[:m] = fixes[:m]
+        fixes = grown
+    fixes[m:m + got.shape[0]] = got
+    return fixes, m + got.shape[0]
+
+
+@kernel
+def chain_fixes(verts, chains, width, row_lo, row_hi, evenodd):
+    """exact.overlap_fixes given the chains (those that reach the rows, in
+    contour order): the same steps after monotone_chains."""
+    if chains.shape[0] < 2:
+        return np.empty((0, 4))
+    entries = chain_entries(verts, chains, row_lo, row_hi)
+    order, row_start, r0 = _rows_order(entries, width)
+    groups = _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd)
+    fixes = np.empty((0, 4))
+    if groups.shape[0] == 0:
+        return fixes
+    pieces = np.empty((64, 5))
+    cut = np.empty((256, 5))
+    colp = np.empty((256, 5))
+    col = np.empty(256, dtype=np.int64)
+    count = np.empty(64, dtype=np.int64)
+    fw = np.empty((9, 512))
+    iw = np.empty((5, 256), dtype=np.int64)
+    pc = np.empty((256, 5))
+    heap = np.empty((4 * 256 + 4, 3))
+    n = 0
+    for t in range(groups.shape[0]):
+        row = groups[t, 0]
+        first = int(groups[t, 1])
+        last = int(groups[t, 2])
+        col0 = int(_column(entries[order[first], 1], width))
+        col1 = int(_column(entries[order[first], 2], width))
+        for i in range(first + 1, last):
+            col1 = max(col1, int(_column(entries[order[i], 2], width)))
+        pieces, k = _group_pieces(verts, chains, entries, order, first, last, row, width,
+                                  pieces)
+        cut, col, colp, count, fw, iw, pc, heap = _work(pieces, k, col0, col1, cut, col, colp,
+                                                        count, fw, iw, pc, heap)
+        fixes, n = _resolve_group(pieces, k, int(groups[t, 3]), row, col0, col1, width, evenodd,
+                                  fixes, n, cut, col, colp, count, fw, iw, pc, heap)
+    return fixes[:n]

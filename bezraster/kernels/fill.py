@@ -21,10 +21,6 @@ from .outline import (REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_o
                       bounded_pen, shed_outside)
 from .scan import cell_bound, cells_of, cells_to_spans, without_left_polylines
 
-#: Banded paths (kernels/bands.py) keep their cells for the exact overlap
-#: cut while they have made at most this many.
-EXACT_MAX_CELLS = 200_000
-
 #: How far outside the canvas curves are still subdivided finely (pixels).
 #: Zero would do for exactness (see flatten.py); a margin keeps pieces that
 #: graze an edge from being reduced to chords by rounding.
@@ -68,18 +64,14 @@ def draw_polygons(verts, starts, width, height, evenodd, antialias, pixels, colo
     """Scan-convert closed polylines and composite their spans into
     ``pixels`` (collect False: returns no spans) or return them (collect
     True): (positions, coverage, scratch).  Paths of more than BAND_CELLS
-    cells are converted in bands (kernels/bands.py)."""
+    cells are converted in bands (kernels/bands.py), with the same exact
+    overlap corrections, a band at a time."""
     verts, starts = without_left_polylines(verts, starts)
     bound = cell_bound(verts, starts, width, height)
-    if bound <= BAND_CELLS:
-        cells = cells_of(verts, starts, width, height, antialias, bound)
-    else:
-        keep = EXACT_MAX_CELLS if antialias else 0
-        cells, done, pos, cov, scratch = banded_spans(verts, starts, width, height, evenodd,
-                                                      antialias, keep, bound, 0, pixels,
-                                                      color, collect, scratch)
-        if done:
-            return pos, cov, scratch
+    if bound > BAND_CELLS:
+        return banded_spans(verts, starts, width, height, evenodd, antialias, bound, 0, 0,
+                            pixels, color, collect, scratch)
+    cells = cells_of(verts, starts, width, height, antialias, bound)
     pos, cov, scratch = resolved_spans(verts, starts, cells, width, height, evenodd, antialias,
                                        scratch)
     if collect:
