@@ -194,20 +194,44 @@ def _chain_rows(extent, c, lo, hi):
 
 
 @kernel
+def _reaching(chains, extent, ids, s, t, out):
+    """The chains of ``ids`` that have an entry in rows [s, t), into out;
+    returns their count."""
+    k = 0
+    for u in range(ids.shape[0]):
+        a, b = _chain_rows(extent, ids[u], s, t)
+        if a <= b:
+            out[k] = ids[u]
+            k += 1
+    return k
+
+
+@kernel
 def add_band_fixes(verts, chains, extent, width, lo, hi, evenodd, slice_entries, scratch, c0,
                    w):
     """Add the correction cells of exact.py for rows [lo, hi) into the band's
-    buffer (rows from lo, columns from c0, w a row), in slices of rows of at
-    most ``slice_entries`` entries."""
+    buffer (rows from lo, columns from c0, w a row).
+
+    The band is screened as one tall row first (_span_clear), then each
+    slice of rows of at most ``slice_entries`` entries, then the rows of a
+    slice one by one (slice_fixes): a zigzag's or a run of dashes' band is
+    cleared at once, for a few comparisons per chain."""
+    act = np.empty(chains.shape[0], dtype=np.int64)
+    k = _reaching(chains, extent, np.arange(chains.shape[0]), lo, hi, act)
+    act = act[:k]
+    xr = np.empty((k, 2))
+    order = np.empty(k, dtype=np.int64)
+    if k < 2 or _span_clear(verts, chains, extent, act, lo, hi, width, evenodd, xr, order):
+        return
     rows = hi - lo
     count = np.zeros(rows + 1, dtype=np.int64)
-    for c in range(chains.shape[0]):
-        a, b = _chain_rows(extent, c, lo, hi)
-        if a <= b:
-            count[a - lo] += 1
-            count[b - lo + 1] -= 1
+    for u in range(k):
+        a, b = _chain_rows(extent, act[u], lo, hi)
+        count[a - lo] += 1
+        count[b - lo + 1] -= 1
     for r in range(rows):
         count[r + 1] += count[r]
+    sub = np.empty(k, dtype=np.int64)
     s = 0
     while s < rows:
         t = s + 1
@@ -215,29 +239,142 @@ def add_band_fixes(verts, chains, extent, width, lo, hi, evenodd, slice_entries,
         while t < rows and total + count[t] <= slice_entries:
             total += count[t]
             t += 1
-        fixes = slice_fixes(verts, chains, extent, width, lo + s, lo + t, evenodd)
-        accumulate(fixes, fixes.shape[0], scratch, lo, c0, w)
+        m = _reaching(chains, extent, act, lo + s, lo + t, sub)
+        if m >= 2 and not (t - s > 1 and _span_clear(verts, chains, extent, sub[:m], lo + s,
+                                                     lo + t, width, evenodd, xr, order)):
+            fixes = slice_fixes(verts, chains, extent, sub[:m], width, lo + s, lo + t, evenodd)
+            accumulate(fixes, fixes.shape[0], scratch, lo, c0, w)
         s = t
 
 
 @kernel
-def slice_fixes(verts, chains, extent, width, s, t, evenodd):
-    """The correction cells of exact.overlap_fixes in rows [s, t).
+def _vertex_y(verts, chains, c, j):
+    """y of vertex j (0 to the edge count) of chain c."""
+    m = chains[c, 1]
+    return verts[chains[c, 0] + (chains[c, 2] + j) % m, 1]
 
-    Each row is first screened (_row_clear), which costs a few comparisons
-    per entry; only the rows it cannot clear go through exact.py's pass,
-    which costs several times more per entry and would have made a banded
-    zigzag's fill six times slower."""
-    act = np.empty(chains.shape[0], dtype=np.int64)
-    k = 0
+
+@kernel
+def _first_edge(verts, chains, c, s, t):
+    """The first edge of chain c that can reach y in [s, t] (its far end
+    reaches the range's near side), by bisection: a chain is monotone."""
+    down = chains[c, 4] > 0
+    lo = 0
+    hi = chains[c, 3]
+    while lo < hi:
+        mid = (lo + hi) // 2
+        y = _vertex_y(verts, chains, c, mid + 1)
+        if (y >= s) if down else (y <= t):
+            hi = mid
+        else:
+            lo = mid + 1
+    return lo
+
+
+@kernel
+def _span_range(verts, chains, c, s, t):
+    """(xmin, xmax) of chain c over y in [s, t] (closed: a wider range than
+    exact.py's entries, which only makes the screen stricter)."""
+    a = chains[c, 0]
+    m = chains[c, 1]
+    down = chains[c, 4] > 0
+    xmin = math.inf
+    xmax = -math.inf
+    j = _first_edge(verts, chains, c, s, t)
+    q = a + (chains[c, 2] + j) % m
+    for _ in range(j, chains[c, 3]):
+        p = q
+        q = p + 1 if p + 1 < a + m else a
+        x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
+        if (y0 > t) if down else (y0 < s):
+            break
+        if y0 == y1:
+            xa, xb = x0, x1
+        else:
+            xa = _x_at(x0, y0, x1, y1, min(max(y0, s), t))
+            xb = _x_at(x0, y0, x1, y1, min(max(y1, s), t))
+        xmin = min(xmin, min(xa, xb))
+        xmax = max(xmax, max(xa, xb))
+    return xmin, xmax
+
+
+@kernel
+def _span_clear(verts, chains, extent, act, s, t, width, evenodd, xr, order):
+    """Whether accumulation is exact in every pixel of rows [s, t), judged as
+    one tall row from the chains ``act`` reaching them: each must run
+    through the whole height, and their x ranges over it pass _linear_rows.
+    Costs a comparison per chain when one ends inside (the usual verdict
+    where the path has detail), else a bisection and the chains' edges
+    within the rows."""
+    for u in range(act.shape[0]):
+        c = act[u]
+        if not (extent[c, 0] <= s and extent[c, 1] >= t):
+            return False
+    for u in range(act.shape[0]):
+        xr[u, 0], xr[u, 1] = _span_range(verts, chains, act[u], float(s), float(t))
+    return _linear_rows(xr, act, chains, 0, act.shape[0], width, evenodd, order)
+
+
+@kernel
+def _linear_rows(xr, ids, chains, a, b, width, evenodd, order):
+    """Case 5 of exact.py's notes restricted to what needs no vertex, for
+    entries xr[a:b] of chains ids[a:b] that all run through the whole
+    height of the rows: sorted by x (by insertion from chain order, nearly
+    x order for most big paths; by np.argsort past a few moves an entry),
+    their x ranges meet at most in points, and in each group (entries
+    sharing pixel columns, as exact.py groups them) the windings take
+    values where the fill rule is linear.  Then every horizontal line meets
+    the chains in that one order, so each pixel holds only its group's
+    windings and accumulation is exact.  False is no verdict."""
+    budget = 4 * (b - a) + 16
+    for i in range(a, b):
+        key = xr[i, 0]
+        k = i - 1
+        while k >= a and budget >= 0 and xr[order[k], 0] > key:
+            order[k + 1] = order[k]
+            k -= 1
+            budget -= 1
+        order[k + 1] = i
+    if budget < 0:
+        by_x = np.argsort(xr[a:b, 0], kind="mergesort")
+        for i in range(b - a):
+            order[a + i] = a + by_x[i]
+    wind = 0.0
+    i = a
+    while i < b:
+        low = wind
+        high = wind
+        col1 = -1.0
+        prev = -1
+        while i < b and (prev < 0 or _column(xr[order[i], 0], width) <= col1):
+            e = order[i]
+            if prev >= 0 and xr[e, 0] < xr[prev, 1]:
+                return False  # x ranges overlap: they may cross
+            col1 = max(col1, _column(xr[e, 1], width))
+            wind += chains[ids[e], 4]
+            low = min(low, wind)
+            high = max(high, wind)
+            prev = e
+            i += 1
+        if not _linear_between(low, high, evenodd):
+            return False
+    return True
+
+
+@kernel
+def slice_fixes(verts, chains, extent, act, width, s, t, evenodd):
+    """The correction cells of exact.overlap_fixes in rows [s, t), which
+    only the chains ``act`` reach.
+
+    Each row is first screened (_linear_rows on its entries' x ranges, a
+    few comparisons an entry); only the rows it cannot clear go through
+    exact.py's pass, which costs several times more an entry."""
+    k = act.shape[0]
     row_start = np.zeros(t - s + 1, dtype=np.int64)
-    for c in range(chains.shape[0]):
-        a, b = _chain_rows(extent, c, s, t)
-        if a <= b:
-            act[k] = c
-            k += 1
-            for r in range(a, b + 1):
-                row_start[r - s + 1] += 1
+    for u in range(k):
+        a, b = _chain_rows(extent, act[u], s, t)
+        for r in range(a, b + 1):
+            row_start[r - s + 1] += 1
     for r in range(t - s):
         row_start[r + 1] += row_start[r]
     n = row_start[t - s]
@@ -259,34 +396,49 @@ def slice_fixes(verts, chains, extent, width, s, t, evenodd):
     m = 0
     r = 0
     while r < t - s:
-        if _row_clear(xr, ids, extent, chains, row_start[r], row_start[r + 1], s + r, width,
-                      evenodd, order):
+        if _row_clear(xr, ids, extent, chains, row_start, r, s, width, evenodd, order):
             r += 1
             continue
         run_end = r + 1  # rows [r, run_end) are resolved; clear rows in gaps cost little
         e = r + 1
         while e < t - s and e < run_end + RUN_GAP:
-            if not _row_clear(xr, ids, extent, chains, row_start[e], row_start[e + 1], s + e,
-                              width, evenodd, order):
+            if not _row_clear(xr, ids, extent, chains, row_start, e, s, width, evenodd, order):
                 run_end = e + 1
             e += 1
-        fixes, m = _run_fixes(verts, chains, extent, act[:k], width, s + r, s + run_end,
-                              evenodd, fixes, m)
+        fixes, m = _run_fixes(verts, chains, extent, act, width, s + r, s + run_end, evenodd,
+                              fixes, m)
         r = run_end
     return fixes[:m]
 
 
 @kernel
+def _row_clear(xr, ids, extent, chains, row_start, r, s, width, evenodd, order):
+    """_linear_rows for row s + r of slice_fixes' entries, when every chain
+    there runs through the whole row."""
+    a, b = row_start[r], row_start[r + 1]
+    row = s + r
+    for e in range(a, b):
+        if not (extent[ids[e], 0] <= row and extent[ids[e], 1] >= row + 1.0):
+            return False  # ends inside the row
+    return _linear_rows(xr, ids, chains, a, b, width, evenodd, order)
+
+
+@kernel
 def _chain_ranges(verts, chains, c, s, t, fill, xr):
     """Widen xr[fill[row - s]] to chain c's x range in each row of [s, t),
-    row by row as exact.chain_entries cuts its edges."""
+    row by row as exact.chain_entries cuts its edges (from the first edge
+    that can reach s, to the first past t)."""
     a = chains[c, 0]
-    end = a + chains[c, 1]
-    q = a + chains[c, 2]
-    for _ in range(chains[c, 3]):  # edge from vertex p to q
+    m = chains[c, 1]
+    down = chains[c, 4] > 0
+    j = _first_edge(verts, chains, c, float(s), float(t))
+    q = a + (chains[c, 2] + j) % m
+    for _ in range(j, chains[c, 3]):  # edge from vertex p to q
         p = q
-        q = p + 1 if p + 1 < end else a
+        q = p + 1 if p + 1 < a + m else a
         x0, y0, x1, y1 = verts[p, 0], verts[p, 1], verts[q, 0], verts[q, 1]
+        if (y0 > t) if down else (y0 < s):
+            break
         if y0 == y1:  # horizontal: its row, unless on a row boundary (then in neither)
             if s <= y0 < t and y0 != math.floor(y0):
                 i = fill[int(math.floor(y0)) - s]
@@ -303,55 +455,6 @@ def _chain_ranges(verts, chains, c, s, t, fill, xr):
             i = fill[row - s]
             xr[i, 0] = min(xr[i, 0], min(xa, xb))
             xr[i, 1] = max(xr[i, 1], max(xa, xb))
-
-
-@kernel
-def _row_clear(xr, ids, extent, chains, a, b, row, width, evenodd, order):
-    """Whether accumulation is exact in the whole row, by case 5 of exact.py's
-    notes restricted to what needs no vertex: entries xr[a:b] sorted by x
-    (by insertion, from chain order, which is nearly x order for most big
-    paths: given up past a few moves an entry), each of a chain through
-    the whole row, their x ranges meeting at most in points, and in each
-    group (entries sharing pixel columns, as exact.py groups them) the
-    windings take values where the fill rule is linear.  Then every
-    horizontal line of the row meets the chains in that one order, so each
-    pixel holds only its group's windings.  False is no verdict: the row is
-    resolved."""
-    budget = 4 * (b - a) + 16
-    for i in range(a, b):
-        u = i
-        key = xr[i, 0]
-        k = i - 1
-        while k >= a and xr[order[k], 0] > key:
-            order[k + 1] = order[k]
-            k -= 1
-            budget -= 1
-        order[k + 1] = u
-        if budget < 0:
-            return False
-    wind = 0.0
-    i = a
-    while i < b:
-        low = wind
-        high = wind
-        col1 = -1.0
-        prev = -1
-        while i < b and (prev < 0 or _column(xr[order[i], 0], width) <= col1):
-            e = order[i]
-            c = ids[e]
-            if not (extent[c, 0] <= row and extent[c, 1] >= row + 1.0):
-                return False  # ends inside the row
-            if prev >= 0 and xr[e, 0] < xr[prev, 1]:
-                return False  # x ranges overlap: they may cross
-            col1 = max(col1, _column(xr[e, 1], width))
-            wind += chains[c, 4]
-            low = min(low, wind)
-            high = max(high, wind)
-            prev = e
-            i += 1
-        if not _linear_between(low, high, evenodd):
-            return False
-    return True
 
 
 @kernel
