@@ -177,14 +177,12 @@ point = st.tuples(st.floats(-10, 50), st.floats(-10, 40))
 @pytest.mark.kernels
 @settings(deadline=None, max_examples=40, suppress_health_check=[HealthCheck.too_slow])
 @given(contours=st.lists(st.lists(point, min_size=3, max_size=12), min_size=1, max_size=3),
-       band=st.integers(1, 9), keep=st.sampled_from([0, 10**6]),
-       evenodd=st.booleans(), antialias=st.booleans())
-def test_bands_make_the_one_pass_coverage(contours, band, keep, evenodd, antialias):
-    """Any polygons, any band height: bands give the one-pass coverage.
-    With ``keep`` cells kept the exact overlap cut applies as in one pass;
-    with none kept the bands stream, which only paths too big for the cut
-    do.  The sums differ only in the order of additions (dense against
-    sorted sweeps), hence the 1e-12."""
+       band=st.integers(1, 9), evenodd=st.booleans(), antialias=st.booleans())
+def test_bands_make_the_one_pass_coverage(contours, band, evenodd, antialias):
+    """Any polygons, any band height: bands give the one-pass coverage, the
+    exact overlap cut included when anti-aliased (tests/test_banded_exact.py
+    holds the overlapping cases).  The sums differ only in the order of
+    additions (dense against sorted sweeps), hence the 1e-12."""
     path = br.Path()
     for contour in contours:
         path.move_to(*contour[0])
@@ -193,15 +191,10 @@ def test_bands_make_the_one_pass_coverage(contours, band, keep, evenodd, antiali
         path.close()
     verts, starts = fill.fill_polylines(path.verbs, path.points, 40.0, 30.0, 0.01)
     bound = scan.cell_bound(verts, starts, 40.0, 30.0)
-    exact = keep > 0 and antialias
-    expected = one_pass(verts, starts, 40.0, 30.0, evenodd, antialias, exact)
-    kept, done, pos, cov, _ = bands.banded_spans(
-        verts, starts, 40.0, 30.0, evenodd, antialias, keep, bound, band,
+    expected = one_pass(verts, starts, 40.0, 30.0, evenodd, antialias, antialias)
+    pos, cov, _ = bands.banded_spans(
+        verts, starts, 40.0, 30.0, evenodd, antialias, bound, band, 0,
         np.zeros((1, 1), dtype=np.uint32), 0, True, np.zeros(0))
-    if not done:  # handed back: one pass over the kept cells, as the pipeline does
-        assert kept.shape[0] <= keep
-        pos, cov, _ = fill.resolved_spans(verts, starts, kept, 40.0, 30.0, evenodd,
-                                          antialias, np.zeros(0))
     assert np.abs(spans_mask(pos, cov, 40.0, 30.0) - expected).max() < 1e-12
 
 

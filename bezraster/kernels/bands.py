@@ -274,7 +274,9 @@ def _first_edge(verts, chains, c, s, t):
 @kernel
 def _span_range(verts, chains, c, s, t):
     """(xmin, xmax) of chain c over y in [s, t] (closed: a wider range than
-    exact.py's entries, which only makes the screen stricter)."""
+    exact.py's entries, which only makes the screen stricter).  Horizontal
+    edges are left out: zero height, and their ends are those of the edges
+    beside them, or lie on the range's top or bottom (a dash's ends)."""
     a = chains[c, 0]
     m = chains[c, 1]
     down = chains[c, 4] > 0
@@ -289,10 +291,9 @@ def _span_range(verts, chains, c, s, t):
         if (y0 > t) if down else (y0 < s):
             break
         if y0 == y1:
-            xa, xb = x0, x1
-        else:
-            xa = _x_at(x0, y0, x1, y1, min(max(y0, s), t))
-            xb = _x_at(x0, y0, x1, y1, min(max(y1, s), t))
+            continue  # at the ends of the edges beside it, or on the range's edge
+        xa = _x_at(x0, y0, x1, y1, min(max(y0, s), t))
+        xb = _x_at(x0, y0, x1, y1, min(max(y1, s), t))
         xmin = min(xmin, min(xa, xb))
         xmax = max(xmax, max(xa, xb))
     return xmin, xmax
