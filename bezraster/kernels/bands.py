@@ -22,12 +22,37 @@ spans and composited (or collected) row by row.  Work is the same as one
 pass (cells, plus one y test per edge and band); memory is BAND_PIXELS
 doubles (32 MiB) and a chunk (about 2 MiB), independent of the path.
 
-The exact overlap cut (fill.resolved_spans) is only ever used for paths of
-at most ``keep`` cells (fill.EXACT_MAX_CELLS): so while a banded path has
-made no more than that, its cells are kept rather than accumulated, and if
-it ends there they are handed back, to go through resolved_spans as a
-one-pass path's cells would.  Once it makes more, the kept cells are drawn
-and the rest streams.
+Exact where the path overlaps itself
+------------------------------------
+A banded path gets the corrections a one-pass path gets from
+fill.resolved_spans (kernels/exact.py), band by band: for each band the
+correction cells of its rows are added into its buffer before its rows are
+swept, so each pixel is the one-pass value up to the order of the float
+additions.  The monotone chains are made once for the path; a band takes
+the chains that reach it.
+
+exact.py's pass costs about 180 ns an entry (a chain in a row), several
+times a cell, and a big path has as many entries as cells: a 10,000-tooth
+zigzag's 41 million would have taken 7 s against the fill's 0.9 s.  So a
+band is screened first, as one tall row (_span_clear): when every chain
+reaching it runs through all its rows, their x ranges over the band meet
+at most in points, and the windings of each group of them sharing pixel
+columns are two consecutive values (or for nonzero all >= 1 or all <= -1),
+every horizontal line of the band meets the chains in one order and each
+pixel holds only its group's windings, so accumulation is exact there.
+That clears a zigzag's or a dash pattern's band for a few comparisons a
+chain.  A band not cleared is cut into slices of at most EXACT_ENTRIES
+entries, each screened the same way, then row by row (a row's entries from
+their edges); only the rows no screen clears go through exact.py's pass.
+
+Memory, besides the band's buffer: the chains and their extents, and one
+x range per chain reaching the band for its tall screen (at most 80 bytes a
+vertex of the path, like the path itself); the x ranges of one slice's
+entries (24 bytes each) and exact.py's tables of the rows it resolves
+(about 130 bytes an entry): at most EXACT_ENTRIES entries, 40 MiB, except
+that a row with more entries is taken alone (a row's entries are at most
+the path's chains).  Entries are made per slice, never for a whole band,
+so this holds whatever the band's height.
 """
 
 from __future__ import annotations
