@@ -560,14 +560,44 @@ def _interior_kite(k, m, px, py, seg, clips, r):
     return side, xx, xy
 
 
+@kernel(inline=True)
+def _clip_half_plane(src, m, dst, vx, vy, dx, dy, c):
+    """The convex polygon src[:m] cut to the half-plane (P - V) . d >= c, into
+    dst; returns its vertex count (Sutherland-Hodgman)."""
+    k = 0
+    for i in range(m):
+        j = i + 1 if i + 1 < m else 0
+        fi = (src[i, 0] - vx) * dx + (src[i, 1] - vy) * dy - c
+        fj = (src[j, 0] - vx) * dx + (src[j, 1] - vy) * dy - c
+        if fi >= 0.0:
+            dst[k, 0] = src[i, 0]
+            dst[k, 1] = src[i, 1]
+            k += 1
+        if (fi > 0.0 and fj < 0.0) or (fi < 0.0 and fj > 0.0):
+            t = fi / (fi - fj)
+            dst[k, 0] = src[i, 0] + t * (src[j, 0] - src[i, 0])
+            dst[k, 1] = src[i, 1] + t * (src[j, 1] - src[i, 1])
+            k += 1
+    return k
+
+
 @kernel
-def _inner_sector(out, n, starts, nc, vx, vy, ux, uy, lu, wx, wy, lw, r, tol):
+def _inner_sector(out, n, starts, nc, vx, vy, ux, uy, lu, wx, wy, lw, cut_u, cut_w, r, tol):
     """The sector the inner half of the pen's normal sweeps at a vertex inside
     a curve, turning from chord u (length lu) to chord w (length lw), as a
     contour of its own when the two chords' rectangles do not cover it
     (chords shorter than r sin(turn / 2): a thick pen on a tight turn or a
     near-cusp).  An arc point at angle a from u's normal is in u's rectangle
-    when r sin(a) <= lu and in w's when r sin(turn - a) <= lw."""
+    when r sin(a) <= lu and in w's when r sin(turn - a) <= lw.
+
+    Only the part beyond both rectangles is emitted: the sector less the
+    half-planes where it is inside u's rectangle ((P - V) . u >= -lu, u's
+    start line; when ``cut_u``, that is when u's piece is not clipped there)
+    and w's ((P - V) . w <= lw).  The union is the same, but the piece no
+    longer reaches V, where the chords' detours and the neighbouring
+    sectors all meet: the sectors of consecutive vertices are disjoint
+    (one lies beyond (P - V) . w >= lw, the next behind (P - V) . w <= 0),
+    and the exact pass has far fewer overlapping chains to resolve."""
     cross = ux * wy - uy * wx
     if cross == 0.0:
         # Straight back: no side is inner (the outward pass drew the half
@@ -585,15 +615,30 @@ def _inner_sector(out, n, starts, nc, vx, vy, ux, uy, lu, wx, wy, lw, r, tol):
     side = 1.0 if cross > 0.0 else -1.0
     ax, ay = -side * r * uy, side * r * ux  # A - V and B - V: the inner offset corners
     bx, by = -side * r * wy, side * r * wx
-    nc = _begin(starts, nc, n)
-    n = _put(out, n, vx, vy)
+    size = arc_steps(theta, r, tol) + 6
+    poly = np.empty((3 * size, 2))
+    m = _put(poly, 0, vx, vy)
     if ax * by - ay * bx > 0.0:  # wound as the pieces are: V, B, arc back to A
-        n = _put(out, n, vx + bx, vy + by)
-        n = _arc(out, n, vx, vy, bx, by, ax / r, ay / r, theta, r, tol)
-        return _put(out, n, vx + ax, vy + ay), nc
-    n = _put(out, n, vx + ax, vy + ay)
-    n = _arc(out, n, vx, vy, ax, ay, bx / r, by / r, theta, r, tol)
-    return _put(out, n, vx + bx, vy + by), nc
+        m = _put(poly, m, vx + bx, vy + by)
+        m = _arc(poly, m, vx, vy, bx, by, ax / r, ay / r, theta, r, tol)
+        m = _put(poly, m, vx + ax, vy + ay)
+    else:
+        m = _put(poly, m, vx + ax, vy + ay)
+        m = _arc(poly, m, vx, vy, ax, ay, bx / r, by / r, theta, r, tol)
+        m = _put(poly, m, vx + bx, vy + by)
+    src = poly[:size]
+    if cut_u:
+        m = _clip_half_plane(src, m, poly[size:2 * size], vx, vy, -ux, -uy, lu)
+        src = poly[size:2 * size]
+    if cut_w and m > 0:
+        m = _clip_half_plane(src, m, poly[2 * size:], vx, vy, wx, wy, lw)
+        src = poly[2 * size:]
+    if m < 3:
+        return n, nc
+    nc = _begin(starts, nc, n)
+    for i in range(m):
+        n = _put(out, n, src[i, 0], src[i, 1])
+    return n, nc
 
 
 # --- whole polylines -----------------------------------------------------------------------
@@ -773,8 +818,10 @@ def stroke_polylines(verts, corner, tangent, begin, end, closed, r, join, cap, l
             if q[k] == 0 and kite[k, 0] == 0.0:
                 a = k - 1 if k > 0 else m - 1
                 if not _straight(seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1]):
+                    cut_u = clips[a, 0] == 0.0 and clips[a, 1] == 0.0
+                    cut_w = clips[k, 2] == 0.0 and clips[k, 3] == 0.0
                     n, nc = _inner_sector(out, n, starts, nc, px[k], py[k], seg[a, 0],
                                           seg[a, 1], seg[a, 2], seg[k, 0], seg[k, 1],
-                                          seg[k, 2], r, tol)
+                                          seg[k, 2], cut_u, cut_w, r, tol)
     _begin(starts, nc, n)
     return n, nc
