@@ -466,7 +466,8 @@ def _resolve_group(pieces, k, wind, row, col0, col1, width, evenodd, cells, n, c
                 cells[n, 2] = 0.0
                 cells[n, 3] = area - acc
                 n += 1
-        pb = _profile_add(fw, pb, colp, a, b)
+        if a < b and c < col1 - col0:  # no pieces, or no column right of it: no new steps
+            pb = _profile_add(fw, pb, colp, a, b)
     return cells, n
 
 
