@@ -63,9 +63,7 @@ import numpy as np
 
 from ._jit import kernel
 from .composite import composite_spans
-from .exact import (_column, _edge_ends, _group_pieces, _linear_between, _rows_order,
-                    _unsafe_groups, _x_at, chain_entries, monotone_chains)
-from .resolve import _resolve_group, _work
+from .exact import _column, _edge_ends, _linear_between, _x_at, chain_fixes, monotone_chains
 from .scan import accumulate, bounds, cells_from, sweep_row
 
 #: Paths whose cell bound is at most this (32 MiB of cells) are converted in
@@ -502,42 +500,3 @@ def _run_fixes(verts, chains, extent, act, width, s, t, evenodd, fixes, m):
         fixes = grown
     fixes[m:m + got.shape[0]] = got
     return fixes, m + got.shape[0]
-
-
-@kernel
-def chain_fixes(verts, chains, width, row_lo, row_hi, evenodd):
-    """exact.overlap_fixes given the chains (those that reach the rows, in
-    contour order): the same steps after monotone_chains."""
-    if chains.shape[0] < 2:
-        return np.empty((0, 4))
-    entries = chain_entries(verts, chains, row_lo, row_hi)
-    order, row_start, r0 = _rows_order(entries, width)
-    groups = _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd)
-    fixes = np.empty((0, 4))
-    if groups.shape[0] == 0:
-        return fixes
-    pieces = np.empty((64, 5))
-    cut = np.empty((256, 5))
-    colp = np.empty((256, 5))
-    col = np.empty(256, dtype=np.int64)
-    count = np.empty(64, dtype=np.int64)
-    fw = np.empty((9, 512))
-    iw = np.empty((5, 256), dtype=np.int64)
-    pc = np.empty((256, 5))
-    heap = np.empty((4 * 256 + 4, 3))
-    n = 0
-    for t in range(groups.shape[0]):
-        row = groups[t, 0]
-        first = int(groups[t, 1])
-        last = int(groups[t, 2])
-        col0 = int(_column(entries[order[first], 1], width))
-        col1 = int(_column(entries[order[first], 2], width))
-        for i in range(first + 1, last):
-            col1 = max(col1, int(_column(entries[order[i], 2], width)))
-        pieces, k = _group_pieces(verts, chains, entries, order, first, last, row, width,
-                                  pieces)
-        cut, col, colp, count, fw, iw, pc, heap = _work(pieces, k, col0, col1, cut, col, colp,
-                                                        count, fw, iw, pc, heap)
-        fixes, n = _resolve_group(pieces, k, int(groups[t, 3]), row, col0, col1, width, evenodd,
-                                  fixes, n, cut, col, colp, count, fw, iw, pc, heap)
-    return fixes[:n]

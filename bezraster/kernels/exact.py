@@ -621,8 +621,14 @@ def _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd)
 @kernel
 def overlap_fixes(verts, starts, width, row_lo, row_hi, evenodd):
     """The correction cells of resolve_overlaps in the rows [row_lo, row_hi)
-    only (integers; kernels/bands.py resolves a band at a time)."""
-    chains = monotone_chains(verts, starts)
+    only (integers)."""
+    return chain_fixes(verts, monotone_chains(verts, starts), width, row_lo, row_hi, evenodd)
+
+
+@kernel
+def chain_fixes(verts, chains, width, row_lo, row_hi, evenodd):
+    """overlap_fixes given the monotone chains (kernels/bands.py passes those
+    that reach a band, in contour order)."""
     if chains.shape[0] < 2:
         return np.empty((0, 4))
     entries = chain_entries(verts, chains, row_lo, row_hi)
