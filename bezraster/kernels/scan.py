@@ -199,25 +199,39 @@ def add_edge(x0, y0, x1, y1, width, height, cells, n, band_lo, band_hi):
         x1, y1 = _clamp(_x_at(x0, y0, x1, y1, yc), x0, x1), yc
     if y0 == y1 or (x0 >= width and x1 >= width):
         return n
+    # At most two pieces, walked in this order: the part left of x = 0, moved
+    # onto x = 0, then the rest (the left part first even when it is the
+    # edge's end, as cell merging in _put_cell has always seen them).  One
+    # _walk_edge call site in a loop, not one per case: each inlined site is
+    # typed and compiled again (four sites were half of edge_cells' compile).
+    lx0 = ly0 = lx1 = ly1 = 0.0
+    left = False
     if x0 <= 0.0 and x1 <= 0.0:  # wholly left: only its cover counts
-        return _walk_edge(0.0, y0, 0.0, y1, width, cells, n, band_lo, band_hi)
-    # Cut at x = 0 (the left part moves onto x = 0) and at x = W (the right
-    # part is dropped).  Pieces are walked in the edge's own direction.
-    if x0 < 0.0 or x1 < 0.0:
+        x0 = x1 = 0.0
+    elif x0 < 0.0 or x1 < 0.0:
+        # Cut at x = 0 (the left part moves onto x = 0); pieces are walked
+        # in the edge's own direction.
         ym = _clamp(_y_at(x0, y0, x1, y1, 0.0), y0, y1)
+        left = True
         if x0 < 0.0:
-            n = _walk_edge(0.0, y0, 0.0, ym, width, cells, n, band_lo, band_hi)
+            ly0, ly1 = y0, ym
             x0, y0 = 0.0, ym
         else:
-            n = _walk_edge(0.0, ym, 0.0, y1, width, cells, n, band_lo, band_hi)
+            ly0, ly1 = ym, y1
             x1, y1 = 0.0, ym
-    if x0 > width or x1 > width:
+    if x0 > width or x1 > width:  # cut at x = W: the right part is dropped
         ym = _clamp(_y_at(x0, y0, x1, y1, width), y0, y1)
         if x0 > width:
             x0, y0 = width, ym
         else:
             x1, y1 = width, ym
-    return _walk_edge(x0, y0, x1, y1, width, cells, n, band_lo, band_hi)
+    for piece in range(0 if left else 1, 2):
+        if piece == 0:
+            ax, ay, bx, by = lx0, ly0, lx1, ly1
+        else:
+            ax, ay, bx, by = x0, y0, x1, y1
+        n = _walk_edge(ax, ay, bx, by, width, cells, n, band_lo, band_hi)
+    return n
 
 
 @kernel(inline=True)
@@ -227,9 +241,12 @@ def add_edge_fast(x0, y0, x1, y1, width, height, cells, n, band_lo, band_hi):
     row = math.floor(y0)
     if (row == math.floor(y1) and band_lo <= y0 and y1 < band_hi
             and 0.0 <= min(x0, x1) and max(x0, x1) <= width):
+        # One _row_piece site (each inlined site is compiled again).
         if y0 < y1:
-            return _row_piece(x0, y0 - row, x1, y1 - row, row, 1.0, width, cells, n)
-        return _row_piece(x1, y1 - row, x0, y0 - row, row, -1.0, width, cells, n)
+            xa, ya, xb, yb, sign = x0, y0, x1, y1, 1.0
+        else:
+            xa, ya, xb, yb, sign = x1, y1, x0, y0, -1.0
+        return _row_piece(xa, ya - row, xb, yb - row, row, sign, width, cells, n)
     return add_edge(x0, y0, x1, y1, width, height, cells, n, band_lo, band_hi)
 
 
@@ -288,8 +305,10 @@ def without_left_polylines(verts, starts):
         b = starts[c + 1]
         if _reaches_right_of_zero(verts, a, b):
             out_starts[k] = m
-            out[m:m + b - a] = verts[a:b]
-            m += b - a
+            for i in range(a, b):  # a loop: slice assignment compiles numba's
+                out[m, 0] = verts[i, 0]  # broadcasting check and its messages
+                out[m, 1] = verts[i, 1]
+                m += 1
             k += 1
     out_starts[kept] = m
     return out, out_starts
