@@ -55,14 +55,14 @@ def path_spans(verbs, points, width, height, tol, evenodd, antialias, scratch):
                          np.zeros((1, 1), dtype=np.uint32), 0, True, scratch)
 
 
-@kernel
+@kernel(inline=True)
 def fill_polylines(verbs, points, width, height, tol):
     """The flattened contours of a path to fill (culled to the canvas)."""
     clip = np.array([-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN])
     return fill_flatten(verbs, points, tol, clip)
 
 
-@kernel
+@kernel(inline=True)
 def draw_polygons(verts, starts, width, height, evenodd, antialias, pixels, color, collect,
                   scratch):
     """Scan-convert closed polylines and composite their spans into
@@ -88,7 +88,7 @@ def draw_polygons(verts, starts, width, height, evenodd, antialias, pixels, colo
     return pos[:0], cov[:0], scratch
 
 
-@kernel
+@kernel(inline=True)
 def resolved_spans(verts, starts, cells, width, height, evenodd, antialias, scratch):
     """Spans of the accumulated cells, corrected where parts of the path
     overlap so that every pixel gets the exact area of the filled region
@@ -181,7 +181,7 @@ def _map_points(verts, matrix):
     return verts
 
 
-@kernel
+@kernel(inline=True)
 def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern, phase,
                    max_dashes, hairline, extend, matrix, budget, corners):
     """Outline polygons of a stroked path, in device space.

@@ -427,8 +427,9 @@ def flatten_high_degree(xs, ys, tol, clip, out, n, lengths):
     stack_x = np.empty((_STACK, k))
     stack_y = np.empty((_STACK, k))
     depth = np.zeros(_STACK, dtype=np.int64)
-    stack_x[0] = xs
-    stack_y[0] = ys
+    for i in range(k):  # loops, not row assignment (which compiles numba's
+        stack_x[0, i] = xs[i]  # broadcasting check and its error messages)
+        stack_y[0, i] = ys[i]
     sp = 1
     lx, ly, rx, ry = np.empty(k), np.empty(k), np.empty(k), np.empty(k)
     while sp > 0:
@@ -450,11 +451,12 @@ def flatten_high_degree(xs, ys, tol, clip, out, n, lengths):
             n += 1
             continue
         _split(px, py, (count // 2) / count, lx, ly, rx, ry)
-        stack_x[sp] = rx
-        stack_y[sp] = ry
+        for i in range(k):
+            stack_x[sp, i] = rx[i]
+            stack_y[sp, i] = ry[i]
+            stack_x[sp + 1, i] = lx[i]
+            stack_y[sp + 1, i] = ly[i]
         depth[sp] = dep + 1
-        stack_x[sp + 1] = lx
-        stack_y[sp + 1] = ly
         depth[sp + 1] = dep + 1
         sp += 2
     return n
@@ -885,7 +887,7 @@ def estimate_vertices(verbs, points, tol):
     return total
 
 
-@kernel
+@kernel(inline=True)
 def flatten_path_measured(verbs, points, tol, clip, want_tangents, axes, measure,
                           max_vertices):
     """flatten_path into buffers sized by estimate_vertices, grown on demand,
@@ -927,7 +929,7 @@ def flatten_path_sized(verbs, points, tol, clip):
     return verts, starts, corner, closed
 
 
-@kernel
+@kernel(inline=True)
 def flatten_fill(verbs, points, tol, clip, compensate, loose):
     """The polygons to fill a path with: (vertices, contour_starts).  With
     ``compensate``, chords within ``tol`` of the curve moved to keep its
@@ -967,7 +969,7 @@ FILL_AREA = 4.0
 FILL_CULL_MARGIN = 128.0
 
 
-@kernel
+@kernel(inline=True)
 def fill_flatten(verbs, points, tol, clip):
     """flatten_fill as fills use it (kernels/fill.py): compensated, loosened."""
     box = np.array([clip[0] - FILL_CULL_MARGIN, clip[1] - FILL_CULL_MARGIN,

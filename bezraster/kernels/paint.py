@@ -500,9 +500,12 @@ def intersect_runs(a_pos, a_cov, a_rows, a_y0, b_pos, b_cov, b_rows, b_y0):
                 if c > 0.0:
                     if m == out.shape[0]:  # grow (each pair of runs adds at most one)
                         more = np.empty((2 * m, 3), dtype=np.int64)
-                        more[:m] = out
                         more_cov = np.empty(2 * m)
-                        more_cov[:m] = out_cov
+                        for k in range(m):  # not slice assignment (docs/first-use.md)
+                            more[k, 0] = out[k, 0]
+                            more[k, 1] = out[k, 1]
+                            more[k, 2] = out[k, 2]
+                            more_cov[k] = out_cov[k]
                         out, out_cov = more, more_cov
                     out[m, 0] = y
                     out[m, 1] = x0
