@@ -340,8 +340,8 @@ def cell_bound(verts, starts, width, height):
 def edge_cells(verts, i, j, width, height, antialias, cells, n, band_lo, band_hi):
     """The cells of edge verts[i] -> verts[j] in rows [band_lo, band_hi).
 
-    A call, not inlined: it holds the inlined edge walk (add_edge and its four
-    _walk_edge sites), and both cells_of and bands.banded_spans use it, so
+    A call, not inlined: it holds the inlined edge walk (add_edge and its one
+    _walk_edge site), and both cells_of and bands.banded_spans use it, so
     inlining it compiled that walk twice (92 s of compile CPU for the warm-up
     job against 64; warm speed the same within noise, docs/first-use.md)."""
     if antialias:
