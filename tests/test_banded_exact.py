@@ -25,6 +25,7 @@ from hypothesis import strategies as st
 
 import bezraster as br
 from bezraster.kernels import bands, fill, scan
+from test_exact_overlaps import polygon_path
 
 W, H = 40.0, 30.0
 ROUNDING = 1e-12
@@ -58,16 +59,6 @@ def banded(verts, starts, width, height, evenodd, band, slice_entries):
 
 def polylines(path, width=W, height=H):
     return fill.fill_polylines(path.verbs, path.points, width, height, 0.01)
-
-
-def polygon_path(contours):
-    path = br.Path()
-    for contour in contours:
-        path.move_to(*contour[0])
-        for p in contour[1:]:
-            path.line_to(*p)
-        path.close()
-    return path
 
 
 def assert_banded_is_one_pass(path, evenodd, band, slice_entries):

@@ -33,6 +33,7 @@ from hypothesis import strategies as st
 
 import bezraster as br
 from bezraster.kernels import bands, fill, scan
+from test_exact_overlaps import polygon_path
 
 ROOT = FilePath(__file__).resolve().parent.parent
 HEADROOM_MIB = 256
@@ -183,12 +184,7 @@ def test_bands_make_the_one_pass_coverage(contours, band, evenodd, antialias):
     exact overlap cut included when anti-aliased (tests/test_banded_exact.py
     holds the overlapping cases).  The sums differ only in the order of
     additions (dense against sorted sweeps), hence the 1e-12."""
-    path = br.Path()
-    for contour in contours:
-        path.move_to(*contour[0])
-        for p in contour[1:]:
-            path.line_to(*p)
-        path.close()
+    path = polygon_path(contours)
     verts, starts = fill.fill_polylines(path.verbs, path.points, 40.0, 30.0, 0.01)
     bound = scan.cell_bound(verts, starts, 40.0, 30.0)
     expected = one_pass(verts, starts, 40.0, 30.0, evenodd, antialias, antialias)

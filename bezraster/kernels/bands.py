@@ -487,12 +487,7 @@ def _run_fixes(verts, chains, extent, act, width, s, t, evenodd, fixes, m):
     pass over the chains of ``act`` that reach those rows (the others have
     no entry there).  Returns (fixes, m)."""
     keep = np.empty(act.shape[0], dtype=np.int64)
-    k = 0
-    for u in range(act.shape[0]):
-        a, b = _chain_rows(extent, act[u], s, t)
-        if a <= b:
-            keep[k] = act[u]
-            k += 1
+    k = _reaching(chains, extent, act, s, t, keep)
     got = chain_fixes(verts, chains[keep[:k]], width, float(s), float(t), evenodd)
     if m + got.shape[0] > fixes.shape[0]:
         grown = np.empty((2 * (m + got.shape[0]), 4))
