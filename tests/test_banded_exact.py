@@ -72,7 +72,7 @@ coordinate = st.floats(-5.0, 45.0, allow_nan=False)
 point = st.tuples(coordinate, coordinate)
 bands_ = st.integers(1, 9)
 slices = st.sampled_from([0, 1, 7, 40])  # 0: bands.EXACT_ENTRIES
-settings_ = settings(deadline=None, max_examples=40, derandomize=False,
+settings_ = settings(deadline=None, max_examples=40,  # derandomized under CI (conftest)
                      suppress_health_check=[HealthCheck.too_slow])
 
 
