@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pytest
 from click.testing import CliRunner
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 import bezraster as br
@@ -121,6 +121,7 @@ def test_rgb_components_clamp_to_255(r, g, b):
 
 @settings(deadline=None, max_examples=60)
 @given(st.integers(-1000, 1000), st.integers(-50, 400), st.integers(-50, 400))
+@example(0, 100, 85)  # a random run found it: a channel of exactly 178.5
 def test_hsl_out_of_range_is_the_clamped_colour_everywhere(h, s, lightness):
     import colorsys
     text = f"hsl({h}, {s}%, {lightness}%)"
@@ -128,7 +129,9 @@ def test_hsl_out_of_range_is_the_clamped_colour_everywhere(h, s, lightness):
                               min(max(s, 0), 100) / 100)  # CSS: hue wraps, the rest clamps
     got = parse_color(text)
     assert max(abs(round(g * 255) - c * 255) for g, c in zip(got, css)) <= 0.5 + 1e-9
-    assert _by_svg(text) == _by_canvas_fill(text) == tuple(round(g * 255) for g in got[:3])
+    # Quantised as the Canvas quantises (Skia: half up), not by Python's
+    # round, which takes ties to even: hsl(0, 100%, 85%) has g = 178.5.
+    assert _by_svg(text) == _by_canvas_fill(text) == tuple(int(g * 255 + 0.5) for g in got[:3])
 
 
 def test_a_colour_equal_to_one_drawn_before_is_still_checked():
