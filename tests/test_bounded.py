@@ -416,6 +416,33 @@ return 0
 
 
 
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="issue 9: the exact overlap pass has no work bound (tangles); "
+                          "since banded paths get it too, this stroke takes 6.5 s, was 0.06")
+def test_thousands_of_dashes_of_a_huge_pen_keep_to_the_case_budget():
+    """Found by a random run of huge_strokes: a quadratic and a cubic pushed
+    out to about 18,000 px, dashed [1, 3.9] (some 10,000 dashes) with a square
+    capped pen 2.4e8 px wide, so that every dash covers the whole canvas.
+    The path is banded; every band's pixels hold thousands of pieces, and
+    the exact pass resolves them all (docs/bounded-work.md).  It took 0.06 s
+    of CPU when banded paths skipped the exact pass, drawing them wrong
+    where they overlap."""
+    sys.path.insert(0, str(ROOT / "tests"))
+    import bounded_fuzz
+    k = 10.0 ** 4.254282562572372
+    path = (br.Path().move_to(-4.024787207606217e-05, 0.0)
+            .quad_to(11.50105428449174 + k * 0.6470894316438156,
+                     -11.698964314772711 + k * 0.6340436391316775,
+                     -16.504886809653268 + k * -0.006144658738916453,
+                     49.68085212824376 + k * -0.7409947048646606)
+            .cubic_to(36.80672515424225 - k * 0.9999999999999999, -k * 0.22232184521191978,
+                      0.75, k * 0.5, -19.999999999999996, 0.9776467693121695))
+    pattern = [1.0, 10.0 ** 0.59]
+    bounded_fuzz.timed(lambda: bounded_fuzz.stroked(
+        path, width=10.0 ** 8.383702022704076, join="miter", cap="square", dash=pattern,
+        dash_offset=0.38929790506499196 * sum(pattern)))
+
+
 def test_far_dashes_a_phase_found_by_the_fuzzer():
     """Found by far_dashes when the flattener still put tangent stubs (0.0005
     px each) beside curve ends: they counted in the dash length, so the
