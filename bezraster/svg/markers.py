@@ -51,7 +51,9 @@ class Markers:
             self.conv.geometry.points(el, tag == "polygon")[1] if tag != "line" else \
             command_ends(path)
         points = vertices(path, ends)
-        if not points:
+        # A path of movetos alone draws nothing, and renderers agree it gets
+        # no markers either: markers mark the vertices of drawn segments.
+        if not points or all(v == MOVE for v in path.verbs.tolist()):
             return []
         width = style.px("stroke-width")
         items = []

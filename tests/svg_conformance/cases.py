@@ -367,6 +367,12 @@ case("marker_units_stroke_width_scales", markers,
          'marker-start="url(#s)"/>'),
      doc('<path d="M 30 30 L 31 30" stroke="black" stroke-width="10"/>'
          '<rect x="10" y="10" width="40" height="40" fill="#008000"/>'))
+case("marker_not_on_a_path_of_movetos_alone", markers,
+     doc(SQUARE + '<marker id="r" markerWidth="20" markerHeight="20" refX="10" refY="10" '
+         'markerUnits="userSpaceOnUse"><rect width="20" height="20" fill="red"/></marker>'
+         '<path d="M 30 30 M 40 40" stroke="black" marker-start="url(#r)" '
+         'marker-end="url(#r)"/>'), PLAIN,
+     note="markers mark the vertices of drawn segments; a moveto draws none")
 case("marker_viewbox_and_ref_point", markers,
      doc('<marker id="v" viewBox="0 0 2 2" markerWidth="40" markerHeight="40" refX="1" '
          'refY="1" markerUnits="userSpaceOnUse"><rect width="2" height="2" fill="#008000"/>'
