@@ -10,7 +10,8 @@
    pixel, in 1/255 (the worst case's, and the mean of the means).
 2. Against Skia: random polylines and cubic chains with every join, cap,
    miter limit and dash, widths 0.5-30; PSNR of bezraster's alpha against
-   Skia's (worst and median).
+   Skia's (worst and median), and of each against the exact region of the
+   same stroke (where the two disagree, which one is right).
 
 Seeded, so a run repeats its figures.  Not a test: the property tests
 (tests/test_stroke_properties.py) hold the bounds; this prints the table.
@@ -88,11 +89,17 @@ def skia_psnr_figures(cases: int, rng) -> dict:
         args = dict(style)
         if dash:
             args["dash"], args["dash_offset"] = dash
-        values.append((psnr(props.render(path, width, **args),
-                            props.skia_render(path, width, **args)), str(path), width, args))
+        ours, skia = props.render(path, width, **args), props.skia_render(path, width, **args)
+        exact = ref.coverage(ref.curve_region(path.verbs, path.points, width, style["join"],
+                                              style["cap"], style["miter_limit"],
+                                              *(dash or (None, 0.0))), props.W, props.H)
+        values.append((psnr(ours, skia), psnr(ours, exact), psnr(skia, exact),
+                       str(path), width, args))
     worst = min(values, key=lambda v: v[0])
     return {"worst": worst[0], "median": statistics.median(v[0] for v in values),
-            "worst case": worst[1:]}
+            "worst case": worst[3:], "worst case against exact": worst[1:3],
+            "exact": {name: (min(v[k] for v in values), statistics.median(v[k] for v in values))
+                      for k, name in ((1, "bezraster"), (2, "skia"))}}
 
 
 def main(argv) -> None:
@@ -111,6 +118,11 @@ def main(argv) -> None:
     print(f"against Skia, {cases} random strokes (every join, cap, miter limit, dash; widths "
           f"0.5-30): PSNR worst {f['worst']:.1f} dB, median {f['median']:.1f} dB")
     print(f"  the worst: {f['worst case']}")
+    print("  its PSNR against the exact region: bezraster {:.1f} dB, skia {:.1f} dB".format(
+        *f["worst case against exact"]))
+    for name, (low, mid) in f["exact"].items():
+        print(f"  {name:10} against the exact region: PSNR worst {low:.1f} dB, "
+              f"median {mid:.1f} dB")
 
 
 if __name__ == "__main__":
