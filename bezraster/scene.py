@@ -43,18 +43,21 @@ import math
 
 import numpy as np
 
+from typing import TYPE_CHECKING
+
 from .bezier import Bezier
-from .canvas import MAX_PIXELS, MAX_SIDE, Canvas
 from .checks import number
 from .color import parse_color
-from .flatten import check_tolerance
-from .paint import LinearGradient, RadialGradient
-from .path import Path
-from .raster import MAX_COORDINATE
 from .scene_schema import SceneError, load, validate
 from .display import DEFAULT_STROKE, Clip, Document, Fill, Layer, Mask, Stroke, StrokeStyle, play
-from .stroke import stroke_style
 from .transforms import IDENTITY, compose
+
+# The drawing pipeline (canvas, path, raster, stroke, paint: numba and the
+# kernels with them, 0.5-1 s) is imported where it is first used, after the
+# scene has passed its schema: a malformed scene file is refused without it.
+if TYPE_CHECKING:
+    from .canvas import Canvas
+    from .path import Path
 
 
 #: A planned scene: the display list's Document (bezraster/display.py).
@@ -71,8 +74,10 @@ def render(scene, tolerance: float | None = None, scale: float | None = None,
     ("none" for transparent; None keeps the scene's).  An invalid scene
     raises SceneError (a ValueError) before anything is drawn.
     """
+    drawing = plan(scene, scale=scale, background=background)  # before numba is imported
+    from .canvas import Canvas
+    from .flatten import check_tolerance
     tol = check_tolerance(tolerance)
-    drawing = plan(scene, scale=scale, background=background)
     canvas = Canvas(drawing.width, drawing.height, drawing.background)
     return paint(canvas, drawing, tol)
 
@@ -143,6 +148,8 @@ def _canvas_size(doc: dict, s: float, problems: list, limits: bool = True) -> tu
     """Canvas pixels for the scene at scale s, rounded up (so nothing of the
     scene is cut off), checked against the Canvas limits (or, without
     ``limits``, only against MAX_COORDINATE)."""
+    from .canvas import MAX_PIXELS, MAX_SIDE
+    from .raster import MAX_COORDINATE
     size, oversized = [], False
     max_side = MAX_SIDE if limits else MAX_COORDINATE
     for key in ("width", "height"):
@@ -224,6 +231,8 @@ def _check_pen(shape: dict, where: str, matrix: tuple, problems: list) -> None:
     """The stroker's own checks of the style (a dash pattern of zeros, ...),
     and pen sizes on the canvas within MAX_COORDINATE (bounded by the matrix
     norm |a| + |b| + |c| + |d|, which is at least its largest stretch)."""
+    from .raster import MAX_COORDINATE
+    from .stroke import stroke_style
     options = _pen_options(shape)
     try:
         stroke_style(**options, where=where)
@@ -256,6 +265,7 @@ def _in_scene_terms(message: str, where: str) -> str:
 
 def _geometry(shape: dict, where: str, matrix: tuple, problems: list) -> Path | None:
     """The shape's Path in shape coordinates, its points checked on the canvas."""
+    from .path import Path
     if "path" in shape:
         try:
             path = Path.from_svg(shape["path"])
@@ -308,6 +318,7 @@ def _device(points: np.ndarray, matrix: tuple) -> np.ndarray:
 def _first_bad_point(points: np.ndarray, matrix: tuple) -> int | None:
     """Index of the first point that is not finite, or beyond MAX_COORDINATE,
     on the canvas."""
+    from .raster import MAX_COORDINATE
     if len(points) == 0:
         return None
     device = _device(points, matrix)
@@ -316,6 +327,7 @@ def _first_bad_point(points: np.ndarray, matrix: tuple) -> int | None:
 
 
 def _out_of_range(point: np.ndarray, matrix: tuple) -> str:
+    from .raster import MAX_COORDINATE
     x, y = (float(v) for v in point)
     dx, dy = (float(v) for v in _device(point[None, :], matrix)[0])
     mapped = "" if (dx, dy) == (x, y) else f", at ({dx:g}, {dy:g}) on the canvas,"
@@ -391,6 +403,7 @@ def _shape_paint(value, where: str, problems: list, matrix: tuple):
     own = value.get("transform", IDENTITY)
     transform = None if matrix == IDENTITY and "transform" not in value else \
         _compose(matrix, own)
+    from .paint import LinearGradient, RadialGradient
     stops = [tuple(stop) for stop in value["stops"]]
     spread = value.get("spread", "pad")
     try:

@@ -352,3 +352,94 @@ def test_the_build_time_warm_up_needs_only_the_build_requirements():
         print("ok")
     """).stdout
     assert out.split()[-1] == "ok"
+
+
+# Kernels of a module of its own, for the warm-load tests: a caller, a callee,
+# an allocation (numba's runtime) and an exception raised in compiled code.
+TINY_KERNELS = '''
+import numpy as np
+from bezraster.kernels._jit import kernel
+
+@kernel
+def twice(x):
+    return 2.0 * x
+
+@kernel
+def calls_twice(x):
+    return twice(x) + 1.0
+
+@kernel
+def ramp(n):
+    out = np.empty(n)
+    for i in range(n):
+        out[i] = twice(float(i))
+    return out
+
+@kernel
+def positive(x):
+    if x < 0:
+        raise ValueError("must be positive")
+    return x
+'''
+
+#: The same kernels used again in a new process, then a kernel compiled
+#: there that calls one of them: numba links the loaded kernel's code.
+TINY_WARM = '''
+import json, sys
+import numba
+import tiny
+from bezraster.kernels import _jit
+out = {"twice": tiny.twice(1.5), "calls": tiny.calls_twice(1.0),
+       "ramp": tiny.ramp(3).tolist()}
+try:
+    tiny.positive(-1.0)
+except ValueError as exc:
+    out["raised"] = str(exc)
+out["hits"] = sum(tiny.twice.stats.cache_hits.values())
+out["set_up"] = "numba.cpython.listobj" in sys.modules  # imported by numba's context set-up
+out["compiles_before"] = _jit.notice.compiles
+out["linked"] = _jit.kernel(lambda x: tiny.twice(x) * 10.0)(2.0)
+out["compiles_after"] = _jit.notice.compiles
+print(json.dumps(out))
+'''
+
+
+@needs_jit
+def test_warm_loads_skip_numba_set_up_and_still_link(tmp_path):
+    """A process that only loads cached kernels does not set numba's
+    compiler up (0.2-0.3 s) nor parse the kernels' bitcode (needed only to
+    link them into a new kernel, which still works: kernels/_fastload.py)."""
+    from bezraster.kernels import _fastload
+    if not _fastload.AVAILABLE:
+        pytest.skip("numba's internals differ: its own cache load is used")
+    (tmp_path / "tiny.py").write_text(TINY_KERNELS)
+    env = {"NUMBA_CACHE_DIR": str(tmp_path / "cache"),
+           "PYTHONPATH": os.pathsep.join((ROOT, str(tmp_path)))}
+    cold = json.loads(_python(TINY_WARM, env).stdout.strip().splitlines()[-1])
+    warm = json.loads(_python(TINY_WARM, env).stdout.strip().splitlines()[-1])
+    for run in (cold, warm):
+        assert (run["twice"], run["calls"], run["ramp"]) == (3.0, 3.0, [0.0, 2.0, 4.0])
+        assert run["raised"] == "must be positive"
+        assert run["linked"] == 40.0
+    assert cold["hits"] == 0 and cold["compiles_before"] >= 4
+    assert warm["hits"] == 1 and warm["compiles_before"] == 0, warm
+    assert not warm["set_up"]
+    assert warm["compiles_after"] == 1  # the new kernel, linked with the loaded one
+
+
+def test_a_malformed_scene_is_refused_without_numba(tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"width": 10, "height": 10, "shapes": [{"path": "M0 0 L5 5", "fill": 3}]}')
+    code = f"""
+        import json, sys
+        from bezraster.tools.cli import main
+        try:
+            main(["render", {str(bad)!r}, "-o", {str(tmp_path / "bad.png")!r}],
+                 prog_name="bezraster")
+        except SystemExit as exc:
+            print(json.dumps({{"status": exc.code, "numba": "numba" in sys.modules}}))
+    """
+    proc = _python(code)
+    assert json.loads(proc.stdout.strip().splitlines()[-1]) == {"status": 2, "numba": False}
+    assert "shapes[0].fill: 3 is not a color" in proc.stderr
+    assert _loaded_after("import bezraster.scene") == {"bezraster.scene"}

@@ -40,31 +40,8 @@ import numba.core.event
 from numba.core import types
 from numba.core.registry import CPUDispatcher
 
+from . import _fastload
 
-def _load_numba_array_math_without_scipy() -> None:
-    """Import numba.np.arraymath with scipy.linalg hidden, where scipy is
-    installed but not yet imported.
-
-    Loading any cached kernel makes numba import its array-math module,
-    which checks for BLAS by importing scipy.linalg: 0.33 s of every
-    process's start with scipy installed (measured; half the warm start),
-    for BLAS that no kernel here uses.  With scipy.linalg hidden the check
-    finds none, and the only effect is that np.correlate and np.convolve in
-    numba code use their plain-loop inner product; np.dot and the linear
-    algebra look for BLAS again when they are compiled, and find it, since
-    scipy.linalg is importable as usual as soon as this returns.
-    """
-    if "numba.np.arraymath" in sys.modules or "scipy.linalg" in sys.modules:
-        return
-    sys.modules["scipy.linalg"] = None  # an import of it raises ImportError
-    try:
-        import numba.np.arraymath  # noqa: F401
-    finally:
-        del sys.modules["scipy.linalg"]
-
-
-if not numba.core.config.DISABLE_JIT:
-    _load_numba_array_math_without_scipy()
 
 _HERE = Path(__file__).parent
 _PREFIX = "bezraster-kernels-"
@@ -152,6 +129,8 @@ class _Kernel(CPUDispatcher):
         if self.cache_pending:
             self.cache_pending = False
             _enable_cache(self)
+        if not isinstance(self._cache, _fastload.FastLoadCache):
+            _fastload.import_array_math()  # numba's own load, or a compile, sets up numba
         return super().compile(sig)
 
     def get_call_template(self, args, kws):
@@ -233,7 +212,10 @@ def _enable_cache(dispatcher: _Kernel) -> None:
     saved = numba.core.config.CACHE_DIR
     numba.core.config.CACHE_DIR = _CACHE_DIR
     try:
-        dispatcher.enable_caching()
+        if _fastload.AVAILABLE:
+            dispatcher._cache = _fastload.FastLoadCache(dispatcher.py_func)
+        else:
+            dispatcher.enable_caching()
     except Exception:  # no usable cache locator after all: compile each run
         pass
     finally:

@@ -186,6 +186,17 @@ def render_job(job: Job, options: Options) -> Outcome:
 
 
 def _render(job: Job, options: Options):
+    if job.kind in ("scene", "example"):  # the scene is checked before numba is imported
+        from ..scene import render
+        if job.kind == "example":
+            from .example import scene
+            source = scene()
+        else:
+            source = job.name
+        canvas = render(source, tolerance=options.tolerance, scale=options.scale,
+                        background=options.background)
+        from ..flatten import check_tolerance
+        return canvas, check_tolerance(options.tolerance)
     from ..flatten import check_tolerance
     tolerance = check_tolerance(options.tolerance)
     if job.kind == "tile":  # one tile of a big scene: a bezraster.tools.tiles.TileJob draws itself
@@ -195,14 +206,7 @@ def _render(job: Job, options: Options):
         canvas = render_svg(job.name, options.width, options.height, tolerance=tolerance,
                             background=options.background, scale=options.scale)
         return canvas, tolerance
-    from ..scene import render
-    if job.kind == "example":
-        from .example import scene
-        source = scene()
-    else:
-        source = job.name
-    return render(source, tolerance=tolerance, scale=options.scale,
-                  background=options.background), tolerance
+    raise ValueError(f"unknown job kind {job.kind!r}")
 
 
 def _explain(exc: Exception, name: str) -> str:

@@ -138,9 +138,11 @@ def _color(value):
 
 
 def _tolerance(value):
+    if value is None:  # the default: no need to import the flattener (and numba) yet
+        return None
     from ..flatten import check_tolerance
     try:
-        return None if value is None else check_tolerance(value)
+        return check_tolerance(value)
     except ValueError as exc:
         raise click.BadParameter(str(exc), param_hint="--tolerance") from None
 

@@ -1,0 +1,146 @@
+"""Loading cached kernels without numba's compile-time set-up (kernels/_jit.py uses it).
+
+A process with a warm cache compiles nothing, yet numba's own cache load
+does two things only a compile needs, measured at 0.4-0.6 s of a 1.0-1.5 s
+warm start (fill, stroke, dash, hairline, save; docs/first-use.md):
+
+- ``target_context.refresh()`` before the first load: it imports numba's
+  lowering and typing modules (lists, sets, unicode, random, typed
+  containers, jitclass...) and installs their registries, 0.15-0.3 s.
+  Loaded machine code uses none of them; when a kernel does compile,
+  numba's compiler refreshes the context itself.
+- For each loaded kernel it parses the LLVM bitcode stored beside the
+  machine code and records every symbol in it (0.2-0.3 s for the two entry
+  kernels, each a linked copy of the whole pipeline).  That bitcode is only
+  needed to link the kernel into another one being compiled, so it is
+  parsed then (``_get_module_for_linking``), not before.
+
+What the loaded code does need is done as numba does it: the runtime's
+reference-counting functions (``rtsys.initialize``, which the machine code
+links against), the object code handed to the execution engine, and the
+entry point and its Python wrapper recorded as defined symbols (numba looks
+them up there).  Anything else (object mode, lifted loops, entries with
+re-run initialisers, or a numba whose internals differ: ``AVAILABLE``) goes
+through numba's own load, unchanged.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import llvmlite.binding as ll
+import numba.core.caching
+import numba.core.codegen
+import numba.core.compiler
+from numba.core.runtime import rtsys
+
+
+def import_array_math() -> None:
+    """Import numba.np.arraymath with scipy.linalg hidden, where scipy is
+    installed but not yet imported; call before numba sets up its context.
+
+    Setting up (``refresh``, on a compile or numba's own cache load) imports
+    numba's array-math module, which checks for BLAS by importing
+    scipy.linalg: 0.33 s with scipy installed (measured), for BLAS that no
+    kernel here uses.  With scipy.linalg hidden the check finds none, and the
+    only effect is that np.correlate and np.convolve in numba code use their
+    plain-loop inner product; np.dot and the linear algebra look for BLAS
+    again when they are compiled, and find it, since scipy.linalg is
+    importable as usual as soon as this returns.  A warm load imports
+    neither (it does not set numba up).
+    """
+    if "numba.np.arraymath" in sys.modules or "scipy.linalg" in sys.modules:
+        return
+    sys.modules["scipy.linalg"] = None  # an import of it raises ImportError
+    try:
+        import numba.np.arraymath  # noqa: F401
+    finally:
+        del sys.modules["scipy.linalg"]
+
+
+def _has_internals() -> bool:
+    lib = numba.core.codegen.CPUCodeLibrary
+    return (all(hasattr(lib, name) for name in (
+        "enable_object_caching", "_set_compiled_object", "_finalize_final_module",
+        "_get_module_for_linking"))
+        and hasattr(numba.core.codegen.JitEngine, "_load_defined_symbols")
+        and hasattr(numba.core.caching.Cache, "_index_key"))
+
+
+#: False where numba's internals are not the ones this module was written
+#: against (numba 0.68): numba's own cache load is used then.
+AVAILABLE = _has_internals()
+
+
+class _LinkLater:
+    """Mixed into numba's code library class: the bitcode for linking is
+    parsed when something links against the library, not when it loads."""
+
+    _link_bitcode = None
+
+    def _get_module_for_linking(self):
+        bitcode, self._link_bitcode = self._link_bitcode, None
+        if bitcode is not None:
+            self._shared_module = ll.parse_bitcode(bitcode)
+            self._codegen._engine._load_defined_symbols(self._shared_module)
+        return super()._get_module_for_linking()
+
+
+_classes: dict[type, type] = {}
+
+
+def _library(codegen, state, fndesc):
+    """numba's CPUCodeLibrary._unserialize for object code, minus the bitcode parse."""
+    name, kind, data = state
+    if kind != "object":
+        return codegen.unserialize_library(state)
+    base = codegen._library_class
+    cls = _classes.get(base)
+    if cls is None:
+        cls = _classes[base] = type("LinkLater" + base.__name__, (_LinkLater, base), {})
+    object_code, link_bitcode = data
+    library = cls(codegen, name)
+    library.enable_object_caching()
+    library._set_compiled_object(object_code)
+    library._link_bitcode = link_bitcode
+    defined = codegen._engine._defined_symbols
+    defined.add(fndesc.llvm_func_name)
+    defined.add(fndesc.llvm_cpython_wrapper_name)
+    library._finalize_final_module()  # hands the object code to the engine
+    return library
+
+
+class FastLoadCache(numba.core.caching.FunctionCache):
+    """numba's FunctionCache, loading entries as described above."""
+
+    def load_overload(self, sig, target_context):
+        if not self._enabled:
+            return None
+        rtsys.initialize(target_context)  # once per process; loaded code calls NRT_incref
+        key = self._index_key(sig, target_context.codegen())
+        data = self._cache_file.load(key)
+        if data is None:
+            import_array_math()
+            return None  # numba compiles (and refreshes its context for that)
+        if len(data) != 9:  # another numba's payload: rebuild it numba's way
+            return self._rebuild_as_numba_does(target_context, data)
+        (libdata, fndesc, env, signature, objectmode, lifted, typeann,
+         reload_init, referenced_envs) = data
+        if objectmode or lifted or reload_init:
+            return self._rebuild_as_numba_does(target_context, data)
+        library = _library(target_context.codegen(), libdata, fndesc)
+        cres = numba.core.compiler.CompileResult(
+            target_context=target_context, typing_context=target_context.typing_context,
+            library=library, environment=env,
+            entry_point=target_context.get_executable(library, fndesc, env),
+            fndesc=fndesc, type_annotation=typeann, signature=signature,
+            objectmode=objectmode, lifted=lifted, typing_error=None, call_helper=None,
+            metadata=None, reload_init=reload_init, referenced_envs=referenced_envs)
+        for referenced in referenced_envs:
+            library.codegen.set_env(referenced.env_name, referenced)
+        return cres
+
+    def _rebuild_as_numba_does(self, target_context, data):
+        import_array_math()
+        target_context.refresh()
+        return self._impl.rebuild(target_context, data)
