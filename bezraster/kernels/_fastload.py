@@ -37,17 +37,18 @@ from numba.core.runtime import rtsys
 
 def import_array_math() -> None:
     """Import numba.np.arraymath with scipy.linalg hidden, where scipy is
-    installed but not yet imported; call before numba sets up its context.
+    installed but not yet imported; called before a cached entry is read and
+    before a compile.
 
-    Setting up (``refresh``, on a compile or numba's own cache load) imports
-    numba's array-math module, which checks for BLAS by importing
-    scipy.linalg: 0.33 s with scipy installed (measured), for BLAS that no
+    numba imports its array-math module when it sets up (``refresh``, on a
+    compile or its own cache load) and when a cached kernel's environment
+    names the module (unpickling it imports the module).  That module checks
+    for BLAS by importing scipy.linalg: 0.33 s with scipy installed (measured), for BLAS that no
     kernel here uses.  With scipy.linalg hidden the check finds none, and the
     only effect is that np.correlate and np.convolve in numba code use their
     plain-loop inner product; np.dot and the linear algebra look for BLAS
     again when they are compiled, and find it, since scipy.linalg is
-    importable as usual as soon as this returns.  A warm load imports
-    neither (it does not set numba up).
+    importable as usual as soon as this returns.
     """
     if "numba.np.arraymath" in sys.modules or "scipy.linalg" in sys.modules:
         return
@@ -118,9 +119,9 @@ class FastLoadCache(numba.core.caching.FunctionCache):
             return None
         rtsys.initialize(target_context)  # once per process; loaded code calls NRT_incref
         key = self._index_key(sig, target_context.codegen())
+        import_array_math()  # an entry's environment may name it: unpickling imports it
         data = self._cache_file.load(key)
         if data is None:
-            import_array_math()
             return None  # numba compiles (and refreshes its context for that)
         if len(data) != 9:  # another numba's payload: rebuild it numba's way
             return self._rebuild_as_numba_does(target_context, data)

@@ -62,7 +62,8 @@ def _writable(folder: Path) -> bool:
 
 def _cache_dir() -> str | None:
     """This source version's cache directory, or None when none is writable."""
-    sources = sorted(_HERE.glob("*.py"))
+    # _fastload.py only loads what numba compiled: it changes no kernel code.
+    sources = sorted(p for p in _HERE.glob("*.py") if p.name != "_fastload.py")
     digest = hashlib.sha1(b"".join(p.read_bytes() for p in sources)).hexdigest()[:16]
     bases = []
     if os.environ.get("NUMBA_CACHE_DIR"):
