@@ -68,9 +68,24 @@ def _has_internals() -> bool:
         and hasattr(numba.core.caching.Cache, "_index_key"))
 
 
+#: The numba releases this loader was checked against (its tests in
+#: tests/test_first_use.py).  The internals it relies on are private, so a
+#: release outside these gets numba's own load, which is slower but right.
+TESTED_NUMBA = ((0, 68),)
+
+
+def _tested_release() -> bool:
+    import numba
+    try:
+        major, minor = (int(part) for part in numba.__version__.split(".")[:2])
+    except ValueError:  # a development build
+        return False
+    return (major, minor) in TESTED_NUMBA
+
+
 #: False where numba's internals are not the ones this module was written
 #: against (numba 0.68): numba's own cache load is used then.
-AVAILABLE = _has_internals()
+AVAILABLE = _tested_release() and _has_internals()
 
 
 class _LinkLater:
