@@ -416,9 +416,6 @@ return 0
 
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="issue 9: the exact overlap pass has no work bound (tangles); "
-                          "since banded paths get it too, this stroke takes 6.5 s, was 0.06")
 def test_thousands_of_dashes_of_a_huge_pen_keep_to_the_case_budget():
     """Found by a random run of huge_strokes: a quadratic and a cubic pushed
     out to about 18,000 px, dashed [1, 3.9] (some 10,000 dashes) with a square
@@ -426,7 +423,10 @@ def test_thousands_of_dashes_of_a_huge_pen_keep_to_the_case_budget():
     The path is banded; every band's pixels hold thousands of pieces, and
     the exact pass resolves them all (docs/bounded-work.md).  It took 0.06 s
     of CPU when banded paths skipped the exact pass, drawing them wrong
-    where they overlap."""
+    where they overlap, and 6.5 s when they got it: the pieces left of the
+    canvas, moved onto x = 0, were swept as pieces of the pixels of column 0.
+    They are steps of the winding entering it, reduced to what the pixel's
+    own pieces can change (kernels/resolve.py): about 0.7 s."""
     sys.path.insert(0, str(ROOT / "tests"))
     import bounded_fuzz
     k = 10.0 ** 4.254282562572372

@@ -6,8 +6,8 @@ Resolving a group
 The group's pieces (its chains' edges clipped to the row, as scan.py clips
 them) are cut at every integer x into pieces within one pixel column.  The
 winding entering column c from the left is the group's W plus the steps the
-pieces of columns left of c make (a short profile in y), so each pixel is
-resolved from its own pieces alone.
+pieces of columns left of c make (a short profile in y, reduced: below), so
+each pixel is resolved from its own pieces alone.
 
 In a pixel, a sweep from the row's top to its bottom keeps the pieces that
 reach the current height in x order.  Between two events (a piece starting
@@ -23,6 +23,31 @@ about k times its starts and ends plus X log k, not the k^2 pair tests and
 k (k + X) re-sorts of cutting it into sub-strips.  No group is too big: the
 buffers hold the group's pieces once (a few per piece), and big batches of
 starts are sorted by np.argsort.
+
+The entering winding, reduced (the work bound on tangles)
+--------------------------------------------------------
+A piece that runs along a pixel's left side (x = c all along: an edge
+left of the canvas moved onto x = 0, or a vertical edge on a pixel line)
+has no area inside the pixel: it only steps the winding entering it, so it
+joins the profile before the pixel is swept, not the sweep.  And the
+profile need not hold the winding itself, only what decides the verdicts:
+if R pieces remain (of this column and those right of it) that have not
+joined the profile, every winding in those pixels is w + d with w the
+profile's value and |d| <= R.  Under nonzero, a w >= R + 1 gives w + d >= 1
+wherever d is, and so does R + 1 itself (likewise <= -R - 1): the profile's
+values are clamped to [-(R + 1), R + 1].  Under even-odd only the parity of
+w + d matters, so the values are taken mod 2.  The clamp commutes with the
+steps that follow (clamping w + d1 to the smaller bound R' + 1, R' = R -
+the pieces of d1, gives the same as clamping the clamped value plus d1), so
+the reduced profile keeps every verdict of every pixel right of it, while
+steps where the winding stays beyond the bound vanish.  The accumulated
+value each pixel is compared with is the true one, carried as a number
+(W plus the signed heights of the pieces left of the pixel).  Thousands of
+pieces beyond the canvas's left edge (the dashes of a pen wider than the
+canvas) thus cost a sort of their heights and a few profile steps, not a
+sweep of thousands of pieces per pixel.  What the sweep still pays for is
+the pieces inside a pixel and their crossings: a scribble of thousands of
+segments within a few pixels has no bound but its crossings.
 
 Each pixel whose accumulated value (the group's W, the entering profile and
 its pieces' cells, recomputed here from the same pieces) does not already
@@ -167,19 +192,36 @@ def _by_column(pieces, k, col0, col1, cut, col, out, count):
     return m
 
 
+@kernel(inline=True)
+def _reduce(w, bound, evenodd):
+    """A winding number w for which every w + d with |d| < bound has the
+    same verdict (module notes: the entering winding, reduced)."""
+    if evenodd:
+        return float(int(w) & 1)
+    return min(max(w, -bound), bound)
+
+
 @kernel
-def _profile_add(fw, pb, pieces, a, b):
-    """The winding steps entering the next column: the current ones (fw[2]
-    the heights, fw[3] the value from each on, 0 before the first) plus the
-    pieces pieces[a:b] (their sign over their height), merged, in place;
-    fw[4] and fw[5] are scratch.  Returns the new count."""
+def _profile_add(fw, pb, base, pieces, a, b, bound, evenodd):
+    """The winding entering the next column: the current profile (base
+    before its first step, fw[2] the heights, fw[3] the winding from each
+    on) plus the steps of the pieces pieces[a:b] (their sign over their
+    height), merged in place, every value reduced (_reduce) by ``bound``;
+    fw[4] and fw[5] are scratch.  Returns (count, base)."""
     ys, dv = fw[4], fw[5]
     m = 0
     for p in range(a, b):
         ys[m], dv[m] = pieces[p, 1], pieces[p, 4]
         ys[m + 1], dv[m + 1] = pieces[p, 3], -pieces[p, 4]
         m += 2
-    _sort_by(ys, dv, m)
+    if m > INSERTION_MAX:
+        by = np.argsort(ys[:m], kind="mergesort")
+        sy = ys[by]
+        sv = dv[by]
+        ys[:m] = sy
+        dv[:m] = sv
+    else:
+        _sort_by(ys, dv, m)
     prof_y, prof_v = fw[2], fw[3]
     # Merge the old steps (deltas from prof_v) and the new ones, from the end
     # of the buffers (they hold 2 (b - a) + pb more) so nothing is overwritten.
@@ -190,27 +232,29 @@ def _profile_add(fw, pb, pieces, a, b):
     while t >= 0:
         if j < 0 or (i >= 0 and prof_y[i] >= ys[j]):
             prof_y[t] = prof_y[i]
-            prof_v[t] = prof_v[i] - (prof_v[i - 1] if i > 0 else 0.0)
+            prof_v[t] = prof_v[i] - (prof_v[i - 1] if i > 0 else base)
             i -= 1
         else:
             prof_y[t] = ys[j]
             prof_v[t] = dv[j]
             j -= 1
         t -= 1
-    # Deltas to values, equal heights merged, steps of no change dropped.
+    # Deltas to values, equal heights merged, reduced, steps of no change dropped.
     out = 0
-    value = 0.0
+    value = base  # the sums of the old values and the new steps, then reduced
+    base = _reduce(base, bound, evenodd)
     t = 0
     while t < total:
         y = prof_y[t]
         while t < total and prof_y[t] == y:
             value += prof_v[t]
             t += 1
-        if value != (prof_v[out - 1] if out > 0 else 0.0):
+        v = _reduce(value, bound, evenodd)
+        if v != (prof_v[out - 1] if out > 0 else base):
             prof_y[out] = y
-            prof_v[out] = value
+            prof_v[out] = v
             out += 1
-    return out
+    return out, base
 
 
 @kernel
@@ -275,13 +319,13 @@ def _refill(pc, act, na, y, heap):
 
 
 @kernel
-def _column_area(colp, a, b, c, wind, prof_y, prof_v, pb, evenodd, pc, iw, fw, heap):
+def _column_area(colp, a, b, c, wind, acc, prof_y, prof_v, pb, evenodd, pc, iw, fw, heap):
     """(exact filled area, accumulated value) of the pixel of column c whose
-    pieces are colp[a:b], the winding entering it wind plus the profile
-    prof_y[:pb], prof_v[:pb] (module notes).  pc (k, 5), iw (5, k), fw (3, k)
-    and heap (> 4 k, 3) are work buffers."""
+    pieces are colp[a:b], the winding entering it wind, then prof_v[i] from
+    prof_y[i] on (i < pb), and acc the accumulated value of its entering
+    winding alone (module notes).  pc (k, 5), iw (5, k), fw (3, k) and heap
+    (> 4 k, 3) are work buffers."""
     k = b - a
-    acc = wind
     sy = fw[0]
     starts = iw[0]
     for j in range(k):
@@ -300,13 +344,6 @@ def _column_area(colp, a, b, c, wind, prof_y, prof_v, pb, evenodd, pc, iw, fw, h
         acc += colp[p, 4] * dy * (1.0 - 0.5 * (xa + xb))  # its cell's area, as scan.py's
         sy[j] = ya
         starts[j] = j
-    y0 = 0.0
-    v0 = 0.0
-    for i in range(pb):
-        acc += v0 * (prof_y[i] - y0)
-        y0 = prof_y[i]
-        v0 = prof_v[i]
-    acc += v0 * (1.0 - y0)
     if k > INSERTION_MAX:
         by = np.argsort(sy[:k], kind="mergesort")
         for j in range(k):
@@ -347,7 +384,7 @@ def _column_area(colp, a, b, c, wind, prof_y, prof_v, pb, evenodd, pc, iw, fw, h
                 right[j] = -2
                 na += 1
         while ip < pb and prof_y[ip] <= y:
-            wl = wind + prof_v[ip]
+            wl = prof_v[ip]
             ip += 1
         for t in range(na):
             key[t] = pc[act[t], 0] + pc[act[t], 1] * y
@@ -454,21 +491,62 @@ def _resolve_group(pieces, k, wind, row, col0, col1, width, evenodd, cells, n, c
         grown[:n] = cells[:n]
         cells = grown
     pb = 0
+    base = float(wind)  # the entering winding above the profile's first step
+    entering = float(wind)  # its accumulated value (integral over the row)
+    left = count[col1 - col0 + 1]  # pieces not yet in the profile
     for c in range(col1 - col0 + 1):
         a, b = count[c], count[c + 1]
         x = float(col0 + c)
-        if (a < b or pb > 0) and x < width:
-            area, acc = _column_area(colp, a, b, x, float(wind), fw[2], fw[3], pb, evenodd, pc,
-                                     iw, fw[6:], heap)
+        inner = _left_side_first(colp, a, b, x, cut)
+        if inner > a:  # steps of the entering winding, not pieces of the pixel
+            for p in range(a, inner):
+                entering += colp[p, 4] * (colp[p, 3] - colp[p, 1])
+            left -= inner - a
+            pb, base = _profile_add(fw, pb, base, colp, a, inner, left + 1.0, evenodd)
+        if x < width:
+            if inner < b or pb > 0:
+                area, acc = _column_area(colp, inner, b, x, base, entering, fw[2], fw[3], pb,
+                                         evenodd, pc, iw, fw[6:], heap)
+            else:
+                area = 1.0 if _verdict(base, evenodd) else 0.0
+                acc = entering
             if abs(apply_fill_rule(acc, evenodd) - area) > ROUNDING:
                 cells[n, 0] = x
                 cells[n, 1] = row
                 cells[n, 2] = 0.0
                 cells[n, 3] = area - acc
                 n += 1
-        if a < b and c < col1 - col0:  # no pieces, or no column right of it: no new steps
-            pb = _profile_add(fw, pb, colp, a, b)
+        if inner < b and c < col1 - col0:  # no pieces, or no column right of it: no new steps
+            for p in range(inner, b):
+                entering += colp[p, 4] * (colp[p, 3] - colp[p, 1])
+            left -= b - inner
+            pb, base = _profile_add(fw, pb, base, colp, inner, b, left + 1.0, evenodd)
     return cells, n
+
+
+@kernel
+def _left_side_first(colp, a, b, x, scratch):
+    """Move the pieces of colp[a:b] that run along the line x (the pixel's
+    left side) to its front, keeping both parts' order; returns where the
+    others start.  Such a piece only steps the winding entering the pixel."""
+    on = 0
+    for p in range(a, b):
+        if colp[p, 0] == x and colp[p, 2] == x:
+            on += 1
+    if on == 0:
+        return a
+    i = a
+    j = 0
+    for p in range(a, b):
+        if colp[p, 0] == x and colp[p, 2] == x:
+            colp[i] = colp[p]
+            i += 1
+        else:
+            scratch[j] = colp[p]
+            j += 1
+    for p in range(j):
+        colp[i + p] = scratch[p]
+    return a + on
 
 
 @kernel
