@@ -589,6 +589,7 @@ def _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd)
                 i += 1
             count_in = i - first
             safe = count_in == 1
+            crossed = False
             if count_in == 2:
                 # _safe_pair's first verdicts, here: most pairs (a stem's two
                 # sides) are settled by them, and a call with arrays costs
@@ -600,9 +601,10 @@ def _unsafe_groups(verts, chains, entries, order, row_start, r0, width, evenodd)
                                      or entries[f, _XMAX] <= entries[e, _XMIN])
                 if opposite and not safe:
                     safe = _safe_pair(verts, chains, entries, e, f, row, work_a, work_b)
+                    crossed = not safe  # then case 5 would find the same crossing
             # Case 5 before case 4 (either clears a group): it is the one
             # that clears the groups of text.
-            if not safe:
+            if not safe and not crossed:
                 safe = _safe_ordered(verts, chains, entries, order, first, i, row,
                                      float(round(wind)), evenodd, bp, nb, ws)
             if not safe and count_in > 2:
