@@ -18,10 +18,7 @@ pixel's right side, is linear in y (x is linear along a piece) and is
 integrated exactly.  A crossing swaps two neighbours: only the winding
 between them changes, so its cost is constant (Bentley-Ottmann: crossings
 of neighbours only, from a heap); a start or end rebuilds the order, which
-is almost sorted already, except at a vertex where one piece gives way to
-the next of the same sign between the same neighbours (in place).  A
-pixel whose windings, bounded by the entering ones plus or minus its
-pieces, lie where nonzero is linear needs no sweep (_linear_pixel).  A pixel of k pieces with X crossings costs
+is almost sorted already.  A pixel of k pieces with X crossings costs
 about k times its starts and ends plus X log k, not the k^2 pair tests and
 k (k + X) re-sorts of cutting it into sub-strips.  No group is too big: the
 buffers hold the group's pieces once (a few per piece), and big batches of
@@ -367,121 +364,76 @@ def _column_area(colp, a, b, c, wind, acc, prof_y, prof_v, pb, evenodd, pc, iw, 
     be = 0.0
     hn = 0
     while True:
-        # A vertex inside the pixel (the usual event on a flattened curve):
-        # the one piece ending at y gives way to the one starting there, of
-        # the same sign and strictly between the same neighbours at y.  The
-        # order and every winding stay; only its line in the filled length
-        # changes, and the crossings with its two neighbours are new.
-        fast = False
-        if nxt < k and sy[nxt] <= y and (nxt + 1 >= k or sy[nxt + 1] > y) and not (
-                ip < pb and prof_y[ip] <= y):
-            e = -1
-            ne = 0
-            for t in range(na):
-                if pc[act[t], 3] <= y:
-                    e = t
-                    ne += 1
+        # Rebuild at y: ended pieces out, starting ones in, by x at y.
+        for t in range(na - 1):
+            right[act[t]] = act[t + 1]
+        if na > 0:
+            right[act[na - 1]] = -1
+        kept = 0
+        for t in range(na):
+            if pc[act[t], 3] > y:
+                act[kept] = act[t]
+                kept += 1
+        na = kept
+        first_new = na
+        while nxt < k and sy[nxt] <= y:
             j = starts[nxt]
-            if ne == 1 and pc[j, 3] > y and pc[j, 3] > pc[j, 2] and pc[j, 4] == pc[act[e], 4]:
-                kx = pc[j, 0] + pc[j, 1] * y
-                fast = ((e == 0 or pc[act[e - 1], 0] + pc[act[e - 1], 1] * y < kx)
-                        and (e + 1 >= na or kx < pc[act[e + 1], 0] + pc[act[e + 1], 1] * y))
-            if fast:
-                p = act[e]
-                al += turn[e] * (pc[j, 0] - pc[p, 0])
-                be += turn[e] * (pc[j, 1] - pc[p, 1])
-                act[e] = j
-                pos[j] = e
-                nxt += 1
-                ny = 1.0
-                for t in range(na):
-                    ny = min(ny, pc[act[t], 3])
-                if nxt < k:
-                    ny = min(ny, sy[nxt])
-                if ip < pb:
-                    ny = min(ny, prof_y[ip])
-                if hn + 2 > heap.shape[0]:
-                    hn = _refill(pc, act, na, y, heap)
-                else:
-                    if e > 0:
-                        yc = _cross_y(pc, act[e - 1], j, y)
-                        if yc < 2.0:
-                            hn = _push(heap, hn, yc, act[e - 1], j)
-                    if e + 1 < na:
-                        yc = _cross_y(pc, j, act[e + 1], y)
-                        if yc < 2.0:
-                            hn = _push(heap, hn, yc, j, act[e + 1])
-        if not fast:
-            # Rebuild at y: ended pieces out, starting ones in, by x at y.
-            for t in range(na - 1):
-                right[act[t]] = act[t + 1]
-            if na > 0:
-                right[act[na - 1]] = -1
-            kept = 0
+            nxt += 1
+            if pc[j, 3] > y and pc[j, 3] > pc[j, 2]:
+                act[na] = j
+                right[j] = -2
+                na += 1
+        while ip < pb and prof_y[ip] <= y:
+            wl = prof_v[ip]
+            ip += 1
+        for t in range(na):
+            key[t] = pc[act[t], 0] + pc[act[t], 1] * y
+        if na - first_new > INSERTION_MAX:
+            by = np.argsort(key[:na], kind="mergesort")
+            moved = act[by]
             for t in range(na):
-                if pc[act[t], 3] > y:
-                    act[kept] = act[t]
-                    kept += 1
-            na = kept
-            first_new = na
-            while nxt < k and sy[nxt] <= y:
-                j = starts[nxt]
-                nxt += 1
-                if pc[j, 3] > y and pc[j, 3] > pc[j, 2]:
-                    act[na] = j
-                    right[j] = -2
-                    na += 1
-            while ip < pb and prof_y[ip] <= y:
-                wl = prof_v[ip]
-                ip += 1
+                act[t] = moved[t]
+        else:
+            for i in range(first_new, na):  # insertion: the kept ones are in order
+                kx = key[i]
+                v = act[i]
+                j = i - 1
+                while j >= 0 and (key[j] > kx or (key[j] == kx and pc[act[j], 1] > pc[v, 1])):
+                    key[j + 1] = key[j]
+                    act[j + 1] = act[j]
+                    j -= 1
+                key[j + 1] = kx
+                act[j + 1] = v
+        w = wl
+        vin = 1.0 if _verdict(w, evenodd) else 0.0
+        al = 0.0
+        be = 0.0
+        ny = 1.0
+        for t in range(na):
+            j = act[t]
+            pos[j] = t
+            w += pc[j, 4]
+            wr[t] = w
+            vout = 1.0 if _verdict(w, evenodd) else 0.0
+            turn[t] = int(vin - vout)
+            al += (vin - vout) * pc[j, 0]
+            be += (vin - vout) * pc[j, 1]
+            vin = vout
+            ny = min(ny, pc[j, 3])
+        al += vin
+        if nxt < k:
+            ny = min(ny, sy[nxt])
+        if ip < pb:
+            ny = min(ny, prof_y[ip])
+        if hn + na > heap.shape[0]:
+            hn = 0
             for t in range(na):
-                key[t] = pc[act[t], 0] + pc[act[t], 1] * y
-            if na - first_new > INSERTION_MAX:
-                by = np.argsort(key[:na], kind="mergesort")
-                moved = act[by]
-                for t in range(na):
-                    act[t] = moved[t]
-            else:
-                for i in range(first_new, na):  # insertion: the kept ones are in order
-                    kx = key[i]
-                    v = act[i]
-                    j = i - 1
-                    while j >= 0 and (key[j] > kx or (key[j] == kx and pc[act[j], 1] > pc[v, 1])):
-                        key[j + 1] = key[j]
-                        act[j + 1] = act[j]
-                        j -= 1
-                    key[j + 1] = kx
-                    act[j + 1] = v
-            w = wl
-            vin = 1.0 if _verdict(w, evenodd) else 0.0
-            al = 0.0
-            be = 0.0
-            ny = 1.0
-            for t in range(na):
-                j = act[t]
-                pos[j] = t
-                w += pc[j, 4]
-                wr[t] = w
-                vout = 1.0 if _verdict(w, evenodd) else 0.0
-                turn[t] = int(vin - vout)
-                al += (vin - vout) * pc[j, 0]
-                be += (vin - vout) * pc[j, 1]
-                vin = vout
-                ny = min(ny, pc[j, 3])
-            al += vin
-            if nxt < k:
-                ny = min(ny, sy[nxt])
-            if ip < pb:
-                ny = min(ny, prof_y[ip])
-            if hn + na > heap.shape[0]:
-                hn = 0
-                for t in range(na):
-                    right[act[t]] = -2
-            for t in range(na - 1):  # pairs that were not neighbours before
-                if right[act[t]] != act[t + 1]:
-                    yc = _cross_y(pc, act[t], act[t + 1], y)
-                    if yc < 2.0:
-                        hn = _push(heap, hn, yc, act[t], act[t + 1])
+                right[act[t]] = -2
+        for t in range(na - 1):  # pairs that were not neighbours before
+            if right[act[t]] != act[t + 1]:
+                yc = _cross_y(pc, act[t], act[t + 1], y)
+                if yc < 2.0:
+                    hn = _push(heap, hn, yc, act[t], act[t + 1])
         # Crossings of neighbours before the next start or end.
         while hn > 0 and heap[0, 0] < ny:
             yc = heap[0, 0]
@@ -551,8 +503,7 @@ def _resolve_group(pieces, k, wind, row, col0, col1, width, evenodd, cells, n, c
                 entering += colp[p, 4] * (colp[p, 3] - colp[p, 1])
             left -= inner - a
             pb, base = _profile_add(fw, pb, base, colp, a, inner, left + 1.0, evenodd)
-        if x < width and not (not evenodd and _linear_pixel(colp, inner, b, base, fw[3], pb,
-                                                             left + 1.0)):
+        if x < width:
             if inner < b or pb > 0:
                 area, acc = _column_area(colp, inner, b, x, base, entering, fw[2], fw[3], pb,
                                          evenodd, pc, iw, fw[6:], heap)
@@ -571,28 +522,6 @@ def _resolve_group(pieces, k, wind, row, col0, col1, width, evenodd, cells, n, c
             left -= b - inner
             pb, base = _profile_add(fw, pb, base, colp, inner, b, left + 1.0, evenodd)
     return cells, n
-
-
-@kernel(inline=True)
-def _linear_pixel(colp, a, b, base, prof_v, pb, bound):
-    """Whether every winding in a pixel lies where nonzero is linear in it,
-    so that its accumulated value is its exact area and it needs no cell:
-    the windings are the entering ones (base, prof_v[:pb]) plus at most the
-    positive pieces of colp[a:b], minus at most the negative ones.  A value
-    reduced to +-bound (module notes) stands for any beyond it: it counts
-    for "all >= 1" or "all <= -1", not for two consecutive values."""
-    lo = base
-    hi = base
-    for i in range(pb):
-        lo = min(lo, prof_v[i])
-        hi = max(hi, prof_v[i])
-    exact = -bound < lo and hi < bound
-    for p in range(a, b):
-        if colp[p, 4] > 0.0:
-            hi += 1.0
-        else:
-            lo -= 1.0
-    return lo >= 1.0 or hi <= -1.0 or (exact and hi - lo <= 1.0)
 
 
 @kernel
