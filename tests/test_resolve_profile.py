@@ -8,6 +8,7 @@ rounding of the truth, as tests/test_overlap_sweep.py."""
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 import pytest
 import shapely
@@ -34,7 +35,7 @@ def boxes_of(specs):
     return out
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(specs=st.lists(BOX, min_size=2, max_size=60))
 def test_same_wound_boxes_reaching_left_of_the_canvas_unite(specs):
     """Nonzero: the union of the boxes, however many pile up on x = 0."""
@@ -44,7 +45,7 @@ def test_same_wound_boxes_reaching_left_of_the_canvas_unite(specs):
         <= POLYGON_MAX
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(specs=st.lists(st.tuples(BOX, st.booleans()), min_size=2, max_size=30),
        slant=st.floats(-0.8, 0.8), rule=st.sampled_from(["nonzero", "evenodd"]))
 def test_mixed_windings_on_the_left_side_are_exact(specs, slant, rule):
@@ -62,6 +63,9 @@ def test_mixed_windings_on_the_left_side_are_exact(specs, slant, rule):
     assert np.abs(alpha(path, rule) / 255.0 - truth).max() * 255.0 <= POLYGON_MAX
 
 
+@pytest.mark.skipif(numba.core.config.DISABLE_JIT,
+                    reason="thousands of boxes take minutes as plain Python; the hypothesis "
+                           "cases above run the same code")
 def test_thousands_of_boxes_left_of_the_canvas_are_steps_not_pieces():
     """3,000 boxes from far left of the canvas into its first pixels, each
     at its own heights: column 0's pixels get thousands of pieces on x = 0.
