@@ -116,3 +116,21 @@ def composite_spans(pixels, span_pos, span_cov, color):
             flat[i0] = np.uint32(src + _scale32(flat[i0], scale))
         else:
             _blend_run(flat, i0, i1, src, scale)
+
+
+@kernel(inline=True)
+def blend_span(flat, i0, i1, cov, color):
+    """composite_spans for one span, flat[i0:i1] at coverage ``cov`` (the
+    sweep's own value, before _put_span's MIN_COVERAGE test): the same
+    pixels, for a sweep that composites as it goes (scan.sweep_composite)."""
+    c8 = int(cov * 255.0 + 0.5)
+    src = np.uint32(color) if c8 >= 255 else np.uint32(scale_pixel(color, c8 + 1))
+    if src == 0:
+        return
+    sa = int(src >> np.uint32(24))
+    if sa == 255:
+        flat[i0:i1] = src
+    elif i1 - i0 == 1:
+        flat[i0] = np.uint32(src + _scale32(flat[i0], np.uint32(256 - sa)))
+    else:
+        _blend_run(flat, i0, i1, src, np.uint32(256 - sa))

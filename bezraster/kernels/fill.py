@@ -16,10 +16,12 @@ from .bands import BAND_CELLS, banded_spans
 from .composite import composite_spans
 from .dash import dash_count, dash_polylines
 from .exact import resolve_overlaps
-from .flatten import fill_flatten, flatten_path_measured, hairline_axes
+from .flatten import (_STACK, OVERFLOW, estimate_vertices, fill_flatten, fill_flatten_into,
+                      flatten_path_measured, hairline_axes)
 from .outline import (REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_outline,
                       bounded_pen, shed_outside)
-from .scan import cell_bound, cells_of, cells_to_spans, without_left_polylines
+from .scan import (cell_bound, cells_by_row, cells_from, cells_of, cells_to_spans, dense_extent,
+                   sweep, sweep_composite, without_left_polylines)
 
 #: How far outside the canvas curves are still subdivided finely (pixels).
 #: Zero would do for exactness (see flatten.py); a margin keeps pieces that
@@ -119,10 +121,65 @@ def fill_checked(pixels, verbs, points, tol, evenodd, antialias, color, scratch)
     tenth of a small glyph's fill)."""
     width = float(pixels.shape[1])
     height = float(pixels.shape[0])
-    verts, starts = fill_polylines(verbs, points, width, height, tol)
-    _, _, used = draw_polygons(verts, starts, width, height, evenodd, antialias, pixels, color,
-                               False, scratch)
+    pool = new_pool(estimate_vertices(verbs, points, tol), verbs.shape[0], 0)
+    used, pool = fill_pooled(verbs, points, width, height, tol, evenodd, antialias, pixels,
+                             color, scratch, pool)
     return used.shape[0] if used.shape[0] > scratch.shape[0] else 0
+
+
+@kernel
+def new_pool(vertices, verbs, cells):
+    """The work buffers of fill_pooled, for paths of up to ``vertices``
+    flattened vertices, ``verbs`` verbs and ``cells`` cells: (vertices (v,
+    2), contour starts, flags, flatten's work and stack, cells (c, 4))."""
+    return (np.empty((vertices, 2)), np.empty(verbs + 1, dtype=np.int64),
+            np.empty(vertices + verbs + 1, dtype=np.uint8), np.empty((3, 4)),
+            np.empty((_STACK, 10)), np.empty((cells, 4)))
+
+
+@kernel(inline=True)
+def fill_pooled(verbs, points, width, height, tol, evenodd, antialias, pixels, color,
+                scratch, pool):
+    """fill_checked's work, the same pixels, in the buffers of ``pool``
+    (new_pool), grown when a path needs more: fill_batch keeps them across
+    its paths, so a glyph allocates only what the exact overlap pass does,
+    and its spans are composited as the dense sweep finds them (a dozen
+    allocations and a pass saved: about a micro-second of a 13 px glyph's
+    ten, docs/measurements.md).  Returns (scratch used, pool)."""
+    out, starts, flags, work, stack, cells = pool
+    if starts.shape[0] < verbs.shape[0] + 1:
+        starts = np.empty(2 * verbs.shape[0] + 1, dtype=np.int64)
+    clip = (-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN)
+    while True:
+        if flags.shape[0] < out.shape[0] + verbs.shape[0] + 1:
+            flags = np.empty(out.shape[0] + starts.shape[0], dtype=np.uint8)
+        n, n_contours = fill_flatten_into(verbs, points, tol, clip, out, starts, flags, work,
+                                          stack)
+        if n != OVERFLOW:
+            break
+        out = np.empty((max(4 * out.shape[0], estimate_vertices(verbs, points, tol)), 2))
+    pool = (out, starts, flags, work, stack, cells)
+    verts, vstarts = without_left_polylines(out[:n], starts[:n_contours + 1])
+    bound = cell_bound(verts, vstarts, width, height)
+    if bound > BAND_CELLS:
+        _, _, scratch = banded_spans(verts, vstarts, width, height, evenodd, antialias, bound,
+                                     0, 0, pixels, color, False, scratch)
+        return scratch, pool
+    if cells.shape[0] < bound:
+        cells = np.empty((max(bound, 2 * cells.shape[0]), 4))
+        pool = (out, starts, flags, work, stack, cells)
+    k, _, _ = cells_from(verts, vstarts, 0, 0, width, height, antialias, cells, 0, bound, 0.0,
+                         height)
+    made = cells[:k]
+    if antialias:
+        made = resolve_overlaps(verts, vstarts, made, width, height, evenodd)
+    dense, extent = dense_extent(made)
+    if dense:
+        return sweep_composite(made, extent, width, evenodd, scratch, pixels, color), pool
+    order, row_start, first_row = cells_by_row(made)
+    pos, cov, _ = sweep(made, order, row_start, first_row, width, evenodd)
+    composite_spans(pixels, pos, cov, color)
+    return scratch, pool
 
 
 @kernel
@@ -132,7 +189,8 @@ def fill_batch(pixels, verbs, points, verb_starts, colors, flags, limit, tol, sc
     filled with colors[k]; bit 0 of flags[k] asks for even-odd, bit 1 for
     anti-aliasing.  Each path is drawn by the same kernels on the same
     pixels in the same order as one call each would, so the result is the
-    same to the bit.
+    same to the bit; their work buffers are kept from path to path
+    (fill_pooled).
 
     Returns (bad, wanted): bad is -1, or the index in ``points`` of the
     first point beyond ±limit (then nothing is drawn); wanted as
@@ -144,6 +202,7 @@ def fill_batch(pixels, verbs, points, verb_starts, colors, flags, limit, tol, sc
     height = float(pixels.shape[0])
     wanted = 0
     p0 = 0
+    pool = new_pool(256, 64, 512)
     for k in range(colors.shape[0]):
         v = verbs[verb_starts[k]:verb_starts[k + 1]]
         p1 = p0
@@ -151,10 +210,9 @@ def fill_batch(pixels, verbs, points, verb_starts, colors, flags, limit, tol, sc
             p1 += 0 if verb == 255 else max(int(verb), 1)
         if v.shape[0] == 0:
             continue
-        verts, starts = fill_polylines(v, points[p0:p1], width, height, tol)
+        used, pool = fill_pooled(v, points[p0:p1], width, height, tol, (flags[k] & 1) != 0,
+                                 (flags[k] & 2) != 0, pixels, colors[k], scratch, pool)
         p0 = p1
-        _, _, used = draw_polygons(verts, starts, width, height, (flags[k] & 1) != 0,
-                                   (flags[k] & 2) != 0, pixels, colors[k], False, scratch)
         if used.shape[0] > scratch.shape[0]:
             scratch = used  # left all zero: the next path accumulates in it
             wanted = used.shape[0]

@@ -614,6 +614,15 @@ def _cusp_halves(x0, y0, x1, y1, x2, y2, x3, y3, t, tol, clip, stack, out, n, ax
 @kernel
 def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent, axes,
                  lengths, shift, loose):
+    """flatten_path_with, its work buffers made here."""
+    return flatten_path_with(verbs, points, tol, clip, out, starts, corner, closed, tangent,
+                             axes, lengths, shift, loose, np.empty((_STACK, 10)),
+                             np.empty(2 * axes.shape[0] + 2))
+
+
+@kernel
+def flatten_path_with(verbs, points, tol, clip, out, starts, corner, closed, tangent, axes,
+                      lengths, shift, loose, stack, cuts):
     """Flatten a whole path (verb codes of bezraster.path) into ``out``.
 
     Writes vertices into ``out`` (cap, 2) and contour start rows into
@@ -646,9 +655,10 @@ def flatten_path(verbs, points, tol, clip, out, starts, corner, closed, tangent,
     inside curves and at smooth joins of two curves are moved, as their
     second chord is emitted, so that each chord keeps its piece's area
     ("Fills" in the module notes; _chord_shift's carry).
+
+    ``stack`` (MAX_DEPTH + 2, 10) and ``cuts`` (2 len(axes) + 2,): work
+    buffers (fills pass pooled ones: kernels/fill.py).
     """
-    stack = np.empty((_STACK, 10))
-    cuts = np.empty(2 * axes.shape[0] + 2)
     box = _box(clip)
     n_contours = 0
     n = 0
@@ -950,6 +960,27 @@ def flatten_fill(verbs, points, tol, clip, compensate, loose):
         if n != OVERFLOW:
             return out[:n], starts[:n_contours + 1]
         size *= 4
+
+
+@kernel
+def fill_flatten_into(verbs, points, tol, clip, out, starts, flags, work, stack):
+    """fill_flatten into the caller's buffers (kernels/fill.py pools them
+    across paths): vertices into ``out`` (cap, 2), contour starts into
+    ``starts`` (at least len(verbs) + 1); ``flags`` (at least cap + len(verbs)
+    + 1,) uint8 and ``work`` (3, 4) are work space, ``stack`` as for
+    flatten_cubic.  Returns (vertex count, contour count), or (OVERFLOW, 0)
+    when ``out`` is too small.  The same vertices as fill_flatten: only
+    where they are written differs."""
+    cap = out.shape[0]
+    work[:2] = 0.0
+    work[2, 0] = clip[0] - FILL_CULL_MARGIN
+    work[2, 1] = clip[1] - FILL_CULL_MARGIN
+    work[2, 2] = clip[2] + FILL_CULL_MARGIN
+    work[2, 3] = clip[3] + FILL_CULL_MARGIN
+    return flatten_path_with(verbs, points, tol, work[2], out, starts, flags[:cap],
+                             flags[cap:cap + verbs.shape[0] + 1], work[:0], out[:0],
+                             work[1, :0], work[0],
+                             (FILL_SAGITTA * tol, FILL_AREA * tol, 0.0, 1.0), stack, work[1, :2])
 
 
 #: Fills: a compensated chord away from fixed vertices may also be within

@@ -34,6 +34,7 @@ import math
 import numpy as np
 
 from ._jit import kernel
+from .composite import blend_span
 
 
 @kernel(inline=True)
@@ -611,6 +612,52 @@ def sweep_row(acc, row, c0, right, evenodd, span_pos, span_cov, m):
         m = _put_span(span_pos, span_cov, m, row, c0 + start, right,
                       apply_fill_rule(value, evenodd))
     return m, peak
+
+
+@kernel
+def sweep_composite(cells, extent, width, evenodd, scratch, pixels, color):
+    """_sweep_dense's spans composited as they are found (composite.blend_span,
+    the pixels of composite_spans), without storing them.  Returns the
+    buffer used (see _sweep_dense)."""
+    c0, r0, c1, r1 = extent
+    w = c1 - c0 + 2
+    rows = r1 - r0 + 1
+    if scratch.shape[0] < rows * w:
+        scratch = np.zeros(rows * w)
+    accumulate(cells, cells.shape[0], scratch, r0, c0, w)
+    flat = pixels.reshape(-1)
+    right = int(width)
+    for r in range(rows):
+        base = (r0 + r) * pixels.shape[1] + c0
+        acc = scratch[r * w:(r + 1) * w]
+        value = 0.0
+        start = 0
+        for c in range(w):  # sweep_row, each span blended at once
+            delta = acc[c]
+            if delta == 0.0:
+                continue
+            acc[c] = 0.0
+            if c > start:
+                cov = apply_fill_rule(value, evenodd)
+                if cov > MIN_COVERAGE:
+                    blend_span(flat, base + start, base + c, cov, color)
+            start = c
+            value += delta
+        if c0 + start < right:
+            cov = apply_fill_rule(value, evenodd)
+            if cov > MIN_COVERAGE:
+                blend_span(flat, base + start, base + right - c0, cov, color)
+    return scratch
+
+
+@kernel
+def dense_extent(cells):
+    """(whether cells_to_spans sweeps these cells densely, their extent)."""
+    if cells.shape[0] == 0:
+        return False, (0, 0, 0, 0)
+    extent = cell_extent(cells)
+    c0, r0, c1, r1 = extent
+    return (c1 - c0 + 2.0) * (r1 - r0 + 1.0) <= DENSE_PIXELS_PER_CELL * cells.shape[0], extent
 
 
 @kernel
