@@ -121,10 +121,16 @@ def fill_checked(pixels, verbs, points, tol, evenodd, antialias, color, scratch)
     tenth of a small glyph's fill)."""
     width = float(pixels.shape[1])
     height = float(pixels.shape[0])
-    pool = new_pool(estimate_vertices(verbs, points, tol), verbs.shape[0], 0)
+    pool = new_pool(FIRST_VERTICES, verbs.shape[0], 0)
     used, pool = fill_pooled(verbs, points, width, height, tol, evenodd, antialias, pixels,
                              color, scratch, pool)
     return used.shape[0] if used.shape[0] > scratch.shape[0] else 0
+
+
+#: fill_checked flattens into this many vertices first; a path that needs
+#: more stops when they are full (so at most this many are made in vain)
+#: and is flattened again into a buffer of its Wang estimate or more.
+FIRST_VERTICES = 256
 
 
 @kernel
@@ -202,7 +208,7 @@ def fill_batch(pixels, verbs, points, verb_starts, colors, flags, limit, tol, sc
     height = float(pixels.shape[0])
     wanted = 0
     p0 = 0
-    pool = new_pool(256, 64, 512)
+    pool = new_pool(FIRST_VERTICES, 64, 512)
     for k in range(colors.shape[0]):
         v = verbs[verb_starts[k]:verb_starts[k + 1]]
         p1 = p0

@@ -320,7 +320,19 @@ def _ceil_cbrt_between(x, lo, hi):
 @kernel
 def flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths, shift,
                   loose):
+    """_flatten_cubic as a call (split_cubic, flatten_quad, ...)."""
+    return _flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths,
+                          shift, loose)
+
+
+@kernel(inline=True)
+def _flatten_cubic(x0, y0, x1, y1, x2, y2, x3, y3, tol, clip, stack, out, n, lengths, shift,
+                   loose):
     """Append a cubic's polyline (start point excluded) to ``out`` from row n.
+
+    Inlined into flatten_path_with, which calls it per curve (a call
+    counts the references of its four arrays: a tenth of a 13 px glyph's
+    flattening, measured), and into flatten_cubic for the other callers.
 
     ``stack``: scratch (MAX_DEPTH + 2, 10); ``lengths``: see the module
     notes (empty: not measured).  ``shift``: the (4,) carry of
@@ -727,11 +739,11 @@ def flatten_path_with(verbs, points, tol, clip, out, starts, corner, closed, tan
                 n = _cusp_halves(cx, cy, x1, y1, x2, y2, x, y, t, tol, box, stack, out, n,
                                  axes, cuts, corner, lengths, shift, loose)
             elif axes.shape[0] == 0:
-                # split_cubic would cut nowhere: calling flatten_cubic directly
+                # split_cubic would cut nowhere: flattening here directly
                 # saves a call that increments and decrements the reference
                 # counts of its eight arrays (a quarter of a glyph's flattening).
-                n = flatten_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, box, stack, out, n,
-                                  lengths, shift, (loose[0], loose[1], ends, loose[3]))
+                n = _flatten_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, box, stack, out, n,
+                                   lengths, shift, (loose[0], loose[1], ends, loose[3]))
             else:
                 n = split_cubic(cx, cy, x1, y1, x2, y2, x, y, tol, box, stack, out, n, axes,
                                 cuts, lengths, shift, (loose[0], loose[1], ends, loose[3]))
