@@ -121,15 +121,18 @@ def fill_checked(pixels, verbs, points, tol, evenodd, antialias, color, scratch)
     tenth of a small glyph's fill)."""
     width = float(pixels.shape[1])
     height = float(pixels.shape[0])
-    pool = new_pool(FIRST_VERTICES, verbs.shape[0], 0)
+    # Sized by the Wang estimate: a fixed first buffer made scene (a)'s
+    # splines, 84 of 200 over 256 vertices, flatten twice (+10%, measured).
+    pool = new_pool(estimate_vertices(verbs, points, tol), verbs.shape[0], 0)
     used, pool = fill_pooled(verbs, points, width, height, tol, evenodd, antialias, pixels,
                              color, scratch, pool)
     return used.shape[0] if used.shape[0] > scratch.shape[0] else 0
 
 
-#: fill_checked flattens into this many vertices first; a path that needs
+#: fill_batch flattens into this many vertices first; a path that needs
 #: more stops when they are full (so at most this many are made in vain)
-#: and is flattened again into a buffer of its Wang estimate or more.
+#: and is flattened again into a buffer of its Wang estimate or more, kept
+#: for the paths after it.
 FIRST_VERTICES = 256
 
 
