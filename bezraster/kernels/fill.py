@@ -19,7 +19,7 @@ from .exact import resolve_overlaps
 from .flatten import (_STACK, OVERFLOW, estimate_vertices, fill_flatten, fill_flatten_into,
                       flatten_path_measured, hairline_axes)
 from .outline import (REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_outline,
-                      bounded_pen, shed_outside)
+                      bounded_pen, covering_piece, shed_outside)
 from .scan import (cell_bound, cells_by_row, cells_from, cells_of, cells_to_spans, dense_extent,
                    sweep, sweep_composite, without_left_polylines)
 
@@ -253,7 +253,8 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
     dashes (amount: how many), REFUSED_CENTRE or REFUSED_OUTLINE when the
     centre line or the outline would be over ``budget`` vertices (amount:
     at least how many).  ``corners``: the canvas's corners in user space,
-    to bound pens far wider than it (kernels/outline.py), or none.
+    to bound pens far wider than it (kernels/outline.py), or none; when one
+    piece holds them all, the outline is their box.
     """
     # Caps and corner joins are built on the curves' true end tangents (data
     # beside the points); a hairline has neither (Skia draws its segments,
@@ -284,6 +285,8 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
     else:
         r = bounded_pen(points, corners, verts, corner, begin, end, closed, r, join,
                         miter_limit, tol)
+        if covering_piece(verts, tangent, begin, end, r, join, cap, corners):
+            return _map_points(_corner_box(corners), matrix), np.array([0, 4]), 0, 0.0
     outline, ostarts, over = bounded_outline(verts, corner, tangent, begin, end, closed, r,
                                              join, cap, miter_limit, tol, hairline, extend,
                                              budget)
@@ -292,6 +295,18 @@ def stroke_outline(verbs, points, tol, clip, r, join, cap, miter_limit, pattern,
     if hairline:
         return outline, ostarts, 0, 0.0
     return _map_points(outline, matrix), ostarts, 0, 0.0
+
+
+@kernel
+def _corner_box(corners):
+    """The canvas's box as a polygon from its corners in stroke.py's order
+    (x0 y0, x0 y1, x1 y0, x1 y1): a stroke that covers it all (covering_piece)."""
+    box = np.empty((4, 2))
+    for k in range(4):
+        c = k if k < 2 else 5 - k
+        box[k, 0] = corners[c, 0]
+        box[k, 1] = corners[c, 1]
+    return box
 
 
 @kernel

@@ -33,6 +33,23 @@ canvas the stroke with r' = min(r, PEN_SAFETY D / c) is the stroke with
 r: a pen of 1e12 around a circle of radius 20 is drawn as one of about 150,
 which covers the canvas just the same (bounded_pen).  D is measured from
 the control points' box to the canvas corners, both in user space.
+
+A pen so wide that one piece holds the whole canvas
+---------------------------------------------------
+Each chord's rectangle (half-width r) is one of the stroke's pieces, cut
+only by the half-plane behind a curve's true normal where the chord ends a
+curve (kernels/stroke.py).  So when the canvas's corners (grown by the cull
+margin, in user space) all lie in one chord's rectangle and on the kept
+side of each such normal, the convex canvas lies in that piece, hence in
+the stroke: every pixel is covered wholly, and the outline may as well be
+the canvas's box (covering_piece).  With round joins and round caps the
+stroke is also every point within r of the path: such a point's nearest
+path point is inside a segment (the point is on its normal there), a
+corner (in the join's sector) or an end (in the cap's half disk).  So the
+canvas is covered too when its corners lie within r of one vertex.  A pen
+of 5e10 along a curve that reaches 1e9 px away made 250,000 pieces, every
+one over the whole canvas, which the overlap pass swept in every row: 8 s,
+found by tests/bounded_fuzz.py's huge_strokes.
 """
 
 from __future__ import annotations
@@ -205,6 +222,56 @@ def bounded_pen(points, corners, verts, corner, begin, end, closed, r, join, lim
     if join != JOIN_ROUND:
         c = _narrowest_join(verts, corner, begin, end, closed, join, limit, tol * 1e-3)
     return min(r, PEN_SAFETY * reach / c)
+
+
+@kernel
+def covering_piece(verts, tangent, begin, end, r, join, cap, corners):
+    """Whether one chord's piece of these polylines holds all ``corners``,
+    or (round joins and caps) one vertex's disk (module notes); False when
+    there are no corners."""
+    if corners.shape[0] == 0:
+        return False
+    disks = join == JOIN_ROUND and cap == CAP_ROUND
+    for i in range(begin.shape[0]):
+        for v in range(begin[i], end[i]):
+            if disks and _disk_holds(verts[v, 0], verts[v, 1], r, corners):
+                return True
+            if v + 1 < end[i] and _chord_holds(verts, tangent, v, v + 1, r, corners):
+                return True
+    return False
+
+
+@kernel(inline=True)
+def _disk_holds(x, y, r, corners):
+    for k in range(corners.shape[0]):
+        if not math.hypot(corners[k, 0] - x, corners[k, 1] - y) <= r:
+            return False
+    return True
+
+
+@kernel(inline=True)
+def _chord_holds(verts, tangent, v, w, r, corners):
+    dx = verts[w, 0] - verts[v, 0]
+    dy = verts[w, 1] - verts[v, 1]
+    length = math.hypot(dx, dy)
+    if not length > 0.0:
+        return False
+    ux = dx / length
+    uy = dy / length
+    cut = tangent.shape[0] > 0
+    for k in range(corners.shape[0]):
+        px = corners[k, 0] - verts[v, 0]
+        py = corners[k, 1] - verts[v, 1]
+        along = px * ux + py * uy
+        if not (0.0 <= along <= length and abs(py * ux - px * uy) <= r):
+            return False
+        # The half-planes behind a curve's true normal at either end.
+        if cut and px * tangent[v, 2] + py * tangent[v, 3] < 0.0:
+            return False
+        if cut and ((corners[k, 0] - verts[w, 0]) * tangent[w, 0]
+                    + (corners[k, 1] - verts[w, 1]) * tangent[w, 1]) > 0.0:
+            return False
+    return True
 
 
 @kernel(inline=True)
