@@ -397,6 +397,7 @@ except ValueError as exc:
     out["raised"] = str(exc)
 out["hits"] = sum(tiny.twice.stats.cache_hits.values())
 out["set_up"] = "numba.cpython.listobj" in sys.modules  # imported by numba's context set-up
+out["array_modules"] = "numba.np.arrayobj" in sys.modules  # named by ramp's environments
 out["compiles_before"] = _jit.notice.compiles
 out["linked"] = _jit.kernel(lambda x: tiny.twice(x) * 10.0)(2.0)
 out["compiles_after"] = _jit.notice.compiles
@@ -423,7 +424,7 @@ def test_warm_loads_skip_numba_set_up_and_still_link(tmp_path):
         assert run["linked"] == 40.0
     assert cold["hits"] == 0 and cold["compiles_before"] >= 4
     assert warm["hits"] == 1 and warm["compiles_before"] == 0, warm
-    assert not warm["set_up"]
+    assert not warm["set_up"] and not warm["array_modules"]
     assert warm["compiles_after"] == 1  # the new kernel, linked with the loaded one
 
 

@@ -14,6 +14,15 @@ warm start (fill, stroke, dash, hairline, save; docs/first-use.md):
   kernels, each a linked copy of the whole pipeline).  That bitcode is only
   needed to link the kernel into another one being compiled, so it is
   parsed then (``_get_module_for_linking``), not before.
+- Unpickling an entry rebuilds the environment of every function it links
+  in, and numba rebuilds one by importing the module that function came
+  from, for that module's globals: ``np.empty`` and ``.max()`` bring
+  numba's array modules (``arrayobj`` with ``unicode``, ``arraymath``:
+  0.1-0.3 s).  Only object-mode code reads an environment's globals
+  (numba's pylowering); nopython code reads its constants, which the entry
+  carries.  So a module not imported yet gets an environment of its name
+  alone (``_environment_of_name``), and an entry that holds object-mode
+  code is loaded again the numba way.
 
 What the loaded code does need is done as numba does it: the runtime's
 reference-counting functions (``rtsys.initialize``, which the machine code
@@ -28,17 +37,20 @@ from __future__ import annotations
 
 import sys
 
+from contextlib import contextmanager
+
 import llvmlite.binding as ll
 import numba.core.caching
 import numba.core.codegen
 import numba.core.compiler
+import numba.core.environment
 from numba.core.runtime import rtsys
 
 
 def import_array_math() -> None:
     """Import numba.np.arraymath with scipy.linalg hidden, where scipy is
-    installed but not yet imported; called before a cached entry is read and
-    before a compile.
+    installed but not yet imported; called before numba's own cache load
+    and before a compile.
 
     numba imports its array-math module when it sets up (``refresh``, on a
     compile or its own cache load) and when a cached kernel's environment
@@ -65,7 +77,9 @@ def _has_internals() -> bool:
         "enable_object_caching", "_set_compiled_object", "_finalize_final_module",
         "_get_module_for_linking"))
         and hasattr(numba.core.codegen.JitEngine, "_load_defined_symbols")
-        and hasattr(numba.core.caching.Cache, "_index_key"))
+        and hasattr(numba.core.caching.Cache, "_index_key")
+        and hasattr(numba.core.environment, "_rebuild_env")
+        and hasattr(numba.core.environment.Environment, "_memo"))
 
 
 #: The numba releases this loader was checked against (its tests in
@@ -126,6 +140,37 @@ def _library(codegen, state, fndesc):
     return library
 
 
+@contextmanager
+def _environments_by_name(made: list):
+    """While unpickling an entry, environments of modules not imported yet
+    are made from the module's name alone (see the module docstring); their
+    names are appended to ``made``."""
+    environment = numba.core.environment
+    rebuild = environment._rebuild_env
+
+    def of_name(modname, consts, env_name):
+        env = environment.lookup_environment(env_name)
+        if env is not None or modname in sys.modules:
+            return rebuild(modname, consts, env_name)
+        env = environment.Environment({"__name__": modname})
+        env.consts[:] = consts
+        env.env_name = env_name
+        environment.Environment._memo[env_name] = env
+        made.append(env_name)
+        return env
+
+    environment._rebuild_env = of_name  # pickle finds it by module and name
+    try:
+        yield
+    finally:
+        environment._rebuild_env = rebuild
+
+
+def _forget(env_names) -> None:
+    for name in env_names:
+        numba.core.environment.Environment._memo.pop(name, None)
+
+
 class FastLoadCache(numba.core.caching.FunctionCache):
     """numba's FunctionCache, loading entries as described above."""
 
@@ -134,16 +179,22 @@ class FastLoadCache(numba.core.caching.FunctionCache):
             return None
         rtsys.initialize(target_context)  # once per process; loaded code calls NRT_incref
         key = self._index_key(sig, target_context.codegen())
-        import_array_math()  # an entry's environment may name it: unpickling imports it
-        data = self._cache_file.load(key)
+        made: list[str] = []
+        with _environments_by_name(made):
+            data = self._cache_file.load(key)
         if data is None:
+            import_array_math()
             return None  # numba compiles (and refreshes its context for that)
-        if len(data) != 9:  # another numba's payload: rebuild it numba's way
-            return self._rebuild_as_numba_does(target_context, data)
+        if len(data) != 9 or data[4] or data[5] or data[7]:
+            # another numba's payload, or object mode, lifted loops or
+            # re-run initialisers: loaded again with real environments
+            del data
+            _forget(made)
+            import_array_math()  # an environment may name it: unpickling imports it
+            data = self._cache_file.load(key)
+            return None if data is None else self._rebuild_as_numba_does(target_context, data)
         (libdata, fndesc, env, signature, objectmode, lifted, typeann,
          reload_init, referenced_envs) = data
-        if objectmode or lifted or reload_init:
-            return self._rebuild_as_numba_does(target_context, data)
         library = _library(target_context.codegen(), libdata, fndesc)
         cres = numba.core.compiler.CompileResult(
             target_context=target_context, typing_context=target_context.typing_context,
