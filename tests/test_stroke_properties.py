@@ -202,12 +202,11 @@ def _thin_case(path: br.Path, closed: bool, width: float, cap: str, dash):
     return alpha, exact, ref.thin_band_bound(polys, width, cap)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "issue 9, open: found by a random run (2026-12-24): a 1 px dash of a width-1 hairline "
-    "that ends exactly on a pixel corner, (9, 16), after a 135-degree turn, puts its end's "
-    "26/255 in the pixel right of that corner where Skia's model puts it in the pixel above; "
-    "the code before the session does the same"))
 def test_a_thin_dash_ending_on_a_pixel_corner_follows_the_model():
+    """Found by a random run: a 1 px dash of a width-1 hairline ending on the
+    pixel corner (9, 16) after a 135-degree turn; its start interpolated, dx
+    and dy were a rounding apart and its end's 26/255 went to the pixel right
+    of the corner, where the model's tie puts it above."""
     alpha, exact, _ = _thin_case(polyline_path([(8.0, 8.0), (8.0, 17.0), (9.0, 16.0)], False),
                                  False, 1.0, "butt", ([1.0], 0.0))
     got = ref.error_stats(alpha, exact)

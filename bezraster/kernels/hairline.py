@@ -40,8 +40,14 @@ HAIRLINE_CAP_EXTENSION = np.array([0.0, math.pi / 8.0, 0.5])
 
 @kernel(inline=True)
 def _offset(dx, dy):
-    """The half-pixel minor-axis vector on the left of travel along d."""
-    if abs(dx) >= abs(dy):
+    """The half-pixel minor-axis vector on the left of travel along d.
+
+    At 45 degrees either axis is Skia's look (it compares 26.6 fixed-point
+    deltas, so rounding never splits a diagonal); a tie within rounding is
+    decided as an exact one, x major, or a dash ending on a pixel corner
+    (its start interpolated, dx and dy a rounding apart) would put its
+    end's coverage in the other pixel of the tie."""
+    if abs(dx) >= abs(dy) - 1e-9 * (abs(dx) + abs(dy)):
         return 0.0, (0.5 if dx > 0.0 else -0.5)
     return (-0.5 if dy > 0.0 else 0.5), 0.0
 
