@@ -149,3 +149,32 @@ def test_paint_scenes_draw_the_same_picture_on_both_sides(name):
     ours, theirs = _images(bench.SCENES[name]())
     assert np.abs(ours - theirs).mean() < 0.5
     assert (ours[..., :3] != 255).mean() > 0.3  # something covers a third of the page
+
+
+def test_the_stroke_sweep_is_named_and_run_only_when_asked():
+    """Issue 9's "every join and cap at widths 1.5-30": 27 scenes, out of the
+    default run, all of them under the group name."""
+    sweep = bench.select_scenes("strokes")
+    assert len(sweep) == 27 and len(set(sweep)) == 27
+    assert {"s-miter-butt-1.5", "s-round-round-6", "s-bevel-square-30"} <= set(sweep)
+    assert not set(sweep) & set(bench.select_scenes())
+    assert bench.select_scenes("a,s-round-butt-6") == ["a", "s-round-butt-6"]
+    with pytest.raises(ValueError, match="s-<join>-<cap>-<width>"):
+        bench.select_scenes("s-round-butt-7")
+
+
+@pytest.mark.parametrize("name", ["s-miter-square-30", "s-bevel-butt-6", "s-round-round-1.5"])
+def test_sweep_scenes_draw_the_same_strokes_on_both_sides(name):
+    """The pen reaches Skia as it reaches bezraster.  Measured (2026-12-24),
+    pixels more than 100/255 apart: 59, 44 and 14 for these scenes (anti-
+    aliasing at crossings, and holes Skia leaves inside thick pens on tight
+    turns), against 106-29,233 when bezraster draws one step off (butt for
+    square caps at 30, round for bevel joins at 6, bevel for miter joins at
+    1.5, width 6.5 for 6 or 2 for 1.5).  Round against square caps at
+    width 1.5 cannot be told apart this way (14 both)."""
+    sc = bench.SCENES[name]()
+    assert len(sc.ops) == 120 and sc.segments == 480
+    ours, theirs = _images(sc)
+    far = np.abs(ours - theirs)[..., :3].max(axis=2) > 100
+    assert np.count_nonzero(far) <= 80
+    assert (ours[..., :3] != 255).mean() > 0.05

@@ -15,8 +15,10 @@ with numba's kernel cache empty (every kernel it uses compiles) and warm
 (the cache the empty run filled): wall time, CPU time and peak memory; and
 skia-python importing and drawing three fills, for reference.
 
-The scenes are in bench_scenes.py (a-h) and bench_paint.py (p1-p3);
-``SCENES`` here holds both (name -> builder).
+The scenes are in bench_scenes.py (a-k) and bench_paint.py (p1-p3), run by
+default; bench_strokes.py's sweep of every join and cap at widths 1.5-30
+(``s-<join>-<cap>-<width>``, the group name ``strokes`` for all of them)
+runs when named.  ``SCENES`` here holds all (name -> builder).
 
 Entry points: ``run_bench(scenes=None, repeats=7, out=sys.stdout)``,
 ``run_cold(repeats=3, out=sys.stdout, compile_repeats=1)``, and ``run(...)``,
@@ -39,11 +41,15 @@ import time
 
 import numpy as np
 
-from . import bench_paint, bench_scenes
+from . import bench_paint, bench_scenes, bench_strokes
 from .bench_scenes import BLEND2D_TOLERANCE, BenchScene, _blend2d, _skia
 
-#: name -> builder of every scene the benchmark runs.
-SCENES = {**bench_scenes.SCENES, **bench_paint.SCENES}
+#: name -> builder of every scene the benchmark can run.
+SCENES = {**bench_scenes.SCENES, **bench_paint.SCENES, **bench_strokes.SCENES}
+#: The scenes run when none are named.
+DEFAULT_SCENES = (*bench_scenes.SCENES, *bench_paint.SCENES)
+#: Group name -> the scenes it stands for.
+GROUPS = {bench_strokes.GROUP: tuple(bench_strokes.SCENES)}
 
 
 # ----------------------------------------------------------------- timing
@@ -189,15 +195,25 @@ def run_bench(scenes=None, repeats: int = 7, out=sys.stdout) -> list[dict]:
 
 
 def select_scenes(scenes=None) -> list[str]:
-    """Scene names to run, checked against SCENES (ValueError names the unknown one)."""
+    """Scene names to run, checked against SCENES (ValueError names the
+    unknown one); None gives DEFAULT_SCENES, a group name its scenes."""
     if scenes is None:
-        return sorted(SCENES)
+        return sorted(name for name in DEFAULT_SCENES if name in SCENES)
     if isinstance(scenes, str):
         scenes = [s.strip() for s in scenes.split(",") if s.strip()]
-    names = list(scenes)
-    for name in names:
-        if name not in SCENES:
-            raise ValueError(f"unknown bench scene {name!r}; known: {', '.join(sorted(SCENES))}")
+    names = []
+    for name in scenes:
+        if name in GROUPS:
+            names += GROUPS[name]
+        elif name in SCENES:
+            names.append(name)
+        else:
+            known = sorted(n for n in SCENES if n not in GROUPS[bench_strokes.GROUP])
+            raise ValueError(f"unknown bench scene {name!r}; known: {', '.join(known)}, and "
+                             f"{bench_strokes.GROUP!r} (s-<join>-<cap>-<width>: joins "
+                             f"{'/'.join(bench_strokes.JOINS)}, caps "
+                             f"{'/'.join(bench_strokes.CAPS)}, widths "
+                             f"{'/'.join(f'{w:g}' for w in bench_strokes.WIDTHS)})")
     if not names:
         raise ValueError("no bench scene selected")
     return names
