@@ -20,7 +20,7 @@ from .color import parse_color
 from .flatten import DEFAULT_TOLERANCE, check_tolerance
 from .path import Path
 from .kernels.composite import premultiplied_color
-from .kernels.fill import fill_checked, stroke_path
+from .kernels.fill import fill_checked, stroke_checked
 from . import fills as _fills
 from . import layers as _layers
 from .paint import Gradient
@@ -30,7 +30,7 @@ from .raster import (MAX_COORDINATE, bad_point_error, check_device_reach, check_
 from .scratch import grow_scratch as _grow_scratch
 from .scratch import keep_scratch as _keep_scratch
 from .scratch import scratch as _scratch
-from .stroke import MAX_DASHES, MAX_OUTLINE_VERTICES, hairline_color, prepare_stroke, refusal
+from .stroke import hairline_color, prepare_stroke_call, refusal
 from .transforms import check_matrix
 
 if sys.byteorder != "little":  # the uint32 <-> RGBA byte view below assumes it
@@ -160,8 +160,9 @@ class Canvas:
             _layers.stroke(self, path, color, width, join, cap, miter_limit, dash, dash_offset,
                            antialias, tolerance, transform, blend)
             return self
-        style, plan = prepare_stroke(width, join, cap, miter_limit, dash, dash_offset,
-                                     tolerance, transform, self.width, self.height, antialias)
+        style, plan, pen = prepare_stroke_call(width, join, cap, miter_limit, dash, dash_offset,
+                                               tolerance, transform, self.width, self.height,
+                                               antialias, MAX_COORDINATE)
         verbs, points = path_arrays(path, "Canvas.stroke")
         if verbs.size == 0 or plan is None:  # None: a singular transform, no area anywhere
             return self
@@ -171,12 +172,12 @@ class Canvas:
             premul = premultiplied_color(*hairline_color(parse_color(color), plan.coverage))
         else:
             premul = _premultiplied(color)
-        bad, refused, amount, scratch = stroke_path(
-            self._pixels, verbs, points, MAX_COORDINATE, plan.tolerance, plan.clip,
-            plan.radius, style.join, style.cap, style.miter_limit, style.dash,
-            style.dash_phase, float(MAX_DASHES), plan.hairline, plan.extend, plan.matrix,
-            MAX_OUTLINE_VERTICES, plan.corners, bool(antialias), premul, _scratch())
-        _keep_scratch(scratch)
+        # The pen, plan and limits travel as one array (stroke.pen_array):
+        # the dispatcher types every argument of a call.
+        bad, refused, amount, wanted = stroke_checked(self._pixels, verbs, points, pen,
+                                                      style.dash, premul, _scratch())
+        if wanted:
+            _grow_scratch(wanted)
         if bad >= 0:
             raise bad_point_error(points, bad, "Canvas.stroke")
         if refused:

@@ -307,3 +307,52 @@ def prepare_stroke(width, join, cap, miter_limit, dash, dash_offset, tolerance, 
         if "unhashable" not in str(exc):
             raise
         return _prepare(*args)
+
+
+def prepare_stroke_call(width, join, cap, miter_limit, dash, dash_offset, tolerance, transform,
+                        canvas_width: int, canvas_height: int, antialias, limit: float) -> tuple:
+    """prepare_stroke's (style, plan), and the pen array kernels/fill.py's
+    stroke_checked takes (None when the plan is), cached as one: Canvas.stroke
+    of a scene of short strokes in one pen builds it once."""
+    args = (width, join, cap, miter_limit, _hashable(dash), dash_offset, tolerance,
+            _hashable(transform), canvas_width, canvas_height, antialias, limit)
+    try:
+        return _call_cached(*args)
+    except TypeError as exc:
+        if "unhashable" not in str(exc):
+            raise
+        return _call(*args)
+
+
+@lru_cache(maxsize=512)
+def _call_cached(*args):
+    return _call(*args)
+
+
+def _call(width, join, cap, miter_limit, dash, dash_offset, tolerance, transform, canvas_width,
+          canvas_height, antialias, limit):
+    style, plan = prepare_stroke(width, join, cap, miter_limit, dash, dash_offset, tolerance,
+                                 transform, canvas_width, canvas_height, antialias)
+    return style, plan, None if plan is None else pen_array(style, plan, bool(antialias), limit)
+
+
+def pen_array(style: StrokeStyle, plan: StrokePlan, antialias: bool, limit: float) -> np.ndarray:
+    """The float array of kernels/fill.py's stroke_checked (its PEN_ layout)."""
+    from .kernels import fill as f
+    pen = np.zeros(f.PEN_SIZE)
+    pen[f.PEN_LIMIT] = limit
+    pen[f.PEN_TOL] = plan.tolerance
+    pen[f.PEN_CLIP:f.PEN_CLIP + 4] = plan.clip
+    pen[f.PEN_R] = plan.radius
+    pen[f.PEN_JOIN] = style.join
+    pen[f.PEN_CAP] = style.cap
+    pen[f.PEN_MITER] = style.miter_limit
+    pen[f.PEN_PHASE] = style.dash_phase
+    pen[f.PEN_MAX_DASHES] = float(MAX_DASHES)
+    pen[f.PEN_HAIRLINE] = float(plan.hairline)
+    pen[f.PEN_EXTEND] = plan.extend
+    pen[f.PEN_MATRIX:f.PEN_MATRIX + 6] = plan.matrix
+    pen[f.PEN_BUDGET] = float(MAX_OUTLINE_VERTICES)
+    pen[f.PEN_ANTIALIAS] = float(antialias)
+    pen[f.PEN_CORNERS:f.PEN_CORNERS + 8] = plan.corners.ravel()
+    return pen

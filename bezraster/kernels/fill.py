@@ -167,16 +167,25 @@ def fill_pooled(verbs, points, width, height, tol, evenodd, antialias, pixels, c
         if n != OVERFLOW:
             break
         out = np.empty((max(4 * out.shape[0], estimate_vertices(verbs, points, tol)), 2))
-    pool = (out, starts, flags, work, stack, cells)
     verts, vstarts = without_left_polylines(out[:n], starts[:n_contours + 1])
+    scratch, cells = composite_polygons(verts, vstarts, width, height, evenodd, antialias,
+                                        pixels, color, scratch, cells)
+    return scratch, (out, starts, flags, work, stack, cells)
+
+
+@kernel(inline=True)
+def composite_polygons(verts, vstarts, width, height, evenodd, antialias, pixels, color,
+                       scratch, cells):
+    """draw_polygons's pixels without its spans array: the cells are made in
+    ``cells`` (grown when too small) and, when dense, composited as the sweep
+    finds them (scan.sweep_composite).  Returns (scratch used, cells)."""
     bound = cell_bound(verts, vstarts, width, height)
     if bound > BAND_CELLS:
         _, _, scratch = banded_spans(verts, vstarts, width, height, evenodd, antialias, bound,
                                      0, 0, pixels, color, False, scratch)
-        return scratch, pool
+        return scratch, cells
     if cells.shape[0] < bound:
         cells = np.empty((max(bound, 2 * cells.shape[0]), 4))
-        pool = (out, starts, flags, work, stack, cells)
     k, _, _ = cells_from(verts, vstarts, 0, 0, width, height, antialias, cells, 0, bound, 0.0,
                          height)
     made = cells[:k]
@@ -184,11 +193,11 @@ def fill_pooled(verbs, points, width, height, tol, evenodd, antialias, pixels, c
         made = resolve_overlaps(verts, vstarts, made, width, height, evenodd)
     dense, extent = dense_extent(made)
     if dense:
-        return sweep_composite(made, extent, width, evenodd, scratch, pixels, color), pool
+        return sweep_composite(made, extent, width, evenodd, scratch, pixels, color), cells
     order, row_start, first_row = cells_by_row(made)
     pos, cov, _ = sweep(made, order, row_start, first_row, width, evenodd)
     composite_spans(pixels, pos, cov, color)
-    return scratch, pool
+    return scratch, cells
 
 
 @kernel
@@ -332,6 +341,33 @@ def stroke_path(pixels, verbs, points, limit, tol, clip, r, join, cap, miter_lim
     outline, starts = shed_outside(outline, starts, width, height)
     # Parts of an outline often overlap (subpaths, dashes, loops): where they
     # do inside a pixel, accumulation would add their areas (resolved_spans).
-    _, _, scratch = draw_polygons(outline, starts, width, height, False, antialias, pixels,
-                                  color, False, scratch)
+    # Composited as fill_pooled does (no spans array when the cells are dense).
+    outline, starts = without_left_polylines(outline, starts)
+    scratch, _ = composite_polygons(outline, starts, width, height, False, antialias, pixels,
+                                    color, scratch, np.empty((0, 4)))
     return -1, 0, 0.0, scratch
+
+
+#: The layout of stroke_checked's ``pen`` array (stroke.py's stroke_call
+#: builds it once per pen, canvas and transform).
+PEN_LIMIT, PEN_TOL, PEN_CLIP, PEN_R, PEN_JOIN, PEN_CAP, PEN_MITER = 0, 1, 2, 6, 7, 8, 9
+PEN_PHASE, PEN_MAX_DASHES, PEN_HAIRLINE, PEN_EXTEND, PEN_MATRIX = 10, 11, 12, 13, 14
+PEN_BUDGET, PEN_ANTIALIAS, PEN_CORNERS, PEN_SIZE = 20, 21, 22, 30
+
+
+@kernel
+def stroke_checked(pixels, verbs, points, pen, pattern, color, scratch):
+    """stroke_path with its pen, plan and limits in one float array (the
+    PEN_ layout): one Python call passes 7 arguments instead of 21, since
+    the dispatcher types each one (about 0.3 us a scalar, more an array),
+    and returns the scratch size wanted (as fill_checked does) rather than
+    boxing the buffer.  Returns (bad, refused, amount, wanted)."""
+    clip = pen[PEN_CLIP:PEN_CLIP + 4].copy()
+    matrix = pen[PEN_MATRIX:PEN_MATRIX + 6].copy()
+    corners = pen[PEN_CORNERS:PEN_CORNERS + 8].copy().reshape((4, 2))
+    bad, refused, amount, used = stroke_path(
+        pixels, verbs, points, pen[PEN_LIMIT], pen[PEN_TOL], clip, pen[PEN_R],
+        int(pen[PEN_JOIN]), int(pen[PEN_CAP]), pen[PEN_MITER], pattern, pen[PEN_PHASE],
+        pen[PEN_MAX_DASHES], pen[PEN_HAIRLINE] != 0.0, pen[PEN_EXTEND], matrix,
+        int(pen[PEN_BUDGET]), corners, pen[PEN_ANTIALIAS] != 0.0, color, scratch)
+    return bad, refused, amount, used.shape[0] if used.shape[0] > scratch.shape[0] else 0

@@ -15,7 +15,10 @@ and all wound the same way:
   chords' normals on the outer side (the Minkowski sum with the pen: within
   the flattening tolerance of the curve's stroke); replaced by its miter
   quadrilateral when the miter overshoots the arc by at most ``tol``;
-* the same sector between a chord and the true tangent at a curve's end;
+* the same sector between a chord and the true tangent at a curve's end,
+  and, where that end's clip was dropped (so the pen turns about the end
+  from the chord's normal to the true one), the inner half's sector there
+  too (_end_sectors);
 * at a vertex between path segments, the user's join on the outer side of
   the turn between the two true tangents: miter quadrilateral (within the
   limit), round sector or bevel triangle;
@@ -38,7 +41,13 @@ of the turn the wedge's arc, miter tip or bevel; on the inner side the path
 through the vertex, A -> V -> B, where A and B end the two pieces' end
 edges (a clip's corner on the normal line stands for A or B).  Every edge
 of a piece's boundary not emitted is shared with a neighbouring piece and
-traversed by both in opposite directions.  So, as 1-chains, the outline is
+traversed by both in opposite directions.  A miter tip (a wedge within tol
+of its arc) stands for the offset corners A and B it replaces only where the
+outline's neighbouring point lies on the same offset line, so that the
+chains differ by a degenerate triangle: not beside a butt or round cap,
+whose edge leaves the offset line at that corner (the straight edge from
+the tip across the pen cut off a triangle r wide and r tan(turn / 2) deep).
+So, as 1-chains, the outline is
 exactly the sum of the pieces' boundaries, and its winding number at any
 point is the number of pieces that cover it (all are wound the same way).
 Nonzero filling therefore fills exactly the union.
@@ -364,10 +373,13 @@ def _wedge(out, n, vx, vy, ax, ay, bx, by, kind, first, last, r, join, limit, to
 
 
 @kernel
-def _side(out, n, vx, vy, dirs, kinds, k, q, backward, r, join, limit, tol):
+def _side(out, n, vx, vy, dirs, kinds, k, q, backward, r, join, limit, tol, tips):
     """The outline on the left of travel at vertex V (module notes), for the
     directions dirs[k, :q] and turns kinds[k]: from the incoming chord's
-    offset line to the outgoing one's."""
+    offset line to the outgoing one's.  ``tips``: bit 0, a miter tip may
+    replace A (the point before A is on A's offset line); bit 1, it may
+    stand for B (the point after B is on B's): not next to a butt or round
+    cap, whose edge leaves the offset line at A or B (module notes)."""
     first = -1
     last = -1
     for i in range(q - 1):
@@ -385,8 +397,8 @@ def _side(out, n, vx, vy, dirs, kinds, k, q, backward, r, join, limit, tol):
         cross = ax * by - ay * bx
         kind = kinds[k, i]
         if cross < 0.0 or (cross == 0.0 and not backward):  # the outer side: a wedge
-            n = _wedge(out, n, vx, vy, ax, ay, bx, by, kind, i == first, i == last, r, join,
-                       limit, tol)
+            n = _wedge(out, n, vx, vy, ax, ay, bx, by, kind, i == first and (tips & 1) != 0,
+                       i == last and (tips & 2) != 0, r, join, limit, tol)
             junction = False
         elif kind == _CLIP_IN:  # the chord's offset line meets the tangent's normal, then B
             s = r / (ax * bx + ay * by)
@@ -506,7 +518,7 @@ def _kite(k, m, px, py, seg, clips, dirs, kinds, j, q, backward, r, join, limit,
                 and _in_both(px[k] - r * wy, py[k] + r * wx, a, k, m, px, py, seg, clips, r)):
             return False, 0.0, 0.0
         return True, xx, xy
-    count = _side(work, 0, px[k], py[k], dirs, kinds, j, q, backward, r, join, limit, tol)
+    count = _side(work, 0, px[k], py[k], dirs, kinds, j, q, backward, r, join, limit, tol, 3)
     if count > work.shape[0]:
         return False, 0.0, 0.0
     for i in range(count):
@@ -641,6 +653,42 @@ def _inner_sector(out, n, starts, nc, vx, vy, ux, uy, lu, wx, wy, lw, cut_u, cut
     return n, nc
 
 
+@kernel
+def _end_sectors(out, n, starts, nc, k, m, closed, px, py, seg, q, dirs, kinds, clips, r, tol):
+    """The inner sectors of the interior turns at a corner or an end, k: a
+    chord and its curve's true tangent there whose clip was dropped (it
+    would cut off more than _clip_share of the chord).  The pen's normal
+    turns about V from the chord's to the curve's true normal, on both sides:
+    the outer side's wedge is the outline's (_side), the inner side's sector
+    is this piece (without it a thick pen on a tight curve leaves a crack
+    beyond the curve's centre of curvature, between the last inner sector
+    inside the curve and the end's true normal).  A tangent has no rectangle
+    of its own: its length is 0 and nothing of the sector is cut for it."""
+    has_in = closed or k > 0
+    has_out = closed or k < m - 1
+    a = k - 1 if k > 0 else m - 1
+    for i in range(q - 1):
+        if kinds[k, i] != _INTERIOR:
+            continue
+        ux, uy = dirs[k, i, 0], dirs[k, i, 1]
+        wx, wy = dirs[k, i + 1, 0], dirs[k, i + 1, 1]
+        if _straight(ux, uy, wx, wy):
+            continue
+        lu = 0.0
+        lw = 0.0
+        cut_u = False
+        cut_w = False
+        if i == 0 and has_in:  # from the incoming chord
+            lu = seg[a, 2]
+            cut_u = clips[a, 0] == 0.0 and clips[a, 1] == 0.0
+        if i + 1 == q - 1 and has_out:  # into the outgoing chord
+            lw = seg[k, 2]
+            cut_w = clips[k, 2] == 0.0 and clips[k, 3] == 0.0
+        n, nc = _inner_sector(out, n, starts, nc, px[k], py[k], ux, uy, lu, wx, wy, lw, cut_u,
+                              cut_w, r, tol)
+    return n, nc
+
+
 # --- whole polylines -----------------------------------------------------------------------
 
 @kernel
@@ -700,7 +748,7 @@ def _plan(px, py, pc, tg, m, closed, seg, r, join, limit, tol, q, dirs, kinds, c
 
 @kernel(inline=True)
 def _emit(out, n, k, m, px, py, seg, q, dirs, kinds, kite, backward, r, join, limit, tol,
-          back_dirs, back_kinds):
+          back_dirs, back_kinds, tips):
     """One side of vertex k: the kite's point, or the pieces' boundary."""
     if kite[k, 0] == (-1.0 if backward else 1.0):
         return _put(out, n, kite[k, 1], kite[k, 2])
@@ -712,10 +760,11 @@ def _emit(out, n, k, m, px, py, seg, q, dirs, kinds, kite, backward, r, join, li
         return _interior_side(out, n, px[k], py[k], seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1],
                               False, r, tol)
     if not backward:
-        return _side(out, n, px[k], py[k], dirs, kinds, k, q[k], False, r, join, limit, tol)
+        return _side(out, n, px[k], py[k], dirs, kinds, k, q[k], False, r, join, limit, tol,
+                     tips)
     _reverse(dirs, kinds, k, q[k], back_dirs, back_kinds)
     return _side(out, n, px[k], py[k], back_dirs, back_kinds, 0, q[k], True, r, join, limit,
-                 tol)
+                 tol, tips)
 
 
 @kernel
@@ -747,8 +796,20 @@ def _outline(px, py, seg, m, closed, q, dirs, kinds, kite, r, join, cap, limit, 
                 n += 1
                 continue
             if q[k] != 0:  # a corner or an end: the pieces' boundary, through the arrays
+                # Beside a butt or round cap a miter tip must not skip the
+                # offset corner the cap's edge starts from: the straight edge
+                # from the tip across the pen would cut off a triangle r wide
+                # and r tan(turn / 2) deep (r x half a chord's turn: 2.5 px
+                # at r = 315), leaving a crack inside the stroke.  The first
+                # point of an open outline is that corner at the start.
+                tips = 3
+                if not closed and cap != CAP_SQUARE:
+                    if k == (m - 1 if backward else 0):
+                        tips = 2
+                    elif k == m - 1:
+                        tips = 1
                 n = _emit(out, n, k, m, px, py, seg, q, dirs, kinds, kite, backward, r, join,
-                          limit, tol, back_dirs, back_kinds)
+                          limit, tol, back_dirs, back_kinds, tips)
                 continue
             # Inside a curve, from plain numbers (array helpers pay reference counts per
             # vertex): travelling from chord u to chord w.
@@ -815,7 +876,10 @@ def stroke_polylines(verts, corner, tangent, begin, end, closed, r, join, cap, l
         for k in range(m):
             if pc[k] == 2:  # a cubic's cusp (flatten.cusp_parameter): a dot, as Skia draws
                 n, nc = _dot(out, n, starts, nc, px[k], py[k], r, CAP_ROUND, tol)
-            if q[k] == 0 and kite[k, 0] == 0.0:
+            if q[k] != 0:
+                n, nc = _end_sectors(out, n, starts, nc, k, m, is_closed, px, py, seg, q[k],
+                                     dirs, kinds, clips, r, tol)
+            elif kite[k, 0] == 0.0:
                 a = k - 1 if k > 0 else m - 1
                 if not _straight(seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1]):
                     cut_u = clips[a, 0] == 0.0 and clips[a, 1] == 0.0
