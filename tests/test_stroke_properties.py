@@ -155,8 +155,9 @@ def test_self_crossing_polylines_match_the_buffer(pts, closed, width, style, das
 @pytest.mark.xfail(strict=False, reason=(
     "issue 9, open: on loops and cusps smaller than the pen (a cubic whose loop is 1-2 px "
     "across at width 2), where the pen's radius exceeds the curve's radius of curvature at "
-    "an open end or a dash end, the end clip is dropped and a sliver shows: 8.9/255 "
-    "undashed, 21/255 dashed (hypothesis, CI mode), up to 132/255 measured at width 28.6 "
+    "an open end or a dash end, the end clip is dropped and a sliver shows (CI mode, "
+    "session 10: a dashed round-capped chain at width 11.9, edge mean 1.148, max 7.7; "
+    "before, 8.9/255 undashed, 21/255 dashed), up to 132/255 measured at width 28.6 "
     "(docs/strokes.md); dash ends also sit up to the flattening's length deficit off the "
     "arc. The issue's target domain is held by "
     "test_random_self_crossing_round_strokes_meet_the_accuracy_target"))
