@@ -468,6 +468,29 @@ def _linear_between(lo, hi, evenodd):
     return not evenodd and (lo >= 1.0 or hi <= -1.0)
 
 
+@kernel(inline=True)
+def _ends_linear(chains, entries, order, first, k, wind, evenodd, ws):
+    """False when, in some strip between the heights ws[0, :2 k + 2], the
+    winding left of the group (wind) and right of the chains present (wind
+    plus their directions) already span values where the fill rule is not
+    linear: whatever their order, _safe_ordered's windings include both."""
+    lo = wind
+    hi = wind
+    for s in range(2 * k + 1):
+        if ws[0, s + 1] - ws[0, s] <= 1e-12:
+            continue
+        y = 0.5 * (ws[0, s] + ws[0, s + 1])
+        w = wind
+        for a in range(k):
+            if ws[3, a] < y < ws[4, a]:
+                w += chains[int(entries[order[first + a], _CHAIN]), _SIGN]
+        lo = min(lo, w)
+        hi = max(hi, w)
+        if not _linear_between(lo, hi, evenodd):
+            return False
+    return True
+
+
 @kernel
 def _safe_ordered(verts, chains, entries, order, first, last, row, wind, evenodd, bp, nb, ws):
     """Case 5 of the module notes.  ``bp`` (ORDERED_MAX_CHAINS, m, 2), ``nb``
@@ -483,25 +506,15 @@ def _safe_ordered(verts, chains, entries, order, first, last, row, wind, evenodd
     apart = True
     for a in range(k - 1):
         apart = apart and entries[order[first + a], _XMAX] <= entries[order[first + a + 1], _XMIN]
-    for a in range(k):
+    for a in range(k):  # y extents from the first and last edges (_breakpoints' ends)
         e = order[first + a]
-        if apart:
-            c = int(entries[e, _CHAIN])
-            p, _ = _edge_ends(verts, chains, c, int(entries[e, _E0]))
-            _, q = _edge_ends(verts, chains, c, int(entries[e, _E1]))
-            ya = min(max(verts[p, 1], row), row + 1.0)
-            yb = min(max(verts[q, 1], row), row + 1.0)
-        else:
-            nb[a] = _breakpoints(verts, chains, entries, e, row, bp[a])
-            ya = bp[a, 0, 0]
-            yb = bp[a, nb[a] - 1, 0]
+        c = int(entries[e, _CHAIN])
+        p, _ = _edge_ends(verts, chains, c, int(entries[e, _E0]))
+        _, q = _edge_ends(verts, chains, c, int(entries[e, _E1]))
+        ya = min(max(verts[p, 1], row), row + 1.0)
+        yb = min(max(verts[q, 1], row), row + 1.0)
         ws[3, a] = min(ya, yb)
         ws[4, a] = max(ya, yb)
-    if not apart:
-        for a in range(k):
-            for b in range(a + 1, k):
-                if _cross(bp[a], nb[a], bp[b], nb[b]):
-                    return False
     # Heights where the set of chains present changes, the row's ends included.
     ws[0, 0] = row
     ws[0, 1] = row + 1.0
@@ -515,6 +528,15 @@ def _safe_ordered(verts, chains, entries, order, first, last, row, wind, evenodd
             ws[0, j + 1] = ws[0, j]
             j -= 1
         ws[0, j + 1] = v
+    if not _ends_linear(chains, entries, order, first, k, wind, evenodd, ws):
+        return False
+    if not apart:
+        for a in range(k):
+            nb[a] = _breakpoints(verts, chains, entries, order[first + a], row, bp[a])
+        for a in range(k):
+            for b in range(a + 1, k):
+                if _cross(bp[a], nb[a], bp[b], nb[b]):
+                    return False
     lo = wind
     hi = wind
     for s in range(2 * k + 1):

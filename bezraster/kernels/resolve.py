@@ -49,6 +49,16 @@ sweep of thousands of pieces per pixel.  What the sweep still pays for is
 the pieces inside a pixel and their crossings: a scribble of thousands of
 segments within a few pixels has no bound but its crossings.
 
+Cost: reference counts, not arithmetic
+--------------------------------------
+A perf profile of the resolution of bench c (13,366 groups, 57,808 pixels
+of 1-4 pieces mostly) put a quarter of its time in NRT_incref/decref: a row
+view of a work buffer (fw[2]) and every array passed to a helper that stays
+a call pay an atomic increment and decrement, per pixel and per event.  So
+the per-pixel and per-column helpers and the heap's are inlined, and the
+work buffers are indexed by row (fw[6, j]), never sliced into views.  The
+arithmetic is the same, in the same order: the pixels are identical.
+
 Each pixel whose accumulated value (the group's W, the entering profile and
 its pieces' cells, recomputed here from the same pieces) does not already
 give its exact area gets one cell of no cover whose area is the difference:
@@ -124,19 +134,19 @@ def _verdict(w, evenodd):
 
 
 @kernel(inline=True)
-def _sort_by(keys, values, m):
-    """Sort keys[:m] ascending, carrying values[:m]; insertion sort, as the
+def _sort_rows(kb, kr, vb, vr, m):
+    """Sort kb[kr, :m] ascending, carrying vb[vr, :m]; insertion sort, as the
     orders change little from one sub-strip to the next."""
     for i in range(1, m):
-        k = keys[i]
-        v = values[i]
+        k = kb[kr, i]
+        v = vb[vr, i]
         j = i - 1
-        while j >= 0 and keys[j] > k:
-            keys[j + 1] = keys[j]
-            values[j + 1] = values[j]
+        while j >= 0 and kb[kr, j] > k:
+            kb[kr, j + 1] = kb[kr, j]
+            vb[vr, j + 1] = vb[vr, j]
             j -= 1
-        keys[j + 1] = k
-        values[j + 1] = v
+        kb[kr, j + 1] = k
+        vb[vr, j + 1] = v
 
 
 @kernel(inline=True)
@@ -148,7 +158,7 @@ def _put_cut(cut, col, m, xa, ya, xb, yb, sign):
     return m
 
 
-@kernel
+@kernel(inline=True)
 def _by_column(pieces, k, col0, col1, cut, col, out, count):
     """The pieces cut at every integer x into pieces within one pixel column,
     into out[:m], column c's being out[count[c - col0]:count[c - col0 + 1]]
@@ -201,28 +211,26 @@ def _reduce(w, bound, evenodd):
     return min(max(w, -bound), bound)
 
 
-@kernel
+@kernel(inline=True)
 def _profile_add(fw, pb, base, pieces, a, b, bound, evenodd):
     """The winding entering the next column: the current profile (base
     before its first step, fw[2] the heights, fw[3] the winding from each
     on) plus the steps of the pieces pieces[a:b] (their sign over their
     height), merged in place, every value reduced (_reduce) by ``bound``;
     fw[4] and fw[5] are scratch.  Returns (count, base)."""
-    ys, dv = fw[4], fw[5]
     m = 0
     for p in range(a, b):
-        ys[m], dv[m] = pieces[p, 1], pieces[p, 4]
-        ys[m + 1], dv[m + 1] = pieces[p, 3], -pieces[p, 4]
+        fw[4, m], fw[5, m] = pieces[p, 1], pieces[p, 4]
+        fw[4, m + 1], fw[5, m + 1] = pieces[p, 3], -pieces[p, 4]
         m += 2
     if m > INSERTION_MAX:
-        by = np.argsort(ys[:m], kind="mergesort")
-        sy = ys[by]
-        sv = dv[by]
-        ys[:m] = sy
-        dv[:m] = sv
+        by = np.argsort(fw[4, :m], kind="mergesort")
+        sy = fw[4, :m][by]
+        sv = fw[5, :m][by]
+        fw[4, :m] = sy
+        fw[5, :m] = sv
     else:
-        _sort_by(ys, dv, m)
-    prof_y, prof_v = fw[2], fw[3]
+        _sort_rows(fw, 4, fw, 5, m)
     # Merge the old steps (deltas from prof_v) and the new ones, from the end
     # of the buffers (they hold 2 (b - a) + pb more) so nothing is overwritten.
     total = pb + m
@@ -230,13 +238,13 @@ def _profile_add(fw, pb, base, pieces, a, b, bound, evenodd):
     j = m - 1
     t = total - 1
     while t >= 0:
-        if j < 0 or (i >= 0 and prof_y[i] >= ys[j]):
-            prof_y[t] = prof_y[i]
-            prof_v[t] = prof_v[i] - (prof_v[i - 1] if i > 0 else base)
+        if j < 0 or (i >= 0 and fw[2, i] >= fw[4, j]):
+            fw[2, t] = fw[2, i]
+            fw[3, t] = fw[3, i] - (fw[3, i - 1] if i > 0 else base)
             i -= 1
         else:
-            prof_y[t] = ys[j]
-            prof_v[t] = dv[j]
+            fw[2, t] = fw[4, j]
+            fw[3, t] = fw[5, j]
             j -= 1
         t -= 1
     # Deltas to values, equal heights merged, reduced, steps of no change dropped.
@@ -245,19 +253,19 @@ def _profile_add(fw, pb, base, pieces, a, b, bound, evenodd):
     base = _reduce(base, bound, evenodd)
     t = 0
     while t < total:
-        y = prof_y[t]
-        while t < total and prof_y[t] == y:
-            value += prof_v[t]
+        y = fw[2, t]
+        while t < total and fw[2, t] == y:
+            value += fw[3, t]
             t += 1
         v = _reduce(value, bound, evenodd)
-        if v != (prof_v[out - 1] if out > 0 else base):
-            prof_y[out] = y
-            prof_v[out] = v
+        if v != (fw[3, out - 1] if out > 0 else base):
+            fw[2, out] = y
+            fw[3, out] = v
             out += 1
     return out, base
 
 
-@kernel
+@kernel(inline=True)
 def _cross_y(pc, p, q, y):
     """The height in [y, hi) where piece p, left of piece q at y, and q swap
     (hi the first of their ends), y when they are out of order already
@@ -272,7 +280,7 @@ def _cross_y(pc, p, q, y):
     return y + (hi - y) * (-da / (db - da))
 
 
-@kernel
+@kernel(inline=True)
 def _push(heap, hn, y, p, q):
     """Add (y, p, q) to the binary min-heap heap[:hn] (rows y, p, q)."""
     i = hn
@@ -286,7 +294,7 @@ def _push(heap, hn, y, p, q):
     return hn + 1
 
 
-@kernel
+@kernel(inline=True)
 def _pop(heap, hn):
     """Remove the least row of heap[:hn]; returns the new count."""
     n = hn - 1
@@ -306,28 +314,27 @@ def _pop(heap, hn):
     return n
 
 
-@kernel
-def _refill(pc, act, na, y, heap):
+@kernel(inline=True)
+def _refill(pc, iw, na, y, heap):
     """The heap of the crossings of the pieces now neighbours only (its
     stale rows dropped when it is full)."""
     hn = 0
     for t in range(na - 1):
-        yc = _cross_y(pc, act[t], act[t + 1], y)
+        yc = _cross_y(pc, iw[1, t], iw[1, t + 1], y)
         if yc < 2.0:
-            hn = _push(heap, hn, yc, act[t], act[t + 1])
+            hn = _push(heap, hn, yc, iw[1, t], iw[1, t + 1])
     return hn
 
 
-@kernel
-def _column_area(colp, a, b, c, wind, acc, prof_y, prof_v, pb, evenodd, pc, iw, fw, heap):
+@kernel(inline=True)
+def _column_area(colp, a, b, c, wind, acc, pb, evenodd, pc, iw, fw, heap):
     """(exact filled area, accumulated value) of the pixel of column c whose
-    pieces are colp[a:b], the winding entering it wind, then prof_v[i] from
-    prof_y[i] on (i < pb), and acc the accumulated value of its entering
-    winding alone (module notes).  pc (k, 5), iw (5, k), fw (3, k) and heap
-    (> 4 k, 3) are work buffers."""
+    pieces are colp[a:b], the winding entering it wind, then fw[3, i] from
+    fw[2, i] on (i < pb), and acc the accumulated value of its entering
+    winding alone (module notes).  pc (k, 5), iw (5, k) and heap (> 4 k, 3)
+    are work buffers, and fw's rows 6 to 8 (rows of iw and fw, not views of
+    them: module notes, "Cost")."""
     k = b - a
-    sy = fw[0]
-    starts = iw[0]
     for j in range(k):
         p = a + j
         xa = colp[p, 0] - c
@@ -342,18 +349,15 @@ def _column_area(colp, a, b, c, wind, acc, prof_y, prof_v, pb, evenodd, pc, iw, 
         pc[j, 3] = yb
         pc[j, 4] = colp[p, 4]
         acc += colp[p, 4] * dy * (1.0 - 0.5 * (xa + xb))  # its cell's area, as scan.py's
-        sy[j] = ya
-        starts[j] = j
+        fw[6, j] = ya
+        iw[0, j] = j
     if k > INSERTION_MAX:
-        by = np.argsort(sy[:k], kind="mergesort")
+        by = np.argsort(fw[6, :k], kind="mergesort")
         for j in range(k):
-            starts[j] = by[j]
-            sy[j] = pc[by[j], 2]
+            iw[0, j] = by[j]
+            fw[6, j] = pc[by[j], 2]
     else:
-        _sort_by(sy, starts, k)
-    act, pos, right = iw[1], iw[2], iw[3]  # x order, place in it, right neighbour
-    turn = iw[4]  # verdict left of act[t] minus right of it
-    wr, key = fw[1], fw[2]  # winding right of act[t], sort keys
+        _sort_rows(fw, 6, iw, 0, k)
     na = 0
     nxt = 0
     ip = 0
@@ -366,113 +370,113 @@ def _column_area(colp, a, b, c, wind, acc, prof_y, prof_v, pb, evenodd, pc, iw, 
     while True:
         # Rebuild at y: ended pieces out, starting ones in, by x at y.
         for t in range(na - 1):
-            right[act[t]] = act[t + 1]
+            iw[3, iw[1, t]] = iw[1, t + 1]
         if na > 0:
-            right[act[na - 1]] = -1
+            iw[3, iw[1, na - 1]] = -1
         kept = 0
         for t in range(na):
-            if pc[act[t], 3] > y:
-                act[kept] = act[t]
+            if pc[iw[1, t], 3] > y:
+                iw[1, kept] = iw[1, t]
                 kept += 1
         na = kept
         first_new = na
-        while nxt < k and sy[nxt] <= y:
-            j = starts[nxt]
+        while nxt < k and fw[6, nxt] <= y:
+            j = iw[0, nxt]
             nxt += 1
             if pc[j, 3] > y and pc[j, 3] > pc[j, 2]:
-                act[na] = j
-                right[j] = -2
+                iw[1, na] = j
+                iw[3, j] = -2
                 na += 1
-        while ip < pb and prof_y[ip] <= y:
-            wl = prof_v[ip]
+        while ip < pb and fw[2, ip] <= y:
+            wl = fw[3, ip]
             ip += 1
         for t in range(na):
-            key[t] = pc[act[t], 0] + pc[act[t], 1] * y
+            fw[8, t] = pc[iw[1, t], 0] + pc[iw[1, t], 1] * y
         if na - first_new > INSERTION_MAX:
-            by = np.argsort(key[:na], kind="mergesort")
-            moved = act[by]
+            by = np.argsort(fw[8, :na], kind="mergesort")
+            moved = iw[1, :na][by]
             for t in range(na):
-                act[t] = moved[t]
+                iw[1, t] = moved[t]
         else:
             for i in range(first_new, na):  # insertion: the kept ones are in order
-                kx = key[i]
-                v = act[i]
+                kx = fw[8, i]
+                v = iw[1, i]
                 j = i - 1
-                while j >= 0 and (key[j] > kx or (key[j] == kx and pc[act[j], 1] > pc[v, 1])):
-                    key[j + 1] = key[j]
-                    act[j + 1] = act[j]
+                while j >= 0 and (fw[8, j] > kx or (fw[8, j] == kx and pc[iw[1, j], 1] > pc[v, 1])):
+                    fw[8, j + 1] = fw[8, j]
+                    iw[1, j + 1] = iw[1, j]
                     j -= 1
-                key[j + 1] = kx
-                act[j + 1] = v
+                fw[8, j + 1] = kx
+                iw[1, j + 1] = v
         w = wl
         vin = 1.0 if _verdict(w, evenodd) else 0.0
         al = 0.0
         be = 0.0
         ny = 1.0
         for t in range(na):
-            j = act[t]
-            pos[j] = t
+            j = iw[1, t]
+            iw[2, j] = t
             w += pc[j, 4]
-            wr[t] = w
+            fw[7, t] = w
             vout = 1.0 if _verdict(w, evenodd) else 0.0
-            turn[t] = int(vin - vout)
+            iw[4, t] = int(vin - vout)
             al += (vin - vout) * pc[j, 0]
             be += (vin - vout) * pc[j, 1]
             vin = vout
             ny = min(ny, pc[j, 3])
         al += vin
         if nxt < k:
-            ny = min(ny, sy[nxt])
+            ny = min(ny, fw[6, nxt])
         if ip < pb:
-            ny = min(ny, prof_y[ip])
+            ny = min(ny, fw[2, ip])
         if hn + na > heap.shape[0]:
             hn = 0
             for t in range(na):
-                right[act[t]] = -2
+                iw[3, iw[1, t]] = -2
         for t in range(na - 1):  # pairs that were not neighbours before
-            if right[act[t]] != act[t + 1]:
-                yc = _cross_y(pc, act[t], act[t + 1], y)
+            if iw[3, iw[1, t]] != iw[1, t + 1]:
+                yc = _cross_y(pc, iw[1, t], iw[1, t + 1], y)
                 if yc < 2.0:
-                    hn = _push(heap, hn, yc, act[t], act[t + 1])
+                    hn = _push(heap, hn, yc, iw[1, t], iw[1, t + 1])
         # Crossings of neighbours before the next start or end.
         while hn > 0 and heap[0, 0] < ny:
             yc = heap[0, 0]
             p = int(heap[0, 1])
             q = int(heap[0, 2])
             hn = _pop(heap, hn)
-            i = pos[p]
-            if i + 1 >= na or act[i] != p or act[i + 1] != q:
+            i = iw[2, p]
+            if i + 1 >= na or iw[1, i] != p or iw[1, i + 1] != q:
                 continue  # stale: no longer neighbours
             yc = max(yc, y)
             area += (yc - y) * (al + be * 0.5 * (y + yc))
             y = yc
-            w = wr[i - 1] if i > 0 else wl
+            w = fw[7, i - 1] if i > 0 else wl
             vl = 1.0 if _verdict(w, evenodd) else 0.0
-            vr = 1.0 if _verdict(wr[i + 1], evenodd) else 0.0
-            al -= turn[i] * pc[p, 0] + turn[i + 1] * pc[q, 0]
-            be -= turn[i] * pc[p, 1] + turn[i + 1] * pc[q, 1]
+            vr = 1.0 if _verdict(fw[7, i + 1], evenodd) else 0.0
+            al -= iw[4, i] * pc[p, 0] + iw[4, i + 1] * pc[q, 0]
+            be -= iw[4, i] * pc[p, 1] + iw[4, i + 1] * pc[q, 1]
             w += pc[q, 4]
             vm = 1.0 if _verdict(w, evenodd) else 0.0
-            wr[i] = w
-            turn[i] = int(vl - vm)
-            turn[i + 1] = int(vm - vr)
-            act[i] = q
-            act[i + 1] = p
-            pos[q] = i
-            pos[p] = i + 1
-            al += turn[i] * pc[q, 0] + turn[i + 1] * pc[p, 0]
-            be += turn[i] * pc[q, 1] + turn[i + 1] * pc[p, 1]
+            fw[7, i] = w
+            iw[4, i] = int(vl - vm)
+            iw[4, i + 1] = int(vm - vr)
+            iw[1, i] = q
+            iw[1, i + 1] = p
+            iw[2, q] = i
+            iw[2, p] = i + 1
+            al += iw[4, i] * pc[q, 0] + iw[4, i + 1] * pc[p, 0]
+            be += iw[4, i] * pc[q, 1] + iw[4, i + 1] * pc[p, 1]
             if hn + 2 > heap.shape[0]:
-                hn = _refill(pc, act, na, y, heap)
+                hn = _refill(pc, iw, na, y, heap)
                 continue
             if i > 0:
-                yc = _cross_y(pc, act[i - 1], q, y)
+                yc = _cross_y(pc, iw[1, i - 1], q, y)
                 if yc < 2.0:
-                    hn = _push(heap, hn, yc, act[i - 1], q)
+                    hn = _push(heap, hn, yc, iw[1, i - 1], q)
             if i + 2 < na:
-                yc = _cross_y(pc, p, act[i + 2], y)
+                yc = _cross_y(pc, p, iw[1, i + 2], y)
                 if yc < 2.0:
-                    hn = _push(heap, hn, yc, p, act[i + 2])
+                    hn = _push(heap, hn, yc, p, iw[1, i + 2])
         area += (ny - y) * (al + be * 0.5 * (y + ny))
         y = ny
         if y >= 1.0:
@@ -505,8 +509,8 @@ def _resolve_group(pieces, k, wind, row, col0, col1, width, evenodd, cells, n, c
             pb, base = _profile_add(fw, pb, base, colp, a, inner, left + 1.0, evenodd)
         if x < width:
             if inner < b or pb > 0:
-                area, acc = _column_area(colp, inner, b, x, base, entering, fw[2], fw[3], pb,
-                                         evenodd, pc, iw, fw[6:], heap)
+                area, acc = _column_area(colp, inner, b, x, base, entering, pb, evenodd, pc, iw,
+                                         fw, heap)
             else:
                 area = 1.0 if _verdict(base, evenodd) else 0.0
                 acc = entering
@@ -524,7 +528,7 @@ def _resolve_group(pieces, k, wind, row, col0, col1, width, evenodd, cells, n, c
     return cells, n
 
 
-@kernel
+@kernel(inline=True)
 def _left_side_first(colp, a, b, x, scratch):
     """Move the pieces of colp[a:b] that run along the line x (the pixel's
     left side) to its front, keeping both parts' order; returns where the
