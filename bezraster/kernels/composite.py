@@ -84,6 +84,30 @@ def _blend_run(flat, i0, i1, src, scale):
         run[i] = np.uint32(s + _scale32(run[i], k))
 
 
+@kernel(inline=True)
+def _source(cov, color):
+    """The source pixel of premultiplied ``color`` at coverage ``cov``, as
+    uint32, and its alpha (0..255)."""
+    c8 = int(cov * 255.0 + 0.5)
+    src = np.uint32(color) if c8 >= 255 else np.uint32(scale_pixel(color, c8 + 1))
+    return src, int(src >> np.uint32(24))
+
+
+@kernel(inline=True)
+def _put_source(flat, i0, i1, src, sa):
+    """Source-over of source pixel ``src`` (alpha ``sa``, nonzero) over
+    flat[i0:i1]: an opaque source is a fill, an edge pixel one blend with
+    no slice or call, a run _blend_run's vectorised loop.  Scalars beside
+    the one array (an inlined helper taking more arrays would count their
+    references)."""
+    if sa == 255:
+        flat[i0:i1] = src
+    elif i1 - i0 == 1:
+        flat[i0] = np.uint32(src + _scale32(flat[i0], np.uint32(256 - sa)))
+    else:
+        _blend_run(flat, i0, i1, src, np.uint32(256 - sa))
+
+
 @kernel
 def composite_spans(pixels, span_pos, span_cov, color):
     """Source-over of premultiplied ``color`` x span coverage into ``pixels``.
@@ -95,42 +119,23 @@ def composite_spans(pixels, span_pos, span_cov, color):
     width = pixels.shape[1]
     last_cov = -1.0
     src = np.uint32(0)
-    scale = np.uint32(0)
     sa = 0
     for k in range(span_pos.shape[0]):
         cov = span_cov[k]
         if cov != last_cov:  # edge pixels vary; interior runs repeat
             last_cov = cov
-            c8 = int(cov * 255.0 + 0.5)
-            src = np.uint32(color) if c8 >= 255 else np.uint32(scale_pixel(color, c8 + 1))
-            sa = int(src >> np.uint32(24))
-            scale = np.uint32(256 - sa)
+            src, sa = _source(cov, color)
         if src == 0:
             continue
         base = span_pos[k, 0] * width
-        i0 = base + span_pos[k, 1]
-        i1 = base + span_pos[k, 2]
-        if sa == 255:
-            flat[i0:i1] = src
-        elif i1 - i0 == 1:  # an edge pixel: no slice, no call
-            flat[i0] = np.uint32(src + _scale32(flat[i0], scale))
-        else:
-            _blend_run(flat, i0, i1, src, scale)
+        _put_source(flat, base + span_pos[k, 1], base + span_pos[k, 2], src, sa)
 
 
 @kernel(inline=True)
 def blend_span(flat, i0, i1, cov, color):
     """composite_spans for one span, flat[i0:i1] at coverage ``cov`` (the
     sweep's own value, before _put_span's MIN_COVERAGE test): the same
-    pixels, for a sweep that composites as it goes (scan.sweep_composite)."""
-    c8 = int(cov * 255.0 + 0.5)
-    src = np.uint32(color) if c8 >= 255 else np.uint32(scale_pixel(color, c8 + 1))
-    if src == 0:
-        return
-    sa = int(src >> np.uint32(24))
-    if sa == 255:
-        flat[i0:i1] = src
-    elif i1 - i0 == 1:
-        flat[i0] = np.uint32(src + _scale32(flat[i0], np.uint32(256 - sa)))
-    else:
-        _blend_run(flat, i0, i1, src, np.uint32(256 - sa))
+    pixels, for a sweep that composites as it goes (scan.sweep_spans)."""
+    src, sa = _source(cov, color)
+    if src != 0:
+        _put_source(flat, i0, i1, src, sa)

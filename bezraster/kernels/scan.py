@@ -337,14 +337,14 @@ def cell_bound(verts, starts, width, height):
     return total
 
 
-@kernel
+@kernel(inline=True)
 def edge_cells(verts, i, j, width, height, antialias, cells, n, band_lo, band_hi):
     """The cells of edge verts[i] -> verts[j] in rows [band_lo, band_hi).
 
-    A call, not inlined: it holds the inlined edge walk (add_edge and its one
-    _walk_edge site), and both cells_of and bands.banded_spans use it, so
-    inlining it compiled that walk twice (92 s of compile CPU for the warm-up
-    job against 64; warm speed the same within noise, docs/first-use.md)."""
+    Inlined into cells_from, its one caller (cells_of, fill.fill_pooled and
+    bands.banded_spans all go through cells_from, so the walk is compiled
+    once): a call per edge counted the references of its two arrays, a
+    fifth of a glyph's cells (docs/measurements.md)."""
     if antialias:
         return add_edge_fast(verts[i, 0], verts[i, 1], verts[j, 0], verts[j, 1],
                              width, height, cells, n, band_lo, band_hi)
@@ -391,18 +391,68 @@ def cells_from(verts, starts, c, i, width, height, antialias, cells, n, limit, b
     return n, c, i
 
 
+#: cells_by_row sorts each row's cells by insertion when no row has more
+#: than this many (a smooth shape's rows hold a few), else by a second
+#: counting sort over columns.
+INSERTION_ROW_CELLS = 48
+
+
 @kernel
 def cells_by_row(cells):
-    """Order of cells by (row, column): (order, row_start, first_row).
+    """Order of cells by (row, column), stable: (order, row_start, first_row).
 
-    Two counting sorts (LSD radix): by column, then stably by row, so the
-    work is linear in cells plus the path's width and height in pixels
-    (never the canvas's).  Row r's cells are order[row_start[r]:row_start[r+1]].
+    A counting sort by row, then each row by column: by insertion when
+    rows are short (INSERTION_ROW_CELLS), else the LSD radix sort (a
+    counting sort by column first, then stably by row).  Both give the one
+    stable order, so the sweep adds each pixel's cells in the same order
+    either way.  The work is linear in cells plus the path's height (and
+    width, for long rows) in pixels, never the canvas's.  Row r's cells are
+    order[row_start[r]:row_start[r+1]].
     """
     n = cells.shape[0]
     if n == 0:
         return np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64), 0
     c0, r0, c1, r1 = cell_extent(cells)
+    rows = r1 - r0 + 1
+    row_start = np.zeros(rows + 1, dtype=np.int64)
+    for i in range(n):
+        row_start[int(cells[i, 1]) - r0 + 1] += 1
+    longest = 0
+    for r in range(rows):
+        longest = max(longest, row_start[r + 1])
+        row_start[r + 1] += row_start[r]
+    if longest > INSERTION_ROW_CELLS:
+        return _by_column_then_row(cells, c0, c1, r0, row_start), row_start, r0
+    # Row by row in index order, with each cell's column beside it; then a
+    # stable insertion sort of each row by column.
+    fill = row_start[:-1].copy()
+    order = np.empty(n, dtype=np.int64)
+    key = np.empty(n)
+    for i in range(n):
+        r = int(cells[i, 1]) - r0
+        order[fill[r]] = i
+        key[fill[r]] = cells[i, 0]
+        fill[r] += 1
+    for r in range(rows):
+        lo = row_start[r]
+        for k in range(lo + 1, row_start[r + 1]):
+            c = key[k]
+            i = order[k]
+            j = k
+            while j > lo and key[j - 1] > c:
+                key[j] = key[j - 1]
+                order[j] = order[j - 1]
+                j -= 1
+            key[j] = c
+            order[j] = i
+    return order, row_start, r0
+
+
+@kernel
+def _by_column_then_row(cells, c0, c1, r0, row_start):
+    """cells_by_row's order by two counting sorts (column, then stably row);
+    row_start holds the rows' starts."""
+    n = cells.shape[0]
     col_next = np.zeros(c1 - c0 + 2, dtype=np.int64)
     for i in range(n):
         col_next[int(cells[i, 0]) - c0 + 1] += 1
@@ -413,12 +463,6 @@ def cells_by_row(cells):
         c = int(cells[i, 0]) - c0
         by_col[col_next[c]] = i
         col_next[c] += 1
-    rows = r1 - r0 + 1
-    row_start = np.zeros(rows + 1, dtype=np.int64)
-    for i in range(n):
-        row_start[int(cells[i, 1]) - r0 + 1] += 1
-    for r in range(rows):
-        row_start[r + 1] += row_start[r]
     fill = row_start[:-1].copy()
     order = np.empty(n, dtype=np.int64)
     for k in range(n):
@@ -426,7 +470,7 @@ def cells_by_row(cells):
         r = int(cells[i, 1]) - r0
         order[fill[r]] = i
         fill[r] += 1
-    return order, row_start, r0
+    return order
 
 
 #: An accumulated winding above 1 + OVERLAP_EPS means parts of the path
@@ -569,9 +613,10 @@ def _sweep_dense(cells, extent, width, evenodd, scratch):
     hot = np.empty(rows, dtype=np.int64)
     n_hot = 0
     right = int(width)
+    nothing = np.empty(0, dtype=np.uint32)  # no pixels: the spans are stored
     for r in range(rows):
-        m, peak = sweep_row(scratch[r * w:(r + 1) * w], r0 + r, c0, right, evenodd,
-                            span_pos, span_cov, m)
+        m, peak = _sweep_row(scratch[r * w:(r + 1) * w], r0 + r, c0, right, evenodd,
+                             span_pos, span_cov, m, False, nothing, 0, 0)
         if peak > 1.0 + OVERLAP_EPS:
             hot[n_hot] = r0 + r
             n_hot += 1
@@ -594,6 +639,17 @@ def sweep_row(acc, row, c0, right, evenodd, span_pos, span_cov, m):
     """Append the spans of one accumulated row (acc, from column c0; the
     value after its last column holds to column ``right``) and zero it.
     Returns (span count, peak |accumulated value|)."""
+    return _sweep_row(acc, row, c0, right, evenodd, span_pos, span_cov, m, False,
+                      np.empty(0, dtype=np.uint32), 0, 0)
+
+
+@kernel(inline=True)
+def _sweep_row(acc, row, c0, right, evenodd, span_pos, span_cov, m, composite, flat, base,
+               color):
+    """sweep_row, each span stored (composite False) or composited at once
+    into ``flat`` (the row's pixel x is flat[base + x]; composite.blend_span,
+    composite_spans' pixels), the sweep's one difference: the spans are
+    the same either way.  Returns (span count, peak)."""
     value = 0.0
     peak = 0.0
     start = 0
@@ -603,22 +659,32 @@ def sweep_row(acc, row, c0, right, evenodd, span_pos, span_cov, m):
             continue
         acc[c] = 0.0
         if c > start:
-            m = _put_span(span_pos, span_cov, m, row, c0 + start, c0 + c,
-                          apply_fill_rule(value, evenodd))
+            m = _emit_span(span_pos, span_cov, m, row, c0 + start, c0 + c,
+                           apply_fill_rule(value, evenodd), composite, flat, base, color)
         start = c
         value += delta
         peak = max(peak, abs(value))
     if c0 + start < right:
-        m = _put_span(span_pos, span_cov, m, row, c0 + start, right,
-                      apply_fill_rule(value, evenodd))
+        m = _emit_span(span_pos, span_cov, m, row, c0 + start, right,
+                       apply_fill_rule(value, evenodd), composite, flat, base, color)
     return m, peak
+
+
+@kernel(inline=True)
+def _emit_span(span_pos, span_cov, m, row, x0, x1, cov, composite, flat, base, color):
+    """_sweep_row's span action: _put_span, or blend_span unless it is no
+    coverage (the same test)."""
+    if not composite:
+        return _put_span(span_pos, span_cov, m, row, x0, x1, cov)
+    if cov > MIN_COVERAGE:
+        blend_span(flat, base + x0, base + x1, cov, color)
+    return m
 
 
 @kernel
 def sweep_composite(cells, extent, width, evenodd, scratch, pixels, color):
-    """_sweep_dense's spans composited as they are found (composite.blend_span,
-    the pixels of composite_spans), without storing them.  Returns the
-    buffer used (see _sweep_dense)."""
+    """_sweep_dense's spans composited as they are found (_sweep_row), without
+    storing them.  Returns the buffer used (see _sweep_dense)."""
     c0, r0, c1, r1 = extent
     w = c1 - c0 + 2
     rows = r1 - r0 + 1
@@ -627,26 +693,10 @@ def sweep_composite(cells, extent, width, evenodd, scratch, pixels, color):
     accumulate(cells, cells.shape[0], scratch, r0, c0, w)
     flat = pixels.reshape(-1)
     right = int(width)
+    # No span is stored: the span arrays are views of nothing, for typing.
     for r in range(rows):
-        base = (r0 + r) * pixels.shape[1] + c0
-        acc = scratch[r * w:(r + 1) * w]
-        value = 0.0
-        start = 0
-        for c in range(w):  # sweep_row, each span blended at once
-            delta = acc[c]
-            if delta == 0.0:
-                continue
-            acc[c] = 0.0
-            if c > start:
-                cov = apply_fill_rule(value, evenodd)
-                if cov > MIN_COVERAGE:
-                    blend_span(flat, base + start, base + c, cov, color)
-            start = c
-            value += delta
-        if c0 + start < right:
-            cov = apply_fill_rule(value, evenodd)
-            if cov > MIN_COVERAGE:
-                blend_span(flat, base + start, base + right - c0, cov, color)
+        _sweep_row(scratch[r * w:(r + 1) * w], r0 + r, c0, right, evenodd, cells[:0],
+                   scratch[:0], 0, True, flat, (r0 + r) * pixels.shape[1], color)
     return scratch
 
 
