@@ -12,7 +12,8 @@ against the memory floor").  The spans of scene a's 200 fills are made once
 - a streaming pass over one contiguous buffer of as many pixels (what the
   memory system gives without span boundaries).
 
-Best of 15 runs each, interleaved.
+Best of ``ROUNDS`` runs each, interleaved (the machine is shared: more
+rounds find its quiet moments).
 """
 
 from __future__ import annotations
@@ -28,6 +29,8 @@ from bezraster.canvas import _premultiplied
 from bezraster.kernels import composite as C
 from bezraster.kernels import fill as F
 from bezraster.raster import path_arrays
+
+ROUNDS = 60
 
 
 @numba.njit(nogil=True)
@@ -80,7 +83,7 @@ def main() -> None:
     best = {name: 1e9 for name in runs}
     for fn in runs.values():
         fn()
-    for _ in range(15):
+    for _ in range(ROUNDS):
         for name, fn in runs.items():
             t0 = time.perf_counter()
             fn()

@@ -14,7 +14,7 @@ loop (no dispatch, buffers made once), stopping after a stage:
    which stores none; else composite_spans), so "composite" is 5 - 4.
 
 Each stage's figure is the difference from the row above, best of 15
-interleaved rounds, in CPU-independent wall time (the machine is shared:
+interleaved rounds, in wall time (the machine is shared:
 compare ratios), with the vertex, cell and span counts.
 """
 

@@ -1,10 +1,10 @@
-"""scan.cells_by_row: the one stable (row, column) order, whichever sort makes it.
+"""scan.cells_by_row: the one stable (row, column) order.
 
-Short rows are sorted by insertion, long ones (more than
-INSERTION_ROW_CELLS cells in some row) by two counting sorts; the sweep
-adds a pixel's cells in this order, so both must give exactly numpy's
-stable lexicographic order (ties in the original order), or pixels change
-in the last bits.
+The sweep adds a pixel's cells in this order, so any sort that replaces
+the two counting sorts must give exactly numpy's stable lexicographic
+order (ties in the original order), or pixels change in the last bits.
+(An insertion sort of short rows was tried: slower on scene a's cells,
+docs/measurements.md; an unstable one fails these tests.)
 """
 
 from __future__ import annotations
@@ -34,9 +34,9 @@ def _expected(cells):
 
 
 @pytest.mark.parametrize("n, rows, cols", [
-    (1, 1, 1), (7, 3, 2), (200, 60, 9),  # short rows, many ties: insertion
+    (1, 1, 1), (7, 3, 2), (200, 60, 9),  # short rows, many ties
     (400, 200, 500),                     # short rows, wide
-    (3000, 20, 40),                      # rows of ~150 cells: counting sorts
+    (3000, 20, 40),                      # rows of ~150 cells
     (2000, 1, 3),                        # one row of 2000, three columns
 ])
 @pytest.mark.parametrize("seed", [1, 2])
@@ -49,16 +49,8 @@ def test_order_is_the_stable_row_column_order(n, rows, cols, seed):
     np.testing.assert_array_equal(order, want)
 
 
-def test_both_sorts_are_used_by_the_cases_above():
-    rng = np.random.default_rng(3)
-    short = _cells(rng, 200, 60, 9)
-    long = _cells(rng, 3000, 20, 40)
-    assert np.bincount(short[:, 1].astype(int)).max() <= scan.INSERTION_ROW_CELLS
-    assert np.bincount(long[:, 1].astype(int)).max() > scan.INSERTION_ROW_CELLS
-
-
 def test_a_row_in_reverse_column_order_with_ties():
-    # The insertion sort's worst case, and ties it must not swap.
+    # Columns in reverse, with ties that must keep their order.
     cols = np.repeat(np.arange(20, 0, -1), 2)
     cells = np.zeros((cols.size, 4))
     cells[:, 0] = cols

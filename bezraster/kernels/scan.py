@@ -391,68 +391,18 @@ def cells_from(verts, starts, c, i, width, height, antialias, cells, n, limit, b
     return n, c, i
 
 
-#: cells_by_row sorts each row's cells by insertion when no row has more
-#: than this many (a smooth shape's rows hold a few), else by a second
-#: counting sort over columns.
-INSERTION_ROW_CELLS = 48
-
-
 @kernel
 def cells_by_row(cells):
-    """Order of cells by (row, column), stable: (order, row_start, first_row).
+    """Order of cells by (row, column): (order, row_start, first_row).
 
-    A counting sort by row, then each row by column: by insertion when
-    rows are short (INSERTION_ROW_CELLS), else the LSD radix sort (a
-    counting sort by column first, then stably by row).  Both give the one
-    stable order, so the sweep adds each pixel's cells in the same order
-    either way.  The work is linear in cells plus the path's height (and
-    width, for long rows) in pixels, never the canvas's.  Row r's cells are
-    order[row_start[r]:row_start[r+1]].
+    Two counting sorts (LSD radix): by column, then stably by row, so the
+    work is linear in cells plus the path's width and height in pixels
+    (never the canvas's).  Row r's cells are order[row_start[r]:row_start[r+1]].
     """
     n = cells.shape[0]
     if n == 0:
         return np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64), 0
     c0, r0, c1, r1 = cell_extent(cells)
-    rows = r1 - r0 + 1
-    row_start = np.zeros(rows + 1, dtype=np.int64)
-    for i in range(n):
-        row_start[int(cells[i, 1]) - r0 + 1] += 1
-    longest = 0
-    for r in range(rows):
-        longest = max(longest, row_start[r + 1])
-        row_start[r + 1] += row_start[r]
-    if longest > INSERTION_ROW_CELLS:
-        return _by_column_then_row(cells, c0, c1, r0, row_start), row_start, r0
-    # Row by row in index order, with each cell's column beside it; then a
-    # stable insertion sort of each row by column.
-    fill = row_start[:-1].copy()
-    order = np.empty(n, dtype=np.int64)
-    key = np.empty(n)
-    for i in range(n):
-        r = int(cells[i, 1]) - r0
-        order[fill[r]] = i
-        key[fill[r]] = cells[i, 0]
-        fill[r] += 1
-    for r in range(rows):
-        lo = row_start[r]
-        for k in range(lo + 1, row_start[r + 1]):
-            c = key[k]
-            i = order[k]
-            j = k
-            while j > lo and key[j - 1] > c:
-                key[j] = key[j - 1]
-                order[j] = order[j - 1]
-                j -= 1
-            key[j] = c
-            order[j] = i
-    return order, row_start, r0
-
-
-@kernel
-def _by_column_then_row(cells, c0, c1, r0, row_start):
-    """cells_by_row's order by two counting sorts (column, then stably row);
-    row_start holds the rows' starts."""
-    n = cells.shape[0]
     col_next = np.zeros(c1 - c0 + 2, dtype=np.int64)
     for i in range(n):
         col_next[int(cells[i, 0]) - c0 + 1] += 1
@@ -463,6 +413,12 @@ def _by_column_then_row(cells, c0, c1, r0, row_start):
         c = int(cells[i, 0]) - c0
         by_col[col_next[c]] = i
         col_next[c] += 1
+    rows = r1 - r0 + 1
+    row_start = np.zeros(rows + 1, dtype=np.int64)
+    for i in range(n):
+        row_start[int(cells[i, 1]) - r0 + 1] += 1
+    for r in range(rows):
+        row_start[r + 1] += row_start[r]
     fill = row_start[:-1].copy()
     order = np.empty(n, dtype=np.int64)
     for k in range(n):
@@ -470,7 +426,7 @@ def _by_column_then_row(cells, c0, c1, r0, row_start):
         r = int(cells[i, 1]) - r0
         order[fill[r]] = i
         fill[r] += 1
-    return order
+    return order, row_start, r0
 
 
 #: An accumulated winding above 1 + OVERLAP_EPS means parts of the path
