@@ -299,14 +299,20 @@ def prepare_stroke(width, join, cap, miter_limit, dash, dash_offset, tolerance, 
                    canvas_width: int, canvas_height: int, antialias) -> tuple:
     """(StrokeStyle, StrokePlan or None) for Canvas.stroke's arguments,
     cached: a scene of thousands of strokes in one style checks it once."""
-    args = (width, join, cap, miter_limit, _hashable(dash), dash_offset, tolerance,
-            _hashable(transform), canvas_width, canvas_height, antialias)
+    return _cached(_prepare_cached, _prepare, (
+        width, join, cap, miter_limit, _hashable(dash), dash_offset, tolerance,
+        _hashable(transform), canvas_width, canvas_height, antialias))
+
+
+def _cached(cached, plain, args):
+    """cached(*args), or plain(*args) where an argument cannot be hashed
+    (a numpy dash or transform, which _hashable leaves as it is)."""
     try:
-        return _prepare_cached(*args)
+        return cached(*args)
     except TypeError as exc:
         if "unhashable" not in str(exc):
             raise
-        return _prepare(*args)
+        return plain(*args)
 
 
 def prepare_stroke_call(width, join, cap, miter_limit, dash, dash_offset, tolerance, transform,
@@ -314,14 +320,9 @@ def prepare_stroke_call(width, join, cap, miter_limit, dash, dash_offset, tolera
     """prepare_stroke's (style, plan), and the pen array kernels/fill.py's
     stroke_checked takes (None when the plan is), cached as one: Canvas.stroke
     of a scene of short strokes in one pen builds it once."""
-    args = (width, join, cap, miter_limit, _hashable(dash), dash_offset, tolerance,
-            _hashable(transform), canvas_width, canvas_height, antialias, limit)
-    try:
-        return _call_cached(*args)
-    except TypeError as exc:
-        if "unhashable" not in str(exc):
-            raise
-        return _call(*args)
+    return _cached(_call_cached, _call, (
+        width, join, cap, miter_limit, _hashable(dash), dash_offset, tolerance,
+        _hashable(transform), canvas_width, canvas_height, antialias, limit))
 
 
 @lru_cache(maxsize=512)
