@@ -8,6 +8,12 @@ At run time kernels/_jit.py starts an empty kernel cache from them; numba
 uses an entry only for its own version and this CPU, so a wheel taken to
 another machine just compiles on first use, as without the hook.
 
+It then compiles the kernels Python calls into an extension module
+(``bezraster/kernels/_aot_kernels``, by ``bezraster.kernels._aot``: numba.pycc
+and the machine's C compiler), which a process imports without numba: a
+render then starts in a quarter of a second.  It is used only on this CPU,
+for these sources; elsewhere numba serves the kernels as before.
+
 Skipped for editable installs and when BEZRASTER_PREBUILT=0 (a wheel meant
 for other machines).  A failure here never fails the build.  The project's
 metadata is in pyproject.toml.
@@ -41,6 +47,21 @@ class BuildPyWithKernels(build_py):
         if not done:
             shutil.rmtree(prebuilt, ignore_errors=True)
             self.warn("compiling bezraster's kernels failed; they will compile on first use")
+            return
+        # The compiled module (kernels/_aot.py): the same kernels, importable
+        # without numba.  The warm-up's calls load from the cache just made.
+        kernels = os.path.join(lib, "bezraster", "kernels")
+        env.update(BEZRASTER_AOT="record")
+        try:
+            built = subprocess.run([sys.executable, "-c", "import bezraster.tools.warmup as w; w.build_compiled_module()"],
+                                   env=env, timeout=3600).returncode == 0
+        except (OSError, subprocess.SubprocessError):
+            built = False
+        if not built:
+            for name in os.listdir(kernels):
+                if name.startswith("_aot_kernels."):
+                    os.remove(os.path.join(kernels, name))
+            self.warn("compiling bezraster's kernel module failed; numba loads them instead")
 
 
 setup(cmdclass={"build_py": BuildPyWithKernels})

@@ -1,5 +1,5 @@
 """``python -m bezraster``: the command line."""
 
-from .tools.cli import main
+from .tools.cli import run
 
-main()
+run()

@@ -20,7 +20,7 @@ import pytest
 from click.testing import CliRunner
 
 import bezraster as br
-from bezraster.tools import bench
+from bezraster.tools import bench, warmup
 from bezraster.tools.cli import main
 from bezraster.kernels import _jit
 
@@ -134,8 +134,8 @@ def test_constant_arguments_compile_no_extra_specialisation():
 NOTICE_PROBE = """
     import json, sys
     import numpy as np
-    from bezraster.kernels import _jit
-    _jit.NOTICE_AFTER = float(sys.argv[1]) if len(sys.argv) > 1 else {after}
+    from bezraster.kernels import _dispatch, _jit
+    _dispatch.NOTICE_AFTER = float(sys.argv[1]) if len(sys.argv) > 1 else {after}
     from bezraster.kernels.fill import first_bad_point
     from bezraster.kernels.scan import cell_extent
     first_bad_point(np.zeros((3, 2)), 1.0)
@@ -234,7 +234,9 @@ def test_warm_up_compiles_what_the_api_uses():
     assert warm.returncode == 0, warm.stderr
     lines = warm.stderr.splitlines()
     assert lines[0].startswith("bezraster warm-up: kernels are cached in ")
-    assert [ln.split("]")[0].strip() for ln in lines[1:-1]] == ["[1/3", "[2/3", "[3/3"]
+    steps = len(warmup.STEPS)
+    assert [ln.split("]")[0].strip() for ln in lines[1:-1]] == [
+        f"[{i}/{steps}" for i in range(1, steps + 1)]
     assert lines[-1].startswith("bezraster warm-up: done in ")
     assert _jit.NOTICE not in warm.stderr  # it says what it does itself
     again = _python("from bezraster.tools.warmup import warm_up; "

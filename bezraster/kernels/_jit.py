@@ -1,24 +1,35 @@
-"""The one place that decides how kernels are compiled and cached.
+"""The one place that decides how kernels are compiled, cached and loaded.
 
-Kernels are compiled with ``numba.njit(cache=True)`` so that a second process
-loads machine code from disk instead of compiling again (seconds saved on
-every cold start).
+Two ways a kernel reaches machine code
+--------------------------------------
+* **A compiled module** (kernels/_aot.py).  ``pip install .`` compiles the
+  kernels Python calls into an extension module beside this file, ahead of
+  time, for this machine's CPU.  A process whose kernels all come from it
+  never imports numba: a fill, a stroke and a save start in about a quarter
+  of a second, and an empty numba cache costs nothing.  It is used only for
+  the sources it was built from (a digest of this folder) and on the CPU it
+  was built for, and only for calls whose arrays have the types it was
+  compiled for (each call checks them; any other call goes to numba).
+* **numba, just in time** (kernels/_dispatch.py).  ``numba.njit`` with a
+  disk cache, so that a second process loads machine code instead of
+  compiling again.  The cache directory is named after a digest of all
+  kernel sources: the fill pipeline (fill.py) links kernels of scan.py,
+  flatten.py and composite.py, and numba checks a cached function against
+  its own file only, so after an edit of scan.py it would load a stale fill
+  kernel.  The base directory is ``NUMBA_CACHE_DIR`` when set, else the
+  package's ``kernels/__pycache__`` when writable, else a per-user cache
+  directory; when none is writable, kernels compile each run.  A wheel built
+  by setup.py also carries numba's cache (``kernels/_prebuilt``), which an
+  empty cache starts from.
 
-Where the cache lives, and why not numba's default
--------------------------------------------------
-numba validates a cached function against a hash of *its own* source file
-only.  The fill pipeline (fill.py) calls kernels in scan.py, flatten.py and
-composite.py, whose machine code is linked into it; after an edit of
-scan.py, numba would happily load a stale fill kernel.  So the cache
-directory is named after a digest of all kernel sources: any change to any
-kernel means a fresh directory, and nothing stale can be loaded.
-
-The base directory is ``NUMBA_CACHE_DIR`` when set, else the package's own
-``kernels/__pycache__`` when writable, else a per-user cache directory.
-When none is writable (a read-only install with a read-only home),
-compiling without a cache is the fallback: slower starts, but import never
-fails.  A wheel built by setup.py carries the kernels compiled at build
-time (``kernels/_prebuilt``); an empty cache starts as a copy of them.
+With a usable compiled module, ``kernel`` returns a LazyKernel: numba is
+imported when the first call needs it, and at that moment every kernel
+becomes a numba dispatcher (their module globals are rebound, so kernels
+calling kernels compile as before).  Without one (a source checkout, an
+edited kernel, another CPU, NUMBA_DISABLE_JIT or NUMBA_BOUNDSCHECK set,
+BEZRASTER_AOT=0), ``kernel`` returns numba's dispatcher at once, as it
+always did (under BEZRASTER_AOT=record, one that notes the calls Python
+makes: what to compile into the module).
 
 Under ``NUMBA_DISABLE_JIT=1`` numba returns the plain Python functions, which
 is how CI keeps the kernels honest as ordinary Python.
@@ -26,158 +37,67 @@ is how CI keeps the kernels honest as ordinary Python.
 
 from __future__ import annotations
 
-import hashlib
-import os
-import shutil
 import sys
-import time
-from pathlib import Path
 
-import numba
-import numba.core.caching
-import numba.core.config
-import numba.core.event
-from numba.core import types
-from numba.core.registry import CPUDispatcher
+from . import _aot
 
-from . import _fastload
+#: The compiled module's kernels (kernels/_aot.py), a Recorder of the calls
+#: to compile into one (BEZRASTER_AOT=record), or None: numba only.
+_COMPILED = _aot.usable()
+#: Kernels made while numba was not yet needed, to turn into dispatchers.
+_LAZY: list["LazyKernel"] = []
+_MATERIALIZED = not isinstance(_COMPILED, _aot.Compiled)
 
 
-_HERE = Path(__file__).parent
-_PREFIX = "bezraster-kernels-"
-#: Kernels compiled when the wheel was built (setup.py), absent otherwise.
-_PREBUILT = _HERE / "_prebuilt"
+class LazyKernel:
+    """A kernel before numba is needed.  A kernel the compiled module holds
+    is its checked caller (``fast``, kernels/_aot.py) instead; calls to
+    this one, and calls the checked caller does not take, import numba and
+    go to the dispatcher, and from then on every kernel is one.  Attributes
+    other than calls (``signatures``, ``py_func``...) are the dispatcher's."""
+
+    def __init__(self, fn, inline: bool):
+        self.py_func = fn
+        self.inline = inline
+        self.key = f"{fn.__module__}:{fn.__qualname__}"
+        self.__name__, self.__qualname__ = fn.__name__, fn.__qualname__
+        self.__module__, self.__doc__ = fn.__module__, fn.__doc__
+        self.fast = None  # the compiled module's checked caller, if it has the kernel
+        self._dispatcher = None
+
+    def __call__(self, *args, **kwargs):
+        return self.dispatcher()(*args, **kwargs)
+
+    def dispatcher(self):
+        """numba's dispatcher for this kernel (imports numba)."""
+        if self._dispatcher is None:
+            materialize()
+        return self._dispatcher
+
+    def __getattr__(self, name):
+        if name.startswith("__"):
+            raise AttributeError(name)
+        return getattr(self.dispatcher(), name)
+
+    def __repr__(self):
+        return f"<bezraster kernel {self.key}>"
 
 
-def _writable(folder: Path) -> bool:
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-        probe = folder / f".probe-{os.getpid()}"
-        probe.write_bytes(b"")
-        probe.unlink()
-        return True
-    except OSError:
-        return False
-
-
-def _cache_dir() -> str | None:
-    """This source version's cache directory, or None when none is writable."""
-    # _fastload.py only loads what numba compiled: it changes no kernel code.
-    sources = sorted(p for p in _HERE.glob("*.py") if p.name != "_fastload.py")
-    digest = hashlib.sha1(b"".join(p.read_bytes() for p in sources)).hexdigest()[:16]
-    bases = []
-    if os.environ.get("NUMBA_CACHE_DIR"):
-        bases.append(Path(os.environ["NUMBA_CACHE_DIR"]))
-    bases.append(_HERE / "__pycache__")
-    bases.append(Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "bezraster")
-    for base in bases:
-        if _writable(base):
-            for old in base.glob(_PREFIX + "*"):  # other source versions
-                if old.name != _PREFIX + digest:
-                    shutil.rmtree(old, ignore_errors=True)
-            _adopt_prebuilt(base / (_PREFIX + digest))
-            return str(base / (_PREFIX + digest))
-    return None
-
-
-def _adopt_prebuilt(target: Path) -> None:
-    """Start an empty cache from the kernels compiled when the wheel was
-    built (see setup.py), if it holds them for these sources.
-
-    numba files a function's cache under a name made from its source
-    folder's path, which differs between the build and the install, so the
-    files are copied under this install's name.  numba still checks its
-    version, the CPU and each function's source before using an entry.
-    """
-    source = _PREBUILT / target.name
-    if target.exists() or target.parent == _PREBUILT or not source.is_dir():
+def materialize() -> None:
+    """Make every kernel defined so far a numba dispatcher, and rebind the
+    module globals that held them (so that kernels calling kernels compile
+    against dispatchers)."""
+    global _MATERIALIZED
+    if _MATERIALIZED:
         return
-    folders = [d for d in source.iterdir() if d.is_dir()]
-    locator = getattr(numba.core.caching, "UserProvidedCacheLocator", None) or \
-        getattr(numba.core.caching, "_UserProvidedCacheLocator", None)
-    if len(folders) != 1 or locator is None:
-        return
-    subpath = locator.get_suitable_cache_subpath(str(_HERE / "fill.py"))
-    staging = target.parent / f".{target.name}.{os.getpid()}"  # complete, then renamed
-    try:
-        shutil.copytree(folders[0], staging / subpath)
-        os.rename(staging, target)
-    except OSError:  # another process was quicker, or no room: compile as usual
-        shutil.rmtree(staging, ignore_errors=True)
-
-
-_CACHE_DIR = None if numba.core.config.DISABLE_JIT else _cache_dir()
-
-
-class _Kernel(CPUDispatcher):
-    """A dispatcher that compiles one specialisation per plain argument type.
-
-    When a kernel calls another, numba types constant arguments (``0``, a
-    counter's first value, ``False``) as literals and compiles the callee
-    for those too: a callee in a loop that threads a counter through it is
-    compiled twice, once for ``Literal[int](0)`` and once for ``int64``
-    (measured: 155 specialisations of 84 kernels, 128 without).  Widening
-    literals to their type first costs nothing at run time: the constant is
-    passed as a value.
-    """
-
-    #: Caching is set up on the first compile, not at import: a process with
-    #: a warm cache only ever loads the few kernels Python calls (the others
-    #: are linked into those), and setting up each cache touches the disk.
-    cache_pending = False
-
-    def compile(self, sig):
-        if self.cache_pending:
-            self.cache_pending = False
-            _enable_cache(self)
-        if not isinstance(self._cache, _fastload.FastLoadCache):
-            _fastload.import_array_math()  # numba's own load, or a compile, sets up numba
-        return super().compile(sig)
-
-    def get_call_template(self, args, kws):
-        args = tuple(types.unliteral(a) for a in args)
-        kws = {k: types.unliteral(v) for k, v in kws.items()}
-        return super().get_call_template(args, kws)
-
-
-class _CompileNotice(numba.core.event.Listener):
-    """Counts kernel compiles, and says once on stderr that kernels are being
-    compiled when one has been going on for NOTICE_AFTER seconds (the first
-    fill or stroke with an empty cache takes tens of seconds; silence that
-    long looks like a hang)."""
-
-    def __init__(self):
-        self.compiles = 0
-        self.shown = False
-        self._outer = []  # per nested compile event: is it inside one of ours?
-        self._started = 0.0
-
-    def on_start(self, event):
-        ours = bool(self._outer and self._outer[-1]) or \
-            isinstance(event.data.get("dispatcher"), _Kernel)
-        if ours and not any(self._outer):
-            self._started = time.perf_counter()
-        self._outer.append(ours)
-        self.compiles += ours
-        self._check()
-
-    def on_end(self, event):
-        self._check()
-        self._outer.pop()
-
-    def _check(self):
-        if (not self.shown and any(self._outer)
-                and time.perf_counter() - self._started > NOTICE_AFTER):
-            self.shown = True
-            print(NOTICE, file=sys.stderr, flush=True)
-
-
-#: Seconds of compiling before the notice is shown.
-NOTICE_AFTER = 2.0
-NOTICE = ("bezraster: compiling kernels (first use only; cached afterwards; "
-          "`bezraster warm-up` does it ahead)…")
-notice = _CompileNotice()
-numba.core.event.register("numba:compile", notice)
+    _MATERIALIZED = True
+    from . import _dispatch
+    for lazy in _LAZY:
+        lazy._dispatcher = _dispatch.make(lazy.py_func, lazy.inline, _COMPILED)
+        module = sys.modules.get(lazy.py_func.__module__)
+        if getattr(module, lazy.__name__, None) in (lazy, lazy.fast):
+            setattr(module, lazy.__name__, lazy._dispatcher)
+    _LAZY.clear()
 
 
 def kernel(fn=None, *, inline: bool = False):
@@ -199,30 +119,24 @@ def kernel(fn=None, *, inline: bool = False):
     """
     if fn is None:
         return lambda f: kernel(f, inline=inline)
-    if numba.core.config.DISABLE_JIT:
-        return fn
-    options = {"nopython": True, "nogil": True, "inline": "always" if inline else "never"}
-    dispatcher = _Kernel(py_func=fn, locals={}, targetoptions=options)
-    dispatcher.cache_pending = _CACHE_DIR is not None
-    return dispatcher
-
-
-def _enable_cache(dispatcher: _Kernel) -> None:
-    # numba picks a function's cache location when caching is enabled, from
-    # config.CACHE_DIR; set it for our kernels only and put it back.
-    saved = numba.core.config.CACHE_DIR
-    numba.core.config.CACHE_DIR = _CACHE_DIR
-    try:
-        if _fastload.AVAILABLE:
-            dispatcher._cache = _fastload.FastLoadCache(dispatcher.py_func)
-        else:
-            dispatcher.enable_caching()
-    except Exception:  # no usable cache locator after all: compile each run
-        pass
-    finally:
-        numba.core.config.CACHE_DIR = saved
+    if _MATERIALIZED:
+        from . import _dispatch
+        return _dispatch.make(fn, inline, _COMPILED)
+    lazy = LazyKernel(fn, inline)
+    _LAZY.append(lazy)
+    lazy.fast = _COMPILED.entry(lazy.key, lazy.dispatcher)
+    return lazy if lazy.fast is None else lazy.fast
 
 
 def cache_dir() -> str | None:
-    """Where compiled kernels are kept (None: nowhere, they compile each run)."""
-    return _CACHE_DIR
+    """Where numba keeps compiled kernels (None: nowhere, they compile each run)."""
+    from . import _dispatch
+    return _dispatch.CACHE_DIR
+
+
+def __getattr__(name: str):
+    # numba's side, for the warm-up command and the tests.
+    if name in ("_Kernel", "notice", "NOTICE"):
+        from . import _dispatch
+        return getattr(_dispatch, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

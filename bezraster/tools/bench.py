@@ -227,7 +227,8 @@ import resource as _r
 _u = _r.getrusage(_r.RUSAGE_SELF)
 _peak = _u.ru_maxrss / (2 ** 20 if sys.platform == "darwin" else 2 ** 10)  # bytes on macOS
 print(json.dumps({"import_s": t1 - t0, "render_s": t2 - t1,
-                  "cpu_s": _u.ru_utime + _u.ru_stime, "peak_mb": _peak}))
+                  "cpu_s": _u.ru_utime + _u.ru_stime, "peak_mb": _peak,
+                  "numba": "numba" in sys.modules}))  # False: the compiled module served
 """
 
 #: What a user's first command does: ``bezraster render --example`` (fills
@@ -317,7 +318,8 @@ def _child(code: str, cache_dir: str | None, output: str | None = None) -> dict:
 
 
 def _median_runs(runs: list[dict]) -> dict:
-    return {k: statistics.median(r[k] for r in runs) for k in runs[0]}
+    return {k: any(r[k] for r in runs) if isinstance(runs[0][k], bool)
+            else statistics.median(r[k] for r in runs) for k in runs[0]}
 
 
 def run_cold(repeats: int = 3, out=sys.stdout, compile_repeats: int = 1) -> list[dict]:
@@ -353,10 +355,12 @@ def run_cold(repeats: int = 3, out=sys.stdout, compile_repeats: int = 1) -> list
         print("\ncold start: fresh processes (medians); process s includes the interpreter; "
               "empty = every kernel the job uses compiles", file=out)
         print(f"{'':46}{'runs':>5}{'process s':>10}{'cpu s':>8}{'import s':>9}{'render s':>9}"
-              f"{'peak MB':>8}", file=out)
+              f"{'peak MB':>8}  kernels", file=out)
         for r in rows:
+            kernels = "-" if r["job"] == "skia" else "numba" if r["numba"] else "compiled module"
             print(f"{r['case']:46}{r['runs']:5d}{r['wall_s']:10.2f}{r['cpu_s']:8.2f}"
-                  f"{r['import_s']:9.2f}{r['render_s']:9.2f}{r['peak_mb']:8.0f}", file=out)
+                  f"{r['import_s']:9.2f}{r['render_s']:9.2f}{r['peak_mb']:8.0f}  {kernels}",
+                  file=out)
     return rows
 
 

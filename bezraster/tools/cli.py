@@ -7,6 +7,7 @@ bezraster/tools/batch.py, which does the work of ``render``).
 
 from __future__ import annotations
 
+import gc
 import importlib.util
 import math
 import sys
@@ -59,6 +60,21 @@ class _LazyGroup(click.Group):
 @click.version_option(package_name="bezraster", prog_name="bezraster")  # looked up when asked
 def main() -> None:
     """bezraster: exact-area anti-aliased rendering of Bezier curves."""
+
+
+def run() -> None:
+    """The ``bezraster`` program: main(), then a quick exit.
+
+    Python's shutdown collects garbage two or three times over every object
+    still alive, numba's 50,000 among them: 0.1-0.2 s after the last file
+    was written.  The command's files are complete and closed by then (and
+    no code but bezraster's ran), so everything is frozen first
+    (gc.freeze): the shutdown passes skip it.  A library cannot do this for
+    its caller, whose own objects may need those passes."""
+    try:
+        main()
+    finally:
+        gc.freeze()
 
 
 @main.command()

@@ -59,11 +59,29 @@ def _geometry() -> None:
     Bezier([(0, 0), (5, 9), (10, 0)]).flatten()
 
 
+def _paint() -> None:
+    from ..canvas import Canvas
+    from ..paint import LinearGradient, RadialGradient
+    from ..path import Path
+    canvas = Canvas(16, 16, "white")
+    circle, square = Path.circle(8, 8, 5), Path.rect(2, 2, 8, 8)
+    canvas.fill(circle, LinearGradient((0, 0), (16, 16), [(0, "red"), (1, "blue")]))
+    canvas.fill(square, RadialGradient((8, 8), 6, [(0, "white"), (1, "black")]))
+    canvas.fill(square, "red", blend="multiply")
+    canvas.stroke(circle, "black", width=2, blend="screen")
+    with canvas.saved():
+        canvas.clip(circle)
+        canvas.fill(square, "green")
+    with canvas.layer(opacity=0.5, mask=square):
+        canvas.fill(circle, "navy")
+
+
 #: What is compiled, in the order users meet it.
 STEPS: list[tuple[str, Callable[[], None]]] = [
     ("fills", _fills),
     ("strokes (joins, caps, dashes, hairlines)", _strokes),
     ("masks, outlines and curves", _geometry),
+    ("paint: gradients, blend modes, clips, layers", _paint),
 ]
 
 
@@ -117,7 +135,11 @@ def warm_up(out=sys.stderr, profile: int = 0) -> list[Step]:
             print(text, end=end, file=out, flush=True)
 
     where = _jit.cache_dir() or "nowhere: no writable cache directory, so every process compiles"
-    say(f"bezraster warm-up: kernels are cached in {where}")
+    if _jit._COMPILED is not None and not _jit._MATERIALIZED:  # kernels/_aot.py
+        say("bezraster warm-up: the kernel module compiled at install serves the common "
+            f"calls; numba's cache for the others is {where}")
+    else:
+        say(f"bezraster warm-up: kernels are cached in {where}")
     shown, _jit.notice.shown = _jit.notice.shown, True  # we say what happens ourselves
     recorder = CompileProfile()
     if profile:
@@ -143,3 +165,12 @@ def warm_up(out=sys.stderr, profile: int = 0) -> list[Step]:
     if profile and out is not None:
         recorder.report(profile, out)
     return steps
+
+
+def build_compiled_module(out_dir=None):
+    """setup.py's second step: the warm-up's kernel calls compiled into an
+    extension module (kernels/_aot.py) in ``out_dir`` (default: the kernels
+    package).  Run it in a process started with BEZRASTER_AOT=record."""
+    from ..kernels import _aot, _jit
+    return _aot.build(out_dir or _aot.FOLDER, lambda: warm_up(out=None), _jit._COMPILED,
+                      _aot.source_digest())
