@@ -67,6 +67,21 @@ a closed polyline is cut and its vertices lie within two kite radii in x
 and in y, the first vertex keeps its detour.  Outside the union no kite
 covers anything, so the winding there stays 0.
 
+The argument asks only that each cut region lie in both pieces next to its
+vertex, not that it be the whole kite.  At a vertex inside a curve whose
+kite is not inside both pieces (a pen wider than about the curvature
+radius: A is beyond the next chord's end line, or B before the previous
+one's start), the part of the kite in both pieces, Z = K clipped by the
+previous chord's start line, the next chord's end line and their clips
+there (_partial_cut), is cut instead: the kite lies within both
+rectangles' lateral bounds and on the near side of their end lines at V,
+so Z lies in both pieces, and the side runs A, Z's boundary away from V, B.
+The spike A -> V -> B, r long on each side and crossing every other spike
+of a tight fan near the centre line, no longer reaches V; what is left of
+it runs from the offset corner to the end lines of the neighbouring
+chords.  (The full kite is a special Z; partial cuts count as cuts in the
+cycle exception, |X - V| bounding their reach.)
+
 Where the pen is narrower than the curvature, kites are cut at every inner
 vertex and the outline does not overlap itself; elsewhere (folds of a thick
 pen on a tight curve, 180-degree turns, subpaths and dashes meeting, a path
@@ -594,6 +609,60 @@ def _clip_half_plane(src, m, dst, vx, vy, dx, dy, c):
 
 
 @kernel
+def _partial_cut(out, n, k, m, px, py, seg, clips, ux, uy, wx, wy, r, buf):
+    """The inner side at vertex k inside a curve whose kite cannot be cut
+    whole: the kite (V, A, X, B) less what lies outside either chord's piece,
+    Z (module notes), is cut, so the side runs A, Z's boundary away from V,
+    B instead of A, V, B.  Travelling from chord u to chord w (unit
+    directions; either way along the polyline), Z is the kite clipped by the
+    far end line of each chord's piece and by its clip there; the kite
+    itself lies within both pieces' lateral bounds and on the near side of
+    their end lines at V, so Z lies in both pieces."""
+    a = k - 1 if k > 0 else m - 1
+    j = k + 1 if k + 1 < m else 0
+    vx, vy = px[k], py[k]
+    side = 1.0 if ux * wy - uy * wx > 0.0 else -1.0
+    ax, ay = vx - side * r * uy, vy + side * r * ux
+    bx, by = vx - side * r * wy, vy + side * r * wx
+    f = side * r / (1.0 + ux * wx + uy * wy)
+    src = buf[0]
+    dst = buf[1]
+    src[0, 0], src[0, 1] = vx, vy
+    src[1, 0], src[1, 1] = ax, ay
+    src[2, 0], src[2, 1] = vx + (-uy - wy) * f, vy + (ux + wx) * f
+    src[3, 0], src[3, 1] = bx, by
+    c = 4
+    for plane in range(4):
+        if plane == 0:  # chord a's start line, at vertex a
+            ox, oy, dx, dy = px[a], py[a], seg[a, 0], seg[a, 1]
+        elif plane == 1:  # chord k's end line, at vertex j
+            ox, oy, dx, dy = px[j], py[j], -seg[k, 0], -seg[k, 1]
+        elif plane == 2:  # chord a's clip at its start
+            ox, oy, dx, dy = px[a], py[a], clips[a, 0], clips[a, 1]
+        else:  # chord k's clip at its end
+            ox, oy, dx, dy = px[j], py[j], -clips[k, 2], -clips[k, 3]
+        if dx == 0.0 and dy == 0.0:
+            continue
+        if (vx - ox) * dx + (vy - oy) * dy <= 0.0:  # V must stay Z's first corner
+            c = 0
+            break
+        c = _clip_half_plane(src, c, dst, ox, oy, dx, dy, 0.0)
+        src, dst = dst, src
+    n = _put(out, n, ax, ay)
+    if c < 3:  # nothing to cut: the path through V
+        n = _put(out, n, vx, vy)
+        return _put(out, n, bx, by)
+    lx, ly = ax, ay
+    for i in range(1, c):
+        if src[i, 0] != lx or src[i, 1] != ly:
+            n = _put(out, n, src[i, 0], src[i, 1])
+            lx, ly = src[i, 0], src[i, 1]
+    if bx != lx or by != ly:
+        n = _put(out, n, bx, by)
+    return n
+
+
+@kernel
 def _inner_sector(out, n, starts, nc, vx, vy, ux, uy, lu, wx, wy, lw, cut_u, cut_w, r, tol):
     """The sector the inner half of the pen's normal sweeps at a vertex inside
     a curve, turning from chord u (length lu) to chord w (length lw), as a
@@ -722,6 +791,16 @@ def _plan(px, py, pc, tg, m, closed, seg, r, join, limit, tol, q, dirs, kinds, c
                 kite[k, 0], kite[k, 1], kite[k, 2] = side, x, y
                 if closed:
                     reach = max(reach, math.hypot(x - px[k], y - py[k]) + r)
+                continue
+            cross = seg[a, 0] * seg[k, 1] - seg[a, 1] * seg[k, 0]
+            dot = seg[a, 0] * seg[k, 0] + seg[a, 1] * seg[k, 1]
+            if cross != 0.0 and dot > -1.0 + 1e-9 and not _straight(seg[a, 0], seg[a, 1],
+                                                                    seg[k, 0], seg[k, 1]):
+                # The kite's part in both pieces is cut (_partial_cut): within
+                # the kite, so |X - V| bounds its reach too.
+                kite[k, 0] = 2.0 if cross > 0.0 else -2.0
+                if closed:
+                    reach = max(reach, r * math.sqrt(2.0 / (1.0 + dot)) + r)
             else:
                 all_cut = False
             continue
@@ -768,8 +847,8 @@ def _emit(out, n, k, m, px, py, seg, q, dirs, kinds, kite, backward, r, join, li
 
 
 @kernel
-def _outline(px, py, seg, m, closed, q, dirs, kinds, kite, r, join, cap, limit, tol, out, n,
-             starts, nc, back_dirs, back_kinds):
+def _outline(px, py, seg, m, closed, q, dirs, kinds, kite, clips, r, join, cap, limit, tol, out,
+             n, starts, nc, back_dirs, back_kinds, buf):
     """The outline of one polyline: open, one polygon (start cap, left side
     forward, end cap, right side back); closed, the two sides as loops."""
     nc = _begin(starts, nc, n)
@@ -818,6 +897,9 @@ def _outline(px, py, seg, m, closed, q, dirs, kinds, kite, r, join, cap, limit, 
                 ux, uy, wx, wy = -seg[k, 0], -seg[k, 1], -seg[a, 0], -seg[a, 1]
             else:
                 ux, uy, wx, wy = seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1]
+            if kite[k, 0] == (-2.0 if backward else 2.0):
+                n = _partial_cut(out, n, k, m, px, py, seg, clips, ux, uy, wx, wy, r, buf)
+                continue
             one, x, y = _interior_point(px[k], py[k], ux, uy, wx, wy, backward, r, tol)
             if one:
                 if n < out.shape[0]:
@@ -856,6 +938,7 @@ def stroke_polylines(verts, corner, tangent, begin, end, closed, r, join, cap, l
     back_dirs = np.empty((1, 4, 2))
     back_kinds = np.empty((1, 3), dtype=np.int64)
     work = np.empty((64, 2))
+    buf = np.empty((2, 12, 2))
     eps = tol * 1e-3
     n = 0
     nc = 0
@@ -871,15 +954,15 @@ def stroke_polylines(verts, corner, tangent, begin, end, closed, r, join, cap, l
         _segments(px, py, m, is_closed, seg)
         _plan(px, py, pc, tg, m, is_closed, seg, r, join, limit, tol, q, dirs, kinds, clips,
               kite, back_dirs, back_kinds, work)
-        n, nc = _outline(px, py, seg, m, is_closed, q, dirs, kinds, kite, r, join, cap, limit,
-                         tol, out, n, starts, nc, back_dirs, back_kinds)
+        n, nc = _outline(px, py, seg, m, is_closed, q, dirs, kinds, kite, clips, r, join, cap,
+                         limit, tol, out, n, starts, nc, back_dirs, back_kinds, buf)
         for k in range(m):
             if pc[k] == 2:  # a cubic's cusp (flatten.cusp_parameter): a dot, as Skia draws
                 n, nc = _dot(out, n, starts, nc, px[k], py[k], r, CAP_ROUND, tol)
             if q[k] != 0:
                 n, nc = _end_sectors(out, n, starts, nc, k, m, is_closed, px, py, seg, q[k],
                                      dirs, kinds, clips, r, tol)
-            elif kite[k, 0] == 0.0:
+            elif abs(kite[k, 0]) != 1.0:  # no kite, or a partial cut: the sector is a piece
                 a = k - 1 if k > 0 else m - 1
                 if not _straight(seg[a, 0], seg[a, 1], seg[k, 0], seg[k, 1]):
                     cut_u = clips[a, 0] == 0.0 and clips[a, 1] == 0.0
