@@ -32,6 +32,25 @@ TIGHT = [((20.0, 70.0), [(70.0, 10.0), (10.0, 10.0), (60.0, 70.0)]),
          ((15.0, 20.0), [(80.0, 90.0), (85.0, 5.0), (20.0, 75.0)])]
 
 
+#: Random cubics (seeded search, 40 draws) on which cutting the whole kite at
+#: those vertices, without the proof's condition, loses up to 255/255 of a
+#: pixel inside the stroke (checked under NUMBA_DISABLE_JIT with
+#: _partial_cut replaced by the kite's point X).
+WHOLE_KITE_HOLES = [([(28.7, 68.4), (26.1, 73.2), (14.8, 72.7), (22.5, 38.5)], 20.0),
+                    ([(42.0, 60.5), (44.7, 54.6), (73.8, 65.2), (37.7, 44.1)], 12.0),
+                    ([(67.7, 55.4), (79.7, 62.4), (48.0, 15.9), (47.1, 26.2)], 8.0),
+                    ([(48.5, 69.7), (32.4, 68.4), (49.9, 21.3), (83.3, 40.5)], 20.0)]
+
+
+@pytest.mark.parametrize("points, width", WHOLE_KITE_HOLES)
+def test_no_hole_where_a_whole_kite_would_cut_one(points, width):
+    path = cubic_path(points[0], points[1:])
+    exact = ref.coverage(ref.curve_region(path.verbs, path.points, width, "round", "butt", 4.0),
+                         W, H)
+    got = render(path, width, join="round", cap="butt")
+    assert (exact - got).max() * 255.0 <= CURVE_MAX
+
+
 @pytest.mark.parametrize("width", [6.0, 17.0, 30.0])
 @pytest.mark.parametrize("chain", TIGHT)
 @pytest.mark.parametrize("cap", ["butt", "round"])
