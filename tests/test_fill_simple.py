@@ -33,8 +33,8 @@ def _polylines(path, size=SIZE):
 
 
 def _screen(verts, starts, size=SIZE):
-    ok, _ = no_overlap(verts, starts, float(size), float(size), np.zeros(0, dtype=np.int64), 1,
-                       np.empty((4096, 4)))
+    ok, _ = no_overlap(verts, starts, float(size), float(size), np.zeros((0, 16), dtype=np.int64),
+                       np.empty((4096, 6)))
     return ok
 
 

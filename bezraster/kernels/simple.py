@@ -32,8 +32,8 @@ on one side).  Only two kinds of run are accepted:
   the right part's (-s).  (Sharp corners of polygons are straight Us, the
   rounded ends of a glyph's strokes separated ones.)
 
-Why the stamps prove it
------------------------
+Why the columns prove it
+------------------------
 Give each run the pixel columns floor(x) of its x range (clamped to the
 canvas): every point of the run inside the strip lies in the closure of
 those columns.  Take pixel column c of row r and the runs T whose columns
@@ -61,10 +61,10 @@ are dropped by scan.py but never lie left of a pixel, and the ones moved
 onto x = 0 keep every pixel's winding: the argument holds for the cells
 as made.
 
-Cost: a walk over the edges (one step per row crossed), and per run its
-columns stamped into a buffer of two run ids per pixel of the path's box.
-Ids grow from ``mark`` and the buffer is not cleared between paths: a
-stamp below this path's mark is a stale one, empty.
+Cost: a walk over the edges (one step per row crossed), and per run a
+comparison with each run before it in its row (a table of each row's runs:
+memory in proportion to the path's height, not its area; a buffer of run
+ids per pixel cost scene a's big blobs 40%, measured).
 """
 
 from __future__ import annotations
@@ -75,8 +75,12 @@ import numpy as np
 
 from ._jit import kernel
 
-# Columns of the run table: x range, sign of the leftmost part, net sign.
-_XMIN, _XMAX, _LEFT, _NET = 0, 1, 2, 3
+# Columns of the run table: x range, sign of the leftmost part, net sign,
+# first and last pixel column.
+_XMIN, _XMAX, _LEFT, _NET, _COL0, _COL1 = 0, 1, 2, 3, 4, 5
+
+#: Most runs a row may hold (a glyph's rows hold two to six); more refuses.
+ROW_RUNS = 15
 
 
 @kernel
@@ -102,9 +106,9 @@ def _pair_ok(runs, a, b):
 
 @kernel(inline=True)
 def _stamp_run(row, xmin, xmax, parts, sign, lo1, hi1, lo2, hi2, straight, x_first, x_last,
-               width, stamps, r0, c0, w, mark, runs, n):
-    """Check a finished run and stamp its columns; returns the run count,
-    or -1 when the path is refused."""
+               width, rows, r0, runs, n):
+    """Check a finished run against the runs of its row that share a column
+    with it; returns the run count, or -1 when the path is refused."""
     if parts > 2 or n >= runs.shape[0]:
         return -1
     first_left = hi1 <= lo2
@@ -115,59 +119,66 @@ def _stamp_run(row, xmin, xmax, parts, sign, lo1, hi1, lo2, hi2, straight, x_fir
     left = math.floor(max(xmin, 0.0))
     if left >= width:
         return n  # wholly right of the canvas: left of no pixel
+    right = min(math.floor(min(xmax, width)), width - 1.0)
     runs[n, _XMIN] = xmin
     runs[n, _XMAX] = xmax
     runs[n, _LEFT] = sign if parts == 1 or first_left else -sign
     runs[n, _NET] = sign if parts == 1 else 0.0
-    right = min(math.floor(min(xmax, width)), width - 1.0)
-    base = (int(row) - r0) * w - c0
-    me = mark + n
-    for c in range(int(left), int(right) + 1):
-        k = 2 * (base + c)
-        if stamps[k] < mark:
-            stamps[k] = me
-        elif stamps[k + 1] < mark and _pair_ok(runs, stamps[k] - mark, n):
-            stamps[k + 1] = me
-        else:
+    runs[n, _COL0] = left
+    runs[n, _COL1] = right
+    r = int(row) - r0
+    count = rows[r, 0]
+    if count >= rows.shape[1] - 1:
+        return -1
+    for i in range(1, count + 1):
+        e = rows[r, i]
+        lo = max(left, runs[e, _COL0])
+        hi = min(right, runs[e, _COL1])
+        if lo > hi:
+            continue  # no column shared
+        if not _pair_ok(runs, e, n):
             return -1
+        for k in range(1, i):  # a column held by e, an earlier one and this run?
+            f = rows[r, k]
+            if max(lo, runs[f, _COL0]) <= min(hi, runs[f, _COL1]):
+                return -1
+    rows[r, count + 1] = n
+    rows[r, 0] = count + 1
     return n + 1
 
 
 @kernel
-def no_overlap(verts, starts, width, height, stamps, mark, runs):
+def no_overlap(verts, starts, width, height, rows, runs):
     """(whether accumulating the closed polylines' cells is exact in every
-    pixel (module notes), the stamp buffer used).  ``stamps``: int64, two
-    per pixel of the path's box, entries below ``mark`` free (grown, all
-    zero, when too small); ``runs``: (m, 4) work rows, at most m runs (more
-    refuses); run ids are mark .. mark + m - 1."""
+    pixel (module notes), the row table used).  ``rows``: int64 (h, k + 1),
+    for each row of the path its run count and up to k runs (more refuses),
+    grown when it has fewer rows than the path; ``runs``: (m, 6) work rows,
+    at most m runs (more refuses)."""
     if verts.shape[0] == 0:
-        return True, stamps
-    x_lo = y_lo = math.inf
-    x_hi = y_hi = -math.inf
+        return True, rows
+    y_lo = math.inf
+    y_hi = -math.inf
     for i in range(verts.shape[0]):
-        x_lo = min(x_lo, verts[i, 0])
-        x_hi = max(x_hi, verts[i, 0])
         y_lo = min(y_lo, verts[i, 1])
         y_hi = max(y_hi, verts[i, 1])
     r0 = int(max(math.floor(y_lo), 0.0))
     r1 = int(min(math.floor(y_hi), height - 1.0))
     if r1 < r0:
-        return True, stamps
-    c0 = int(min(max(math.floor(x_lo), 0.0), width - 1.0))
-    w = int(min(max(math.floor(x_hi), 0.0), width - 1.0)) - c0 + 1
-    if stamps.shape[0] < 2 * (r1 - r0 + 1) * w:
-        stamps = np.zeros(4 * (r1 - r0 + 1) * w, dtype=np.int64)
+        return True, rows
+    if rows.shape[0] < r1 - r0 + 1:
+        rows = np.empty((2 * (r1 - r0 + 1), ROW_RUNS + 1), dtype=np.int64)
+    for r in range(r1 - r0 + 1):
+        rows[r, 0] = 0
     n = 0
     for k in range(starts.shape[0] - 1):
-        n = _contour_runs(verts, starts[k], starts[k + 1], width, height, stamps, r0, c0, w,
-                          mark, runs, n)
+        n = _contour_runs(verts, starts[k], starts[k + 1], width, height, rows, r0, runs, n)
         if n < 0:
-            return False, stamps
-    return True, stamps
+            return False, rows
+    return True, rows
 
 
 @kernel(inline=True)
-def _contour_runs(verts, a, b, width, height, stamps, r0, c0, w, mark, runs, n):
+def _contour_runs(verts, a, b, width, height, rows, r0, runs, n):
     """Stamp the runs of contour verts[a:b]; the run count, or -1.
 
     The walk starts at the contour's first break point and goes round once
@@ -254,8 +265,7 @@ def _contour_runs(verts, a, b, width, height, stamps, r0, c0, w, mark, runs, n):
                     continue
                 if open_run:
                     n = _stamp_run(row, xmin, xmax, parts, sign, lo1, hi1, lo2, hi2,
-                                   pieces == 2, x_first, x_last, width, stamps, r0, c0, w,
-                                   mark, runs, n)
+                                   pieces == 2, x_first, x_last, width, rows, r0, runs, n)
                     if n < 0:
                         return -1
                     open_run = False
