@@ -20,7 +20,6 @@ from .flatten import (_STACK, OVERFLOW, estimate_vertices, fill_flatten, fill_fl
                       flatten_path_measured, hairline_axes)
 from .outline import (REFUSED_CENTRE, REFUSED_DASHES, REFUSED_OUTLINE, bounded_outline,
                       bounded_pen, covering_piece, shed_outside)
-from .simple import ROW_RUNS, no_overlap
 from .scan import (cell_bound, cells_by_row, cells_from, cells_of, cells_to_spans, dense_extent,
                    sweep, sweep_composite, without_left_polylines)
 
@@ -141,12 +140,10 @@ FIRST_VERTICES = 256
 def new_pool(vertices, verbs, cells):
     """The work buffers of fill_pooled, for paths of up to ``vertices``
     flattened vertices, ``verbs`` verbs and ``cells`` cells: (vertices (v,
-    2), contour starts, flags, flatten's work and stack, cells (c, 4), and
-    simple.no_overlap's row and run tables)."""
+    2), contour starts, flags, flatten's work and stack, cells (c, 4))."""
     return (np.empty((vertices, 2)), np.empty(verbs + 1, dtype=np.int64),
             np.empty(vertices + verbs + 1, dtype=np.uint8), np.empty((3, 4)),
-            np.empty((_STACK, 10)), np.empty((cells, 4)),
-            np.empty((64, ROW_RUNS + 1), dtype=np.int64), np.empty((max(cells, 256), 6)))
+            np.empty((_STACK, 10)), np.empty((cells, 4)))
 
 
 @kernel(inline=True)
@@ -158,7 +155,7 @@ def fill_pooled(verbs, points, width, height, tol, evenodd, antialias, pixels, c
     and its spans are composited as the dense sweep finds them (a dozen
     allocations and a pass saved: about a micro-second of a 13 px glyph's
     ten, docs/measurements.md).  Returns (scratch used, pool)."""
-    out, starts, flags, work, stack, cells, rows, runs = pool
+    out, starts, flags, work, stack, cells = pool
     if starts.shape[0] < verbs.shape[0] + 1:
         starts = np.empty(2 * verbs.shape[0] + 1, dtype=np.int64)
     clip = (-CULL_MARGIN, -CULL_MARGIN, width + CULL_MARGIN, height + CULL_MARGIN)
@@ -171,10 +168,9 @@ def fill_pooled(verbs, points, width, height, tol, evenodd, antialias, pixels, c
             break
         out = np.empty((max(4 * out.shape[0], estimate_vertices(verbs, points, tol)), 2))
     verts, vstarts = without_left_polylines(out[:n], starts[:n_contours + 1])
-    scratch, cells, rows, runs = composite_screened(verts, vstarts, width, height, evenodd,
-                                                    antialias, pixels, color, scratch, cells,
-                                                    rows, runs)
-    return scratch, (out, starts, flags, work, stack, cells, rows, runs)
+    scratch, cells = composite_polygons(verts, vstarts, width, height, evenodd, antialias,
+                                        pixels, color, scratch, cells)
+    return scratch, (out, starts, flags, work, stack, cells)
 
 
 @kernel(inline=True)
@@ -195,48 +191,13 @@ def composite_polygons(verts, vstarts, width, height, evenodd, antialias, pixels
     made = cells[:k]
     if antialias:
         made = resolve_overlaps(verts, vstarts, made, width, height, evenodd)
-    return composite_cells(made, width, evenodd, scratch, pixels, color), cells
-
-
-@kernel(inline=True)
-def composite_screened(verts, vstarts, width, height, evenodd, antialias, pixels, color,
-                       scratch, cells, rows, runs):
-    """composite_polygons for fills: the exact overlap pass is skipped when
-    simple.no_overlap proves it would correct nothing (about half of the
-    glyphs of a page of text), the same pixels.  ``rows`` and ``runs`` are
-    its tables.  Returns (scratch used, cells, rows, runs)."""
-    bound = cell_bound(verts, vstarts, width, height)
-    if bound > BAND_CELLS:
-        _, _, scratch = banded_spans(verts, vstarts, width, height, evenodd, antialias, bound,
-                                     0, 0, pixels, color, False, scratch)
-        return scratch, cells, rows, runs
-    if cells.shape[0] < bound:
-        cells = np.empty((max(bound, 2 * cells.shape[0]), 4))
-    k, _, _ = cells_from(verts, vstarts, 0, 0, width, height, antialias, cells, 0, bound, 0.0,
-                         height)
-    made = cells[:k]
-    if antialias:
-        # Runs are about half the cells; a table too small only refuses
-        # (then the pass runs).
-        if runs.shape[0] < k:
-            runs = np.empty((2 * k, 6))
-        simple, rows = no_overlap(verts, vstarts, width, height, rows, runs)
-        if not simple:
-            made = resolve_overlaps(verts, vstarts, made, width, height, evenodd)
-    return composite_cells(made, width, evenodd, scratch, pixels, color), cells, rows, runs
-
-
-@kernel(inline=True)
-def composite_cells(made, width, evenodd, scratch, pixels, color):
-    """Sweep and composite cells: densely as the sweep finds the spans
-    (scan.sweep_composite), else sorted.  Returns the scratch used."""
     dense, extent = dense_extent(made)
     if dense:
-        return sweep_composite(made, extent, width, evenodd, scratch, pixels, color)
+        return sweep_composite(made, extent, width, evenodd, scratch, pixels, color), cells
     order, row_start, first_row = cells_by_row(made)
     pos, cov, _ = sweep(made, order, row_start, first_row, width, evenodd)
     composite_spans(pixels, pos, cov, color)
-    return scratch
+    return scratch, cells
 
 
 @kernel
