@@ -36,12 +36,15 @@ class BuildPyWithKernels(build_py):
         lib = os.path.abspath(self.build_lib)
         prebuilt = os.path.join(lib, "bezraster", "kernels", "_prebuilt")
         env = {key: value for key, value in os.environ.items() if key != "NUMBA_DISABLE_JIT"}
-        # pip's isolated build environment is on PYTHONPATH: keep it.
+        # pip's isolated build environment is on PYTHONPATH: keep it.  The
+        # children run in the build folder: `python -c` puts its working
+        # folder first on sys.path, and in the source tree that would import
+        # (and write the compiled module into) the sources, not the build.
         path = os.pathsep.join(filter(None, (lib, os.environ.get("PYTHONPATH"))))
         env.update(PYTHONPATH=path, NUMBA_CACHE_DIR=prebuilt, PYTHONDONTWRITEBYTECODE="1")
         try:
             done = subprocess.run([sys.executable, "-c", "import bezraster.tools.warmup as w; w.warm_up()"],
-                                  env=env, timeout=3600).returncode == 0
+                                  env=env, cwd=lib, timeout=3600).returncode == 0
         except (OSError, subprocess.SubprocessError):
             done = False
         if not done:
@@ -54,7 +57,7 @@ class BuildPyWithKernels(build_py):
         env.update(BEZRASTER_AOT="record")
         try:
             built = subprocess.run([sys.executable, "-c", "import bezraster.tools.warmup as w; w.build_compiled_module()"],
-                                   env=env, timeout=3600).returncode == 0
+                                   env=env, cwd=lib, timeout=3600).returncode == 0
         except (OSError, subprocess.SubprocessError):
             built = False
         if not built:
