@@ -226,6 +226,10 @@ _REPORT = """
 import resource as _r
 _u = _r.getrusage(_r.RUSAGE_SELF)
 _peak = _u.ru_maxrss / (2 ** 20 if sys.platform == "darwin" else 2 ** 10)  # bytes on macOS
+try:  # Linux keeps ru_maxrss across exec (the parent's size at fork); VmHWM starts anew
+    _peak = [int(l.split()[1]) / 1024 for l in open("/proc/self/status") if l.startswith("VmHWM")][0]
+except (OSError, IndexError, ValueError):
+    pass
 print(json.dumps({"import_s": t1 - t0, "render_s": t2 - t1,
                   "cpu_s": _u.ru_utime + _u.ru_stime, "peak_mb": _peak,
                   "numba": "numba" in sys.modules}))  # False: the compiled module served
