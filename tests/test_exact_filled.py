@@ -25,8 +25,12 @@ from hypothesis import strategies as st
 
 import bezraster as br
 from bezraster.kernels import resolve
+
 from oracle import exact_coverage
 from test_exact_overlaps import POLYGON_MAX, polygon_path
+
+#: The plain Python function (NUMBA_DISABLE_JIT=1 leaves the kernel one).
+_ONE_SIGNED = getattr(resolve._one_signed, "py_func", resolve._one_signed)
 
 pytestmark = pytest.mark.kernels
 
@@ -80,7 +84,7 @@ def _unsound(one_signed, seeds):
 
 def _wrong_bound():
     """_one_signed with >= 0 for >= 1 (its three comparisons with the bound)."""
-    src = textwrap.dedent(inspect.getsource(resolve._one_signed.py_func))
+    src = textwrap.dedent(inspect.getsource(_ONE_SIGNED))
     src = src[src.index("def "):]
     for bound in ("least < 1.0", "least - 0.5 * m >= 1.0", "wl + low < 1.0"):
         assert bound in src
@@ -92,9 +96,9 @@ def _wrong_bound():
 
 def test_the_bound_holds_on_random_pixels():
     seeds = range(3000)
-    assert _unsound(resolve._one_signed.py_func, seeds) == []
+    assert _unsound(_ONE_SIGNED, seeds) == []
     # And it says yes often enough to matter on these pixels.
-    said = sum(resolve._one_signed.py_func(*_pixel(np.random.default_rng(s)), sg)
+    said = sum(_ONE_SIGNED(*_pixel(np.random.default_rng(s)), sg)
                for s in range(300) for sg in (1.0, -1.0))
     assert said >= 30
 
@@ -104,7 +108,7 @@ def test_a_wrong_bound_is_caught():
 
 
 def test_known_pixels():
-    one = resolve._one_signed.py_func
+    one = _ONE_SIGNED
     fw = np.zeros((9, 16))
     down = np.array([[0.2, 0.0, 0.3, 1.0, -1.0]])  # a piece stepping the winding down
     assert one(down, 0, 1, 2.0, 0, fw, 1.0)  # windings 2 then 1
