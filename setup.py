@@ -42,29 +42,27 @@ class BuildPyWithKernels(build_py):
         # (and write the compiled module into) the sources, not the build.
         path = os.pathsep.join(filter(None, (lib, os.environ.get("PYTHONPATH"))))
         env.update(PYTHONPATH=path, NUMBA_CACHE_DIR=prebuilt, PYTHONDONTWRITEBYTECODE="1")
-        try:
-            done = subprocess.run([sys.executable, "-c", "import bezraster.tools.warmup as w; w.warm_up()"],
-                                  env=env, cwd=lib, timeout=3600).returncode == 0
-        except (OSError, subprocess.SubprocessError):
-            done = False
-        if not done:
+        if not _warmup_call("warm_up()", env, lib):
             shutil.rmtree(prebuilt, ignore_errors=True)
             self.warn("compiling bezraster's kernels failed; they will compile on first use")
             return
         # The compiled module (kernels/_aot.py): the same kernels, importable
         # without numba.  The warm-up's calls load from the cache just made.
-        kernels = os.path.join(lib, "bezraster", "kernels")
-        env.update(BEZRASTER_AOT="record")
-        try:
-            built = subprocess.run([sys.executable, "-c", "import bezraster.tools.warmup as w; w.build_compiled_module()"],
-                                   env=env, cwd=lib, timeout=3600).returncode == 0
-        except (OSError, subprocess.SubprocessError):
-            built = False
-        if not built:
+        if not _warmup_call("build_compiled_module()", env | {"BEZRASTER_AOT": "record"}, lib):
+            kernels = os.path.join(lib, "bezraster", "kernels")
             for name in os.listdir(kernels):
                 if name.startswith("_aot_kernels."):
                     os.remove(os.path.join(kernels, name))
             self.warn("compiling bezraster's kernel module failed; numba loads them instead")
 
+
+def _warmup_call(call: str, env: dict, cwd: str) -> bool:
+    """Run ``bezraster.tools.warmup.<call>`` in a child; did it succeed?"""
+    code = f"import bezraster.tools.warmup as w; w.{call}"
+    try:
+        return subprocess.run([sys.executable, "-c", code], env=env, cwd=cwd,
+                              timeout=3600).returncode == 0
+    except (OSError, subprocess.SubprocessError):
+        return False
 
 setup(cmdclass={"build_py": BuildPyWithKernels})

@@ -18,38 +18,21 @@ import numba.core.config
 import pytest
 
 from bezraster.kernels import _aot
+from test_first_use import TINY_KERNELS
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 pytestmark = pytest.mark.skipif(
     numba.core.config.DISABLE_JIT or _aot.cpu_fingerprint() is None,
     reason="nothing compiles under NUMBA_DISABLE_JIT=1, or the CPU cannot be identified")
 
-TINY = '''
-import numpy as np
-from bezraster.kernels._jit import kernel
-
-@kernel
-def twice(x):
-    return 2.0 * x
-
-@kernel
-def ramp(n):
-    out = np.empty(n)
-    for i in range(n):
-        out[i] = twice(float(i))
-    return out
-
+#: test_first_use's tiny kernels (a caller, a callee, an allocation, an
+#: exception raised in compiled code) and one that writes into an array.
+TINY = TINY_KERNELS + '''
 @kernel
 def paint(pixels, value):
     for i in range(pixels.shape[0]):
         pixels[i] = value
     return pixels.shape[0]
-
-@kernel
-def positive(x):
-    if x < 0:
-        raise ValueError("must be positive")
-    return x
 '''
 
 BUILD = '''
